@@ -1,0 +1,13 @@
+package org.pddls.core.check;
+
+/**
+ * Typed settings of the semantic checker.
+ *
+ * @param strict reject the well-known quirks of published benchmarks ({@code =} without {@code :equality},
+ *     {@code :functions} without {@code :fluents}, a type named {@code number}, an object declared twice)
+ *     instead of warning about them
+ */
+public record CheckSettings(boolean strict, int maxErrors) {
+  public static final CheckSettings LENIENT = new CheckSettings(false, 100);
+  public static final CheckSettings STRICT = new CheckSettings(true, 100);
+}

@@ -1,0 +1,10 @@
+package org.pddls.core.model;
+
+import java.util.List;
+
+/** {@code (and φ1 ... φn)}; the empty conjunction is also what {@code ()} means as a precondition. */
+public record And(List<Formula> operands, SourceSpan span) implements Formula {
+  public And {
+    operands = List.copyOf(operands);
+  }
+}

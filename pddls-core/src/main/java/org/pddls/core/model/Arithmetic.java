@@ -1,0 +1,11 @@
+package org.pddls.core.model;
+
+import java.util.List;
+
+/** {@code (op e1 ... en)} with op one of {@code + - * /}; {@code (- e)} is negation. */
+public record Arithmetic(String operator, List<NumericExpression> operands, SourceSpan span)
+    implements NumericExpression {
+  public Arithmetic {
+    operands = List.copyOf(operands);
+  }
+}

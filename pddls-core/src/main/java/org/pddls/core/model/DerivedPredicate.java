@@ -1,0 +1,16 @@
+package org.pddls.core.model;
+
+import java.util.List;
+
+/** {@code (:derived (p ?x - t ...) φ)}: an axiom defining predicate {@code p}. */
+public record DerivedPredicate(String predicate, List<TypedName> parameters, Formula body, SourceSpan span)
+    implements Structure {
+  public DerivedPredicate {
+    parameters = List.copyOf(parameters);
+  }
+
+  @Override
+  public String name() {
+    return predicate;
+  }
+}

@@ -1,0 +1,4 @@
+package org.pddls.core.model;
+
+/** {@code (not φ)}; in an initial state only around an atom (a negative literal of PDDL 3.1). */
+public record Not(Formula operand, SourceSpan span) implements Formula, InitElement {}

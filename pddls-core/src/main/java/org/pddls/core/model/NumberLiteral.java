@@ -1,0 +1,10 @@
+package org.pddls.core.model;
+
+import java.math.BigDecimal;
+
+/** A number as written; {@link BigDecimal} keeps its scale, so {@code 1.0} is written back as {@code 1.0}. */
+public record NumberLiteral(BigDecimal value, SourceSpan span) implements NumericExpression {
+  public static NumberLiteral of(String text) {
+    return new NumberLiteral(new BigDecimal(text), SourceSpan.NONE);
+  }
+}

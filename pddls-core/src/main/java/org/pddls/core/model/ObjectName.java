@@ -1,0 +1,8 @@
+package org.pddls.core.model;
+
+/** A reference to an object of a problem or a constant of a domain. */
+public record ObjectName(String name, SourceSpan span) implements Term {
+  public static ObjectName of(String name) {
+    return new ObjectName(name, SourceSpan.NONE);
+  }
+}

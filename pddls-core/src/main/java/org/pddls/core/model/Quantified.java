@@ -1,0 +1,11 @@
+package org.pddls.core.model;
+
+import java.util.List;
+
+/** {@code (exists (vars) φ)} or {@code (forall (vars) φ)}. */
+public record Quantified(Quantifier quantifier, List<TypedName> variables, Formula body, SourceSpan span)
+    implements Formula {
+  public Quantified {
+    variables = List.copyOf(variables);
+  }
+}

@@ -1,0 +1,4 @@
+package org.pddls.core.model;
+
+/** {@code term - IRI}: the PDDLS form of a JSON-LD term definition. The term may be a keyword like {@code @vocab}. */
+public record TermMapping(String term, IriRef iri, SourceSpan span) implements ContextEntry {}

@@ -32,6 +32,7 @@
     <slf4j.version>2.0.17</slf4j.version>
     <jmh.version>1.37</jmh.version>
     <pddl4j.version>3.8.3</pddl4j.version>
+    <json-schema-validator.version>3.0.9</json-schema-validator.version>
 
     <!-- The shared scenarios in src/test (used by several modules) and the IPC corpus. -->
     <pddls.fixtures>${maven.multiModuleProjectDirectory}/src/test/resources</pddls.fixtures>
@@ -96,6 +97,12 @@
         <groupId>org.openjdk.jmh</groupId>
         <artifactId>jmh-core</artifactId>
         <version>${jmh.version}</version>
+      </dependency>
+      <dependency>
+        <!-- Test only: validates PDDL-JSON against its JSON Schema (draft 2020-12); Jackson 3, so no clash with Jena. -->
+        <groupId>com.networknt</groupId>
+        <artifactId>json-schema-validator</artifactId>
+        <version>${json-schema-validator.version}</version>
       </dependency>
       <dependency>
         <groupId>com.github.pellierd</groupId>

@@ -38,6 +38,19 @@
   </dependencies>
 
   <build>
+    <resources>
+      <!-- Only version.properties is filtered (it receives the project version for the version option). -->
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes><include>org/pddls/cli/version.properties</include></includes>
+      </resource>
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>false</filtering>
+        <excludes><exclude>org/pddls/cli/version.properties</exclude></excludes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

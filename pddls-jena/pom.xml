@@ -30,5 +30,34 @@
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <groupId>com.networknt</groupId>
+      <artifactId>json-schema-validator</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
+
+  <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <!-- The vocabularies live once, in the top-level ontologies/ folder; the jar serves them from the class
+           path (the JSON-LD context is never fetched). -->
+      <resource>
+        <directory>${project.basedir}/../ontologies</directory>
+        <targetPath>org/pddls/jena/rdf/vocab</targetPath>
+        <includes>
+          <include>pddl.ttl</include>
+          <include>pddls.ttl</include>
+          <include>pddl-context.jsonld</include>
+        </includes>
+      </resource>
+    </resources>
+  </build>
 </project>

@@ -1,0 +1,16 @@
+package org.pddls.bench;
+
+/**
+ * How long to warm up and measure.
+ *
+ * @param warmupIterations least warm-up iterations per contender and case
+ * @param warmupMillis least warm-up time per contender and case (whichever is longer)
+ * @param iterations measured iterations, each preceded by a full GC that is not timed
+ * @param minIterationMillis an iteration repeats the parse until it lasts this long, so that small inputs are
+ *     not timed at the resolution of the clock
+ */
+public record HarnessSettings(int warmupIterations, long warmupMillis, int iterations,
+    long minIterationMillis) {
+
+  public static final HarnessSettings DEFAULT = new HarnessSettings(2, 3_000, 5, 200);
+}

@@ -1,0 +1,67 @@
+package org.pddls.core.parser.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.pddls.core.model.Atom;
+import org.pddls.core.model.FluentAssignment;
+import org.pddls.core.model.InitElement;
+import org.pddls.core.model.Not;
+import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.Term;
+import org.pddls.core.model.TimedLiteral;
+import org.pddls.core.parser.antlr.PddlsGrammar;
+import org.pddls.core.parser.antlr.PddlsGrammarBaseVisitor;
+
+/** The elements of {@code :init}; the hot path of big problems, so no detours. */
+final class InitBuilder extends PddlsGrammarBaseVisitor<InitElement> {
+
+  private final Builders b;
+
+  InitBuilder(Builders b) {
+    this.b = b;
+  }
+
+  List<InitElement> all(PddlsGrammar.InitDefContext ctx) {
+    List<PddlsGrammar.InitElementContext> elements = ctx.initElement();
+    List<InitElement> result = new ArrayList<>(elements.size());
+    for (PddlsGrammar.InitElementContext e : elements) {
+      result.add(e.accept(this));
+    }
+    return result;
+  }
+
+  @Override
+  public InitElement visitInitPositive(PddlsGrammar.InitPositiveContext ctx) {
+    return atom(ctx.initAtom());
+  }
+
+  @Override
+  public InitElement visitInitNegated(PddlsGrammar.InitNegatedContext ctx) {
+    return new Not(atom(ctx.initAtom()), b.span(ctx));
+  }
+
+  @Override
+  public InitElement visitInitAssignment(PddlsGrammar.InitAssignmentContext ctx) {
+    return new FluentAssignment(
+        b.terms.functionHead(ctx.functionHead()), b.objectsFirst.build(ctx.expression()), b.span(ctx));
+  }
+
+  @Override
+  public InitElement visitInitTimed(PddlsGrammar.InitTimedContext ctx) {
+    return new TimedLiteral(b.number(ctx.NUMBER().getSymbol()), ctx.initElement().accept(this), b.span(ctx));
+  }
+
+  private Atom atom(PddlsGrammar.InitAtomContext ctx) {
+    List<PddlsGrammar.NameContext> names = ctx.name();
+    List<Term> args;
+    if (names.isEmpty()) {
+      args = List.of();
+    } else {
+      args = new ArrayList<>(names.size());
+      for (PddlsGrammar.NameContext n : names) {
+        args.add(new ObjectName(n.getStart().getText(), b.span(n.getStart())));
+      }
+    }
+    return new Atom(ctx.headName().getStart().getText(), args, b.span(ctx));
+  }
+}

@@ -1,0 +1,112 @@
+package org.pddls.core.parser.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.antlr.v4.runtime.ParserRuleContext;
+import org.antlr.v4.runtime.Token;
+import org.antlr.v4.runtime.tree.ParseTree;
+import org.antlr.v4.runtime.tree.TerminalNode;
+import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.SourceSpan;
+import org.pddls.core.model.Type;
+import org.pddls.core.model.TypedName;
+import org.pddls.core.parser.antlr.PddlsGrammar;
+import org.pddls.core.parser.antlr.PddlsLexer;
+
+/**
+ * Groups the flat sequences of the grammar ({@code a b - t c}) into typed names: a type applies to every
+ * name since the previous type; names after the last type have none ({@code null}, not "object").
+ */
+final class TypedListBuilder {
+
+  private final Builders b;
+
+  TypedListBuilder(Builders b) {
+    this.b = b;
+  }
+
+  List<TypedName> names(PddlsGrammar.TypedNamesContext ctx) {
+    return group(ctx);
+  }
+
+  List<TypedName> variables(PddlsGrammar.TypedVariablesContext ctx) {
+    return group(ctx);
+  }
+
+  Type type(PddlsGrammar.TypeContext ctx) {
+    if (ctx.EITHER() == null) {
+      return new Type.Primitive(ctx.name(0).getStart().getText());
+    }
+    List<String> names = new ArrayList<>(ctx.name().size());
+    for (PddlsGrammar.NameContext n : ctx.name()) {
+      names.add(n.getStart().getText());
+    }
+    return new Type.Either(names);
+  }
+
+  /** Children are names (rule nodes) or variables (tokens), and '-' tokens each followed by a type. */
+  private List<TypedName> group(ParserRuleContext ctx) {
+    int count = ctx.getChildCount();
+    List<TypedName> result = new ArrayList<>(count);
+    int pendingFrom = 0;
+    for (int i = 0; i < count; i++) {
+      ParseTree child = ctx.getChild(i);
+      if (child instanceof PddlsGrammar.NameContext name) {
+        result.add(new TypedName(name.getStart().getText(), null, b.span(name)));
+      } else if (child instanceof TerminalNode t && t.getSymbol().getType() == PddlsLexer.VARIABLE) {
+        result.add(new TypedName(t.getText(), null, b.span(t.getSymbol())));
+      } else if (child instanceof TerminalNode t && t.getSymbol().getType() == PddlsLexer.MINUS) {
+        PddlsGrammar.TypeContext typeCtx = (PddlsGrammar.TypeContext) ctx.getChild(++i);
+        Type type = type(typeCtx);
+        if (pendingFrom == result.size()) {
+          // Published benchmarks have this (woodworking's "- board" with no object): harmless, so a quirk.
+          b.quirk(
+              b.span(t.getSymbol()),
+              "typed-list",
+              "'- " + typeCtx.getText() + "' has no names before it",
+              "write the names of this type before the '-'");
+        }
+        for (int k = pendingFrom; k < result.size(); k++) {
+          TypedName n = result.get(k);
+          result.set(k, new TypedName(n.name(), type, n.span()));
+        }
+        pendingFrom = result.size();
+      }
+    }
+    return result;
+  }
+
+  /** {@code (f ?x - t) (g) - number (h) - location}: the same grouping over function skeletons. */
+  List<FunctionDeclaration> functions(PddlsGrammar.FunctionsDefContext ctx) {
+    List<FunctionDeclaration> result = new ArrayList<>();
+    int pendingFrom = 0;
+    for (PddlsGrammar.FunctionEntryContext entry : ctx.functionEntry()) {
+      PddlsGrammar.FunctionSkeletonContext skeleton = entry.functionSkeleton();
+      if (skeleton != null) {
+        result.add(
+            new FunctionDeclaration(
+                skeleton.name().getStart().getText(),
+                variables(skeleton.typedVariables()),
+                null,
+                b.span(skeleton)));
+        continue;
+      }
+      Type type = type(entry.type());
+      Token minus = entry.MINUS().getSymbol();
+      if (pendingFrom == result.size()) {
+        b.quirk(
+            b.span(minus),
+            "typed-list",
+            "'- " + entry.type().getText() + "' has no function before it",
+            "write the functions of this type before the '-'");
+      }
+      for (int k = pendingFrom; k < result.size(); k++) {
+        FunctionDeclaration f = result.get(k);
+        SourceSpan span = f.span();
+        result.set(k, new FunctionDeclaration(f.name(), f.parameters(), type, span));
+      }
+      pendingFrom = result.size();
+    }
+    return result;
+  }
+}

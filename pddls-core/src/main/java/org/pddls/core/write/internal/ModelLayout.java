@@ -1,0 +1,293 @@
+package org.pddls.core.write.internal;
+
+import java.math.BigDecimal;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.pddls.core.model.And;
+import org.pddls.core.model.AndEffect;
+import org.pddls.core.model.Arithmetic;
+import org.pddls.core.model.Atom;
+import org.pddls.core.model.Comparison;
+import org.pddls.core.model.ContextEntry;
+import org.pddls.core.model.ContextReference;
+import org.pddls.core.model.Delete;
+import org.pddls.core.model.Effect;
+import org.pddls.core.model.Expression;
+import org.pddls.core.model.FluentAssignment;
+import org.pddls.core.model.FluentUpdate;
+import org.pddls.core.model.ForallEffect;
+import org.pddls.core.model.Formula;
+import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.FunctionTerm;
+import org.pddls.core.model.Imply;
+import org.pddls.core.model.InitElement;
+import org.pddls.core.model.IriRef;
+import org.pddls.core.model.IsViolated;
+import org.pddls.core.model.Modal;
+import org.pddls.core.model.Not;
+import org.pddls.core.model.NumberLiteral;
+import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.Or;
+import org.pddls.core.model.PredicateDeclaration;
+import org.pddls.core.model.Preference;
+import org.pddls.core.model.Quantified;
+import org.pddls.core.model.SpecialValue;
+import org.pddls.core.model.TermMapping;
+import org.pddls.core.model.Timed;
+import org.pddls.core.model.TimedEffect;
+import org.pddls.core.model.TimedLiteral;
+import org.pddls.core.model.Type;
+import org.pddls.core.model.TypedName;
+import org.pddls.core.model.Variable;
+import org.pddls.core.model.WhenEffect;
+
+/**
+ * Turns model constructs into layout trees, one method per sealed hierarchy. Keywords are written in lower
+ * case; every name keeps the spelling it has in the model.
+ */
+final class ModelLayout {
+
+  private static final String OBJECT = "object";
+  private static final String NUMBER = "number";
+
+  private ModelLayout() {}
+
+  static Sx formula(Formula f) {
+    if (f instanceof Atom a) {
+      return atom(a);
+    } else if (f instanceof Not n) {
+      return Sx.node(2, Sx.text("not"), formula(n.operand()));
+    } else if (f instanceof And a) {
+      return operator("and", a.operands().stream().map(ModelLayout::formula).toList());
+    } else if (f instanceof Or o) {
+      return operator("or", o.operands().stream().map(ModelLayout::formula).toList());
+    } else if (f instanceof Imply i) {
+      return Sx.node(2, Sx.text("imply"), formula(i.antecedent()), formula(i.consequent()));
+    } else if (f instanceof Quantified q) {
+      return Sx.node(
+          2, Sx.text(q.quantifier().keyword()), typedList(q.variables()), formula(q.body()));
+    } else if (f instanceof Comparison c) {
+      return Sx.node(2, Sx.text(c.operator()), expression(c.left()), expression(c.right()));
+    } else if (f instanceof Preference p) {
+      return p.name() == null
+          ? Sx.node(2, Sx.text("preference"), formula(p.body()))
+          : Sx.node(3, Sx.text("preference"), Sx.text(p.name()), formula(p.body()));
+    } else if (f instanceof Timed t) {
+      return Sx.node(2, Sx.text(t.when().keyword()), formula(t.body()));
+    } else if (f instanceof Modal m) {
+      return modal(m);
+    }
+    throw unknown(f);
+  }
+
+  static Sx effect(Effect e) {
+    if (e instanceof Atom a) {
+      return atom(a);
+    } else if (e instanceof Delete d) {
+      return Sx.node(2, Sx.text("not"), atom(d.atom()));
+    } else if (e instanceof AndEffect a) {
+      return operator("and", a.effects().stream().map(ModelLayout::effect).toList());
+    } else if (e instanceof ForallEffect f) {
+      return Sx.node(2, Sx.text("forall"), typedList(f.variables()), effect(f.effect()));
+    } else if (e instanceof WhenEffect w) {
+      return Sx.node(2, Sx.text("when"), formula(w.condition()), effect(w.effect()));
+    } else if (e instanceof FluentUpdate u) {
+      return Sx.node(2, Sx.text(u.operator()), expression(u.target()), expression(u.value()));
+    } else if (e instanceof TimedEffect t) {
+      return Sx.node(2, Sx.text(t.when().keyword()), effect(t.effect()));
+    }
+    throw unknown(e);
+  }
+
+  static Sx expression(Expression e) {
+    if (e instanceof Variable v) {
+      return Sx.text(v.name());
+    } else if (e instanceof ObjectName o) {
+      return Sx.text(o.name());
+    } else if (e instanceof FunctionTerm f) {
+      return application(f.function(), f.arguments());
+    } else if (e instanceof NumberLiteral n) {
+      return Sx.text(number(n.value()));
+    } else if (e instanceof Arithmetic a) {
+      return operator(a.operator(), a.operands().stream().map(ModelLayout::expression).toList());
+    } else if (e instanceof SpecialValue s) {
+      return Sx.text(s.kind().keyword());
+    } else if (e instanceof IsViolated v) {
+      return Sx.node(Sx.NEVER_BREAK, Sx.text("is-violated"), Sx.text(v.preference()));
+    }
+    throw unknown(e);
+  }
+
+  static Sx init(InitElement e) {
+    if (e instanceof Atom a) {
+      return atom(a);
+    } else if (e instanceof Not n) {
+      return formula(n);
+    } else if (e instanceof FluentAssignment a) {
+      return Sx.node(1, Sx.text("="), expression(a.function()), expression(a.value()));
+    } else if (e instanceof TimedLiteral t) {
+      return Sx.node(2, Sx.text("at"), Sx.text(number(t.time())), init(t.literal()));
+    }
+    throw unknown(e);
+  }
+
+  static Sx predicate(PredicateDeclaration p) {
+    return declaration(p.name(), p.parameters());
+  }
+
+  /**
+   * {@code (f ?x - t) - number}. The type is left out when the model has none, unless a typed function
+   * follows ({@code :functions} is a typed list too): then it is written {@code - number}, its meaning.
+   */
+  static Sx function(FunctionDeclaration f, boolean typedOneFollows) {
+    Sx head = declaration(f.name(), f.parameters());
+    if (f.type() == null && !typedOneFollows) {
+      return head;
+    }
+    StringBuilder sb = new StringBuilder();
+    appendFlat(head, sb);
+    sb.append(" - ").append(f.type() == null ? NUMBER : type(f.type()));
+    return Sx.text(sb.toString());
+  }
+
+  /** {@code (name ?a ?b - t)}: a predicate head, a function head, the head of a derived predicate. */
+  static Sx declaration(String name, List<TypedName> parameters) {
+    List<Sx> items = new ArrayList<>();
+    items.add(Sx.text(name));
+    items.addAll(typedGroups(parameters));
+    return Sx.node(Sx.NEVER_BREAK, items);
+  }
+
+  /** {@code (?x ?y - t ?z)}, never broken. */
+  static Sx typedList(List<TypedName> names) {
+    return Sx.node(Sx.NEVER_BREAK, typedGroups(names));
+  }
+
+  /**
+   * Consecutive names of one type as a single {@code a b c - t} item; names without a type as
+   * {@code a b c}. The model's order is kept, so the grouping only merges neighbours. PDDL can leave the
+   * type out only at the end of a list (elsewhere the next {@code - t} would apply), so untyped names
+   * before typed ones, which only a model built in code can have, are written {@code - object}: same
+   * meaning, and the output stays correct.
+   */
+  static List<Sx> typedGroups(List<TypedName> names) {
+    int lastTyped = -1;
+    for (int i = 0; i < names.size(); i++) {
+      if (names.get(i).type() != null) {
+        lastTyped = i;
+      }
+    }
+    List<Sx> groups = new ArrayList<>();
+    int i = 0;
+    while (i < names.size()) {
+      Type type = names.get(i).type();
+      StringBuilder sb = new StringBuilder(names.get(i).name());
+      int j = i + 1;
+      while (j < names.size() && Objects.equals(names.get(j).type(), type)) {
+        sb.append(' ').append(names.get(j).name());
+        j++;
+      }
+      if (type != null) {
+        sb.append(" - ").append(type(type));
+      } else if (i < lastTyped) {
+        sb.append(" - ").append(OBJECT);
+      }
+      groups.add(Sx.text(sb.toString()));
+      i = j;
+    }
+    return groups;
+  }
+
+  static String type(Type type) {
+    return type instanceof Type.Either e
+        ? "(either " + String.join(" ", e.types()) + ")"
+        : ((Type.Primitive) type).name();
+  }
+
+  static Sx contextEntry(ContextEntry entry) {
+    return entry instanceof TermMapping m
+        ? Sx.text(m.term() + " - " + iri(m.iri()))
+        : Sx.text(iri(((ContextReference) entry).document()));
+  }
+
+  static String iri(IriRef iri) {
+    return switch (iri.form()) {
+      case BARE -> iri.text();
+      case ANGLE -> "<" + iri.text() + ">";
+      case QUOTED -> "\"" + iri.text() + "\"";
+    };
+  }
+
+  static String number(BigDecimal value) {
+    return value.toPlainString();
+  }
+
+  /** Atoms are most of a large problem: one piece of text each, unless an argument is an object fluent. */
+  private static Sx atom(Atom a) {
+    StringBuilder sb = new StringBuilder(16 + 8 * a.arguments().size()).append('(').append(a.predicate());
+    for (org.pddls.core.model.Term t : a.arguments()) {
+      if (t instanceof Variable v) {
+        sb.append(' ').append(v.name());
+      } else if (t instanceof ObjectName o) {
+        sb.append(' ').append(o.name());
+      } else {
+        return application(a.predicate(), a.arguments());
+      }
+    }
+    return Sx.text(sb.append(')').toString());
+  }
+
+  private static Sx application(String head, List<? extends Expression> arguments) {
+    List<Sx> items = new ArrayList<>(arguments.size() + 1);
+    items.add(Sx.text(head));
+    for (Expression argument : arguments) {
+      items.add(expression(argument));
+    }
+    return Sx.node(Sx.NEVER_BREAK, items);
+  }
+
+  private static Sx operator(String keyword, List<Sx> operands) {
+    List<Sx> items = new ArrayList<>(operands.size() + 1);
+    items.add(Sx.text(keyword));
+    items.addAll(operands);
+    return Sx.node(1, items);
+  }
+
+  private static Sx modal(Modal m) {
+    List<Sx> items = new ArrayList<>();
+    items.add(Sx.text(m.operator()));
+    for (BigDecimal n : m.numbers()) {
+      items.add(Sx.text(number(n)));
+    }
+    for (Formula operand : m.operands()) {
+      items.add(formula(operand));
+    }
+    return Sx.node(1 + m.numbers().size(), items);
+  }
+
+  /** One-line text of a small tree, for pieces glued to other text. */
+  static void appendFlat(Sx sx, StringBuilder sb) {
+    if (sx instanceof Sx.Text t) {
+      sb.append(t.text());
+    } else if (sx instanceof Sx.Pair p) {
+      sb.append(p.key()).append(' ');
+      appendFlat(p.value(), sb);
+    } else {
+      Sx.Node n = (Sx.Node) sx;
+      sb.append('(');
+      for (int i = 0; i < n.items().size(); i++) {
+        if (i > 0) {
+          sb.append(' ');
+        }
+        appendFlat(n.items().get(i), sb);
+      }
+      sb.append(')');
+    }
+  }
+
+  /** The hierarchies are sealed; this only fires if a record is added to the model and not here. */
+  private static IllegalStateException unknown(Object construct) {
+    return new IllegalStateException("writer does not know " + construct.getClass().getName());
+  }
+}

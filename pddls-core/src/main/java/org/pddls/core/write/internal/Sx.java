@@ -1,0 +1,46 @@
+package org.pddls.core.write.internal;
+
+import java.util.List;
+
+/**
+ * The layout tree the writer prints: what goes on one line if it fits and how it breaks if it does not. The
+ * model is turned into this small vocabulary once, so that the width rule lives in one place
+ * ({@link LayoutPrinter}) instead of in every construct.
+ */
+sealed interface Sx permits Sx.Text, Sx.Node, Sx.Pair {
+
+  /** Keeps every item of a node on its first line: atoms, parameter lists. */
+  int NEVER_BREAK = Integer.MAX_VALUE;
+
+  /** A token or a fixed piece of text without line breaks. */
+  record Text(String text) implements Sx {}
+
+  /**
+   * {@code (item1 item2 ...)}. Broken, the first {@code keep} items stay on the opening line and each other
+   * item goes on a line of its own, one level deeper; {@code forceBreak} breaks it even when it fits.
+   */
+  record Node(List<Sx> items, int keep, boolean forceBreak) implements Sx {
+    public Node {
+      items = List.copyOf(items);
+    }
+  }
+
+  /** {@code :key value} of an action body: the value starts on the key's line and breaks below it. */
+  record Pair(String key, Sx value) implements Sx {}
+
+  static Sx text(String text) {
+    return new Text(text);
+  }
+
+  static Sx node(int keep, List<Sx> items) {
+    return new Node(items, keep, false);
+  }
+
+  static Sx node(int keep, Sx... items) {
+    return new Node(List.of(items), keep, false);
+  }
+
+  static Sx broken(int keep, List<Sx> items) {
+    return new Node(items, keep, true);
+  }
+}

@@ -1,0 +1,4 @@
+(define (domain d) (:requirements :strips :numeric-fluents)
+  (:predicates (p))
+  (:functions (fuel)
+              (fuel)))

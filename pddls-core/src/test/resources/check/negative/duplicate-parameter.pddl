@@ -1,0 +1,3 @@
+(define (domain d) (:requirements :strips)
+  (:predicates (on ?x ?y))
+  (:action a :parameters (?x ?x) :effect (on ?x ?x)))

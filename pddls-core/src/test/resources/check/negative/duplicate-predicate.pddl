@@ -1,0 +1,3 @@
+(define (domain d) (:requirements :strips)
+  (:predicates (on ?x ?y)
+               (ON ?x ?y)))

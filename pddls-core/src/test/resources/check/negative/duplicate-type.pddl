@@ -1,0 +1,4 @@
+(define (domain d) (:requirements :strips :typing)
+  (:types block table
+          block)
+  (:predicates (on ?x - block)))

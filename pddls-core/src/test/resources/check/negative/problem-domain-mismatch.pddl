@@ -1,0 +1,2 @@
+(define (problem p) (:domain other)
+  (:objects t - truck) (:init) (:goal (at t depot)))

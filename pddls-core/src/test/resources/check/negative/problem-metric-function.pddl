@@ -1,0 +1,5 @@
+(define (problem p) (:domain base)
+  (:objects t - truck)
+  (:init (= (total-cost) 0))
+  (:goal (at t depot))
+  (:metric minimize (total-time-spent)))

@@ -1,0 +1,5 @@
+(define (problem p) (:domain base)
+  (:objects t - truck)
+  (:init (= (total-cost) 0))
+  (:goal (and (at t depot) (preference p0 (ready))))
+  (:metric minimize (+ (total-cost) (is-violated p1))))

@@ -1,0 +1,4 @@
+(define (problem p) (:domain base)
+  (:objects t - truck
+            depot - place)
+  (:init) (:goal (at t depot)))

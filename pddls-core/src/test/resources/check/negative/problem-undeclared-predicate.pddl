@@ -1,0 +1,5 @@
+(define (problem p) (:domain base)
+  (:objects t - truck)
+  (:init (at t depot)
+         (parked t))
+  (:goal (at t depot)))

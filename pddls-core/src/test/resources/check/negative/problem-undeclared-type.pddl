@@ -1,0 +1,4 @@
+(define (problem p) (:domain BASE)
+  (:objects t - truck
+            x - lorry)
+  (:init) (:goal (at t depot)))

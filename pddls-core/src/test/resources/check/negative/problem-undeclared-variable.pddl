@@ -1,0 +1,4 @@
+(define (problem p) (:domain base)
+  (:objects t - truck)
+  (:init (at t depot))
+  (:goal (at ?t depot)))

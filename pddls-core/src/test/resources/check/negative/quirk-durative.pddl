@@ -1,0 +1,4 @@
+(define (domain d) (:requirements :strips)
+  (:predicates (p))
+  (:durative-action a :parameters () :duration (= ?duration 1)
+    :condition (at start (p)) :effect (at end (not (p)))))

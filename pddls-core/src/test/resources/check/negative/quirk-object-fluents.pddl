@@ -1,0 +1,4 @@
+(define (domain d) (:requirements :strips :typing :numeric-fluents)
+  (:types place)
+  (:predicates (p))
+  (:functions (loc) - place))

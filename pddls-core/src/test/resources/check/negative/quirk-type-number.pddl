@@ -1,0 +1,3 @@
+(define (domain d) (:requirements :strips :typing)
+  (:types block number)
+  (:predicates (on ?x - block)))

@@ -1,0 +1,3 @@
+(define (domain d) (:requirements :strips)
+  (:types block)
+  (:predicates (on ?x - block)))

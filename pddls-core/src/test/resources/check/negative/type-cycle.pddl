@@ -1,0 +1,4 @@
+(define (domain d) (:requirements :strips :typing)
+  (:types a - b
+          b - a)
+  (:predicates (p ?x - a)))

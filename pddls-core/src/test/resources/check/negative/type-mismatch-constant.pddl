@@ -1,0 +1,5 @@
+(define (domain d) (:requirements :strips :typing)
+  (:types truck place)
+  (:constants depot - place)
+  (:predicates (at ?t - truck ?p - place))
+  (:action a :parameters (?p - place) :precondition (at depot ?p) :effect (not (at depot ?p))))

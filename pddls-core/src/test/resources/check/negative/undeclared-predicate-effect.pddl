@@ -1,0 +1,3 @@
+(define (domain d) (:requirements :strips)
+  (:predicates (clear ?x))
+  (:action a :parameters (?x) :precondition (clear ?x) :effect (Holding ?x)))

@@ -1,0 +1,3 @@
+(define (domain d) (:requirements :strips :typing)
+  (:types block)
+  (:predicates (on ?x - block ?y - table)))

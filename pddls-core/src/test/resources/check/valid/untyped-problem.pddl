@@ -1,0 +1,5 @@
+(define (problem gripper-1) (:domain gripper-untyped)
+  (:objects rooma roomb ball1)
+  (:init (room rooma) (room roomb) (ball ball1) (gripper left) (gripper right) (at-robby rooma)
+         (at ball1 rooma) (free left) (free right))
+  (:goal (at ball1 roomb)))

@@ -1,0 +1,7 @@
+(DEFINE (DOMAIN Mixed-Case)
+  (:REQUIREMENTS :STRIPS :TYPING)
+  (:TYPES Block)
+  (:PREDICATES (On ?X ?Y - Block) (Clear ?X - BLOCK))
+  (:ACTION Stack :PARAMETERS (?X ?Y - block)
+    :PRECONDITION (AND (Clear ?X) (Clear ?Y))
+    :EFFECT (AND (On ?X ?Y) (NOT (Clear ?Y)))))

@@ -1,0 +1,66 @@
+package org.pddls.jena.context;
+
+import jakarta.json.JsonValue;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+
+/**
+ * The IRIs a {@code :context} gives the names of a domain, or of a problem seen with its domain. Immutable.
+ * A name the context does not map (no term, no compact or absolute IRI, no {@code @vocab}, and for instance
+ * names no {@code @base}) has no IRI: {@link #iriOf} is empty.
+ *
+ * <p>Lookup is exact first, then ignoring case (PDDL names are case-insensitive), so that {@code Available}
+ * finds the IRI bound to the declared {@code available}.
+ */
+public final class LinkedNames {
+
+  private final Map<NameKey, String> bindings;
+  private final Map<NameKey, String> folded;
+  private final JsonValue jsonLdContext;
+
+  private LinkedNames(Map<NameKey, String> bindings, JsonValue jsonLdContext) {
+    this.bindings = Collections.unmodifiableMap(new LinkedHashMap<>(bindings));
+    Map<NameKey, String> f = new LinkedHashMap<>();
+    bindings.forEach((k, v) -> f.putIfAbsent(fold(k), v));
+    this.folded = Collections.unmodifiableMap(f);
+    this.jsonLdContext = jsonLdContext;
+  }
+
+  public static LinkedNames of(Map<NameKey, String> bindings, JsonValue jsonLdContext) {
+    return new LinkedNames(bindings, jsonLdContext);
+  }
+
+  public Optional<String> iriOf(SymbolKind kind, String name) {
+    NameKey key = new NameKey(kind, name);
+    String iri = bindings.get(key);
+    if (iri == null) {
+      iri = folded.get(fold(key));
+    }
+    return Optional.ofNullable(iri);
+  }
+
+  /** Every name that has an IRI, in declaration order (domain first). */
+  public Map<NameKey, String> bindings() {
+    return bindings;
+  }
+
+  /**
+   * The JSON-LD {@code @context} value that gave these IRIs: for a problem {@code [domain, problem]}, with
+   * context references made absolute. Empty object when there is no context.
+   */
+  public JsonValue jsonLdContext() {
+    return jsonLdContext;
+  }
+
+  private static NameKey fold(NameKey k) {
+    return new NameKey(k.kind(), k.name().toLowerCase(Locale.ROOT));
+  }
+
+  @Override
+  public String toString() {
+    return "LinkedNames" + bindings;
+  }
+}

@@ -1,0 +1,159 @@
+package org.pddls.jena.context.internal;
+
+import com.apicatalog.jsonld.JsonLdError;
+import com.apicatalog.jsonld.JsonLdErrorCode;
+import com.apicatalog.jsonld.document.Document;
+import com.apicatalog.jsonld.document.JsonDocument;
+import com.apicatalog.jsonld.http.media.MediaType;
+import com.apicatalog.jsonld.loader.DocumentLoader;
+import com.apicatalog.jsonld.loader.DocumentLoaderOptions;
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.net.URI;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.atomic.AtomicInteger;
+import org.pddls.jena.context.ContextSettings;
+
+/**
+ * The only way context documents are read: Titanium gets this loader, and so does Jena's JSON-LD reader.
+ * Denies by default. In order: the catalog (IRI to local file), {@code file:} under an allowed folder, https
+ * under an allowed remote prefix (no redirects, timeout, size cap). Everything else, http included, is
+ * refused. Results are cached per loader, so a document is read once per resolution.
+ */
+public final class GuardedDocumentLoader implements DocumentLoader {
+
+  private final ContextSettings settings;
+  private final Catalog catalog;
+  private final HttpsFetcher https;
+  private final Map<String, LoadResult> cache = new ConcurrentHashMap<>();
+  private final AtomicInteger remoteRequests = new AtomicInteger();
+
+  public GuardedDocumentLoader(ContextSettings settings, Catalog catalog) {
+    this.settings = settings;
+    this.catalog = catalog;
+    this.https = new HttpsFetcher(settings.timeout(), settings.maxDocumentBytes(), settings.sslContext());
+  }
+
+  @Override
+  public Document loadDocument(URI url, DocumentLoaderOptions options) throws JsonLdError {
+    LoadResult r = load(url.toString());
+    if (!r.isOk()) {
+      throw new JsonLdError(JsonLdErrorCode.LOADING_DOCUMENT_FAILED, url + ": " + r.failure());
+    }
+    return r.document();
+  }
+
+  public LoadResult load(String iri) {
+    return cache.computeIfAbsent(iri, this::loadUncached);
+  }
+
+  /** How many remote fetches were attempted (tests prove it stays zero by default). */
+  public int remoteRequests() {
+    return remoteRequests.get();
+  }
+
+  private LoadResult loadUncached(String iri) {
+    Optional<Path> mapped = catalog.lookup(iri);
+    if (mapped.isPresent()) {
+      return readFile(mapped.get(), iri);
+    }
+    URI uri;
+    try {
+      uri = new URI(iri);
+    } catch (Exception e) {
+      return LoadResult.refused("not a valid IRI for a context document", "");
+    }
+    String scheme = uri.getScheme() == null ? "" : uri.getScheme().toLowerCase();
+    switch (scheme) {
+      case "file":
+        return loadFile(uri, iri);
+      case "https":
+        return loadHttps(uri, iri);
+      case "http":
+        return LoadResult.refused(
+            "http is never fetched (https only)",
+            allowed(iri)
+                ? "use the https IRI, or map the IRI to a local file in the catalog"
+                : "map the IRI to a local file in the catalog");
+      default:
+        return LoadResult.refused(
+            "no catalog entry for this IRI",
+            "map it to a local file in the catalog (catalog-v001.xml)");
+    }
+  }
+
+  private LoadResult loadFile(URI uri, String iri) {
+    Path path;
+    try {
+      path = Path.of(uri).toAbsolutePath().normalize();
+    } catch (IllegalArgumentException e) {
+      return LoadResult.refused("not a local file IRI", "");
+    }
+    Path real;
+    try {
+      real = path.toRealPath();
+    } catch (NoSuchFileException e) {
+      return LoadResult.refused("no such file " + path, "");
+    } catch (IOException e) {
+      return LoadResult.refused("cannot read " + path + ": " + e.getMessage(), "");
+    }
+    for (Path folder : settings.folders()) {
+      Path allowedReal;
+      try {
+        allowedReal = folder.toRealPath();
+      } catch (IOException e) {
+        continue;
+      }
+      if (real.startsWith(allowedReal)) {
+        return readFile(real, iri);
+      }
+    }
+    return LoadResult.refused(
+        "file " + path + " is outside the allowed folders", "allow its folder (ContextSettings.allowFolder)");
+  }
+
+  private LoadResult loadHttps(URI uri, String iri) {
+    if (!allowed(iri)) {
+      return LoadResult.refused(
+          "remote loading is off for this IRI",
+          "map the IRI to a local file in the catalog, or allow it with --allow-remote IRI-prefix");
+    }
+    remoteRequests.incrementAndGet();
+    try {
+      return parse(new ByteArrayInputStream(https.get(uri)), iri);
+    } catch (IOException e) {
+      return LoadResult.refused("fetching failed: " + e.getMessage(), "");
+    }
+  }
+
+  private boolean allowed(String iri) {
+    return settings.remotePrefixes().stream().anyMatch(iri::startsWith);
+  }
+
+  private LoadResult readFile(Path file, String iri) {
+    try (InputStream in = Files.newInputStream(file)) {
+      return parse(new ByteArrayInputStream(Bounded.read(in, settings.maxDocumentBytes())), iri);
+    } catch (NoSuchFileException e) {
+      return LoadResult.refused("no such file " + file, "");
+    } catch (IOException e) {
+      return LoadResult.refused("cannot read " + file + ": " + e.getMessage(), "");
+    }
+  }
+
+  private static LoadResult parse(InputStream in, String iri) {
+    try {
+      JsonDocument doc = JsonDocument.of(MediaType.JSON_LD, in);
+      // Relative references inside the document resolve against the IRI it was asked for.
+      doc.setDocumentUrl(URI.create(iri));
+      return LoadResult.ok(doc);
+    } catch (JsonLdError e) {
+      return LoadResult.refused("not a JSON document: " + e.getMessage(), "");
+    }
+  }
+}

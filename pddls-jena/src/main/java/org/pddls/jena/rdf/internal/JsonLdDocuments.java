@@ -1,0 +1,62 @@
+package org.pddls.jena.rdf.internal;
+
+import static org.pddls.jena.json.internal.Keys.*;
+
+import jakarta.json.Json;
+import jakarta.json.JsonArrayBuilder;
+import jakarta.json.JsonObject;
+import jakarta.json.JsonObjectBuilder;
+import java.util.Set;
+import org.pddls.core.model.PddlDocument;
+import org.pddls.jena.context.JsonLdContexts;
+import org.pddls.jena.json.internal.JsonEncoder;
+import org.pddls.jena.rdf.PddlVocabulary;
+
+/**
+ * PDDL-JSON-LD: the PDDL-JSON document with an {@code @context} and the two symbol tables.
+ *
+ * <p>The {@code @context} is an array: the vocabulary context (by IRI, served from the class path), then
+ * a small local context, then the document's own {@code :context} translated by {@link JsonLdContexts}. The
+ * local context sets {@code @base} to {@link PddlVocabulary#LOCAL}, so that a name the document's context
+ * does not bind still gets an IRI (its local one) and survives the trip to RDF; the document's own
+ * {@code @base} or {@code @vocab}, later in the array, win as JSON-LD says. It also rebinds the bare words
+ * {@code pddl}, {@code pddls} and {@code xsd}: the vocabulary context needs them as prefixes to define its
+ * terms, but a PDDL name {@code pddl} must not expand to the vocabulary's namespace.
+ *
+ * <p>The symbol tables map every name to itself under an {@code @index} container whose index is
+ * {@code pddl:name}: in RDF each symbol's IRI gets its PDDL name as {@code pddl:name}, which is how the RDF
+ * reader gives the model back its exact names.
+ */
+public final class JsonLdDocuments {
+  private JsonLdDocuments() {}
+
+  public static JsonObject of(PddlDocument document) {
+    JsonObject json = JsonEncoder.encode(document);
+    JsonArrayBuilder context = Json.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext());
+    if (document.context() != null) {
+      context.add(JsonLdContexts.toJsonLd(document.context()));
+    }
+    SymbolTables symbols = SymbolTables.of(json);
+    JsonObjectBuilder b = Json.createObjectBuilder().add(CONTEXT, context);
+    json.forEach(b::add);
+    b.add(INSTANCE_SYMBOLS, table(symbols.instance));
+    b.add(VOCABULARY_SYMBOLS, table(symbols.vocabulary));
+    return b.build();
+  }
+
+  private static JsonObject localContext() {
+    String local = PddlVocabulary.LOCAL;
+    return Json.createObjectBuilder()
+        .add("@base", local)
+        .add("pddl", local + "pddl")
+        .add("pddls", local + "pddls")
+        .add("xsd", local + "xsd")
+        .build();
+  }
+
+  private static JsonObject table(Set<String> names) {
+    JsonObjectBuilder b = Json.createObjectBuilder();
+    names.forEach(n -> b.add(n, n));
+    return b.build();
+  }
+}

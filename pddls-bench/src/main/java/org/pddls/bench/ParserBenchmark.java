@@ -114,7 +114,10 @@ public final class ParserBenchmark {
   }
 
   private static List<BenchCase> corpusCases(BenchOptions options) throws IOException {
-    if (options.corpus() == null || options.corpusFiles() <= 0) {
+    if (options.corpusFiles() <= 0) {
+      return List.of();
+    }
+    if (options.corpus() == null) {
       OUT.println("no corpus folder given (argument or -Dpddls.corpus): generated problems only");
       return List.of();
     }

@@ -29,7 +29,7 @@ import picocli.CommandLine.Parameters;
     description = {
       "Parse and check PDDL / PDDLS domains and problems (in any order).",
       "Each problem is checked against the domain among FILE that its (:domain ...) names;"
-          + " without it, only the checks that need no domain are run, with a warning.",
+          + " without it, the problem is only parsed, with a warning.",
       "Diagnostics go to stderr as FILE:LINE:COL: error: MESSAGE (hint) [code].",
       "Exit status: 0 all files parse and check, 2 any error, 1 internal error."
     },
@@ -102,7 +102,7 @@ final class CheckCommand extends CliCommand {
       checker.check(problem, domain, reporter);
       return;
     }
-    // Checking against nothing would turn every predicate into "undeclared": report what is known instead.
+    // The checker needs the domain (every predicate would be "undeclared" without it): parsing is all we can do.
     SourceSpan where =
         problem.span().isKnown() ? problem.span() : new SourceSpan(file.toString(), 0, 0, 0, 0);
     reporter.report(Diagnostic.warning(

@@ -30,7 +30,9 @@ class ModelCheckerTest {
     "valid/rich-problem.pddl, valid/rich-domain.pddl",
     "valid/untyped-domain.pddl,",
     "valid/untyped-problem.pddl, valid/untyped-domain.pddl",
-    "base-domain.pddl,"
+    "base-domain.pddl,",
+    "../write/roundtrip/every-construct-domain.pddls,",
+    "../write/roundtrip/every-construct-problem.pddls, ../write/roundtrip/every-construct-domain.pddls"
   })
   void validInputChecksCleanEvenWhenStrict(String fixture, String domain) {
     Fixtures.Outcome outcome = Fixtures.check(fixture, domain, CheckSettings.STRICT);

@@ -10,9 +10,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.Comparator;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.DynamicTest;
@@ -89,6 +91,15 @@ class ExternalToolsConformanceTest {
         () -> "the translator grounds the original (" + expected + ") but fails on the written pair: "
             + written.failure());
     assertEquals(expected, written.counts().get(), "translator counts, original vs written");
+    assertTrue(original.operatorNames().equals(written.operatorNames()),
+        () -> "same counts but other grounded operators; only in the original: "
+            + firstMissing(original.operatorNames(), written.operatorNames())
+            + ", only in the written: " + firstMissing(written.operatorNames(), original.operatorNames()));
+  }
+
+  private static List<String> firstMissing(List<String> from, List<String> in) {
+    Set<String> other = new HashSet<>(in);
+    return from.stream().filter(name -> !other.contains(name)).limit(5).toList();
   }
 
   /** Parses and rewrites; a parser or writer still being written skips rather than fails. */

@@ -1,8 +1,13 @@
 package org.pddls.core.conformance;
 
+import java.io.BufferedReader;
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 import java.util.Optional;
 import java.util.Set;
@@ -33,8 +38,17 @@ final class ExternalToolsFastDownward {
     }
   }
 
-  /** The counts, or empty with {@link #failure} saying why the translator gave none. */
-  record Result(Optional<Counts> counts, String failure, Duration elapsed) {}
+  /**
+   * The counts, or empty with {@link #failure} saying why the translator gave none.
+   *
+   * @param operatorNames the grounded operators' names from output.sas ({@code action arg ...}), sorted: a
+   *     writer that swapped parameters could leave the counts alone but not the names
+   */
+  record Result(Optional<Counts> counts, List<String> operatorNames, String failure, Duration elapsed) {
+    static Result failed(String why, Duration elapsed) {
+      return new Result(Optional.empty(), List.of(), why, elapsed);
+    }
+  }
 
   private ExternalToolsFastDownward() {}
 
@@ -45,17 +59,34 @@ final class ExternalToolsFastDownward {
         List.of(ExternalTools.python(), driver.toString(), "--translate", domain.toString(), problem.toString());
     ExternalToolsRun run = ExternalToolsRun.run(command, workDir, timeout);
     if (run.timedOut()) {
-      return new Result(Optional.empty(), "timed out after " + timeout.toSeconds() + " s", run.elapsed());
+      return Result.failed("timed out after " + timeout.toSeconds() + " s", run.elapsed());
     }
     String log = run.output();
     Optional<Long> facts = number(FACTS, log);
     Optional<Long> operators = number(OPERATORS, log);
     if (run.exitCode() != 0 || facts.isEmpty() || operators.isEmpty()) {
-      return new Result(
-          Optional.empty(), "exit code " + run.exitCode() + ":\n" + run.tail(8), run.elapsed());
+      return Result.failed("exit code " + run.exitCode() + ":\n" + run.tail(8), run.elapsed());
     }
     Counts counts = new Counts(facts.get(), operators.get(), number(AXIOMS, log).orElse(0L));
-    return new Result(Optional.of(counts), "", run.elapsed());
+    return new Result(Optional.of(counts), operatorNames(workDir.resolve("output.sas")), "", run.elapsed());
+  }
+
+  /** In the SAS+ file each operator block starts with {@code begin_operator}, then the name line. */
+  private static List<String> operatorNames(Path sas) throws IOException {
+    List<String> names = new ArrayList<>();
+    if (!Files.isRegularFile(sas)) {
+      return names;
+    }
+    try (BufferedReader in = Files.newBufferedReader(sas, StandardCharsets.UTF_8)) {
+      for (String line = in.readLine(); line != null; line = in.readLine()) {
+        if (line.equals("begin_operator")) {
+          String name = in.readLine();
+          names.add(name == null ? "" : name.trim());
+        }
+      }
+    }
+    Collections.sort(names);
+    return names;
   }
 
   private static Optional<Long> number(Pattern pattern, String log) {

@@ -11,10 +11,16 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.model.And;
+import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
+import org.pddls.core.model.Formula;
+import org.pddls.core.model.Or;
+import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
@@ -53,6 +59,18 @@ class RoundTripTest {
     assertNull(reparsed.context());
     assertFalse(reparsed.requirements().stream().anyMatch(r -> r.toLowerCase(Locale.ROOT).equals(":semantics")));
     assertEquals(withoutLinkedData(model), reparsed, written);
+  }
+
+  @Test
+  void deeplyNestedFormulasRoundTrip() {
+    Formula f = Atom.of("p", "a");
+    for (int depth = 0; depth < 400; depth++) {
+      List<Formula> operands = List.of(Atom.of("q" + depth), f);
+      f = depth % 2 == 0 ? new And(operands, SourceSpan.NONE) : new Or(operands, SourceSpan.NONE);
+    }
+    Problem model = Problem.builder("deep", "d").goal(f).build();
+    String written = PDDLS.write(model);
+    assertEquals(model, PARSER.parse(written, "deep", ErrorHandler.silent()));
   }
 
   private static PddlDocument withoutLinkedData(PddlDocument document) {

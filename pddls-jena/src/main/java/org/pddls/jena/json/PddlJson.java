@@ -1,6 +1,6 @@
 package org.pddls.jena.json;
 
-import jakarta.json.Json;
+import org.pddls.jena.json.internal.Jsons;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonValue;
 import jakarta.json.stream.JsonGenerator;
@@ -93,7 +93,7 @@ public final class PddlJson {
   public static String toText(JsonValue value, boolean pretty) {
     StringWriter w = new StringWriter();
     Map<String, ?> config = pretty ? Map.of(JsonGenerator.PRETTY_PRINTING, true) : Map.of();
-    try (JsonGenerator g = Json.createGeneratorFactory(config).createGenerator(w)) {
+    try (JsonGenerator g = Jsons.PROVIDER.createGeneratorFactory(config).createGenerator(w)) {
       g.write(value);
     }
     String s = w.toString().strip();

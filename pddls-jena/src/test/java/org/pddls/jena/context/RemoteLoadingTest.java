@@ -71,7 +71,7 @@ class RemoteLoadingTest {
   @Test
   void jenasJsonLdReaderGetsTheGuardToo() throws IOException {
     String base = startHttp();
-    String doc = "{\"@context\": \"" + base + "ctx.jsonld\", \"@id\": \"urn:x\", \"available\": \"yes\"}";
+    String doc = "{\"@context\": \"" + base + "ctx.jsonld\", \"@id\": \"http://example.org/x\", \"available\": \"yes\"}";
     // Without the guard Jena fetches: this shows the server would see a request.
     RDFParser.fromString(doc, Lang.JSONLD).errorHandler(quietJena()).toGraph();
     assertEquals(1, total());
@@ -93,7 +93,7 @@ class RemoteLoadingTest {
         ContextSettings.builder()
             .allowRemote(base)
             .sslContext(ssl)
-            .timeout(Duration.ofMillis(1500))
+            .timeout(Duration.ofMillis(2500))
             .maxDocumentBytes(4096)
             .build();
     ContextResolver r = ContextResolver.create(settings);
@@ -154,7 +154,7 @@ class RemoteLoadingTest {
       case "/big" -> send(x, "{\"@context\": {\"a\": \"" + "x".repeat(10_000) + "\"}}");
       case "/slow" -> {
         try {
-          Thread.sleep(4000);
+          Thread.sleep(5000);
         } catch (InterruptedException e) {
           Thread.currentThread().interrupt();
         }
@@ -177,7 +177,7 @@ class RemoteLoadingTest {
   }
 
   private static org.apache.jena.riot.system.ErrorHandler quietJena() {
-    return org.apache.jena.riot.system.ErrorHandlerFactory.errorHandlerNoWarnings;
+    return org.apache.jena.riot.system.ErrorHandlerFactory.errorHandlerStrictNoLogging;
   }
 
   /** A key pair for 127.0.0.1 made by the JDK's keytool; the same store is key and trust store. */

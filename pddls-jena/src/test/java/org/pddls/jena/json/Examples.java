@@ -53,6 +53,33 @@ public final class Examples {
     return new ArrayList<>(files);
   }
 
+  /**
+   * The default subset for slow conversions: every domain file (where formulas and effects are) and the
+   * first problem of each manifest category (problems are mostly long lists of facts).
+   */
+  public static List<Path> corpusSubset() {
+    if (!corpusPresent()) {
+      return List.of();
+    }
+    Set<Path> files = new LinkedHashSet<>();
+    Set<String> categories = new LinkedHashSet<>();
+    try {
+      List<String> lines = Files.readAllLines(corpus().resolve("MANIFEST.tsv"));
+      for (String line : lines.subList(1, lines.size())) {
+        String[] cols = line.split("\t");
+        if (cols.length >= 4) {
+          files.add(corpus().resolve(cols[2]));
+          if (categories.add(cols[1])) {
+            files.add(corpus().resolve(cols[3]));
+          }
+        }
+      }
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
+    }
+    return new ArrayList<>(files);
+  }
+
   /** The seed's inputs and the shared scenarios. */
   public static List<Path> exampleFiles() {
     List<Path> out = new ArrayList<>();

@@ -206,9 +206,14 @@ atom: LP headName term* RP;
 
 // ---------------------------------------------------------------- names
 
-// Any name, keywords included: PDDL keywords are reserved only where they start a construct.
-name: headName | AND | OR | NOT | IMPLY | EXISTS | FORALL | WHEN | ASSIGN | INCREASE | DECREASE | SCALE_UP
-  | SCALE_DOWN;
+// Any name, keywords included: PDDL keywords are reserved only where they start a construct. Both rules are
+// flat token sets (no rule calling another) because a big :init is mostly names.
+name
+  : NAME | DEFINE | DOMAIN | PROBLEM | EITHER | PREFERENCE | AT | OVER | START | END | ALL | ALWAYS
+  | SOMETIME | WITHIN | AT_MOST_ONCE | SOMETIME_AFTER | SOMETIME_BEFORE | ALWAYS_WITHIN | HOLD_DURING
+  | HOLD_AFTER | MINIMIZE | MAXIMIZE | TOTAL_TIME | IS_VIOLATED | UNDEFINED
+  | AND | OR | NOT | IMPLY | EXISTS | FORALL | WHEN | ASSIGN | INCREASE | DECREASE | SCALE_UP | SCALE_DOWN
+  ;
 
 // The predicate or function of an atom: a name but for the words that start another construct there.
 headName

@@ -96,15 +96,15 @@ SLASH: '/';
 // A number as written; a leading '-' without space belongs to it, as in (= (f) -1).
 NUMBER: '-'? DIGIT+ ('.' DIGIT*)? | '-'? '.' DIGIT+;
 
-VARIABLE: '?' [a-z0-9_] NAME_CHAR*;
+VARIABLE: '?' [\p{L}0-9_] NAME_CHAR*;
 
 // PDDL names are [a-z_][a-z0-9_-]*; published benchmarks also use '.' and names that start with a digit
-// (a name made of digits only is a NUMBER, which is listed first).
-NAME: [a-z_] NAME_CHAR* | DIGIT NAME_CHAR*;
+// (a name made of digits only is a NUMBER, which is listed first). Letters beyond ASCII are accepted too.
+NAME: [\p{L}_] NAME_CHAR* | DIGIT NAME_CHAR*;
 
 // IRIs of the (:context ...) section. A bare IRI is a word with a ':' in it: absolute with any scheme
 // (uri:cril/action/clear, http://..., urn:x:y) or compact (k:Item); the JSON-LD processor tells them apart.
-IRI: [a-z] (NAME_CHAR | '+')* ':' IRI_CHAR*;
+IRI: [\p{L}] (NAME_CHAR | '+')* ':' IRI_CHAR*;
 ANGLE_IRI: '<' ANGLE_CHAR+ '>';
 QUOTED: '"' (~["\\\r\n] | '\\' ~[\r\n])* '"';
 JSONLD_KEYWORD: '@' [a-z] [a-z0-9_-]*;
@@ -119,6 +119,6 @@ UNTERMINATED_QUOTED: '"' (~["\\\r\n] | '\\' ~[\r\n])* '\\'? -> channel(ERRORS);
 ERROR_CHAR: . -> channel(ERRORS);
 
 fragment DIGIT: [0-9];
-fragment NAME_CHAR: [a-z0-9_.\-];
+fragment NAME_CHAR: [\p{L}\p{N}_.\-];
 fragment IRI_CHAR: ~[ \t\r\n\f\u000B();"<>];
 fragment ANGLE_CHAR: ~[ \t\r\n\f\u000B"<>];

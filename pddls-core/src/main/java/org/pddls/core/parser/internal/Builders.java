@@ -26,6 +26,7 @@ final class Builders {
   final EffectBuilder effects;
   final InitBuilder init;
   final ContextBuilder contexts;
+  private final java.util.HashMap<String, String> names = new java.util.HashMap<>();
 
   Builders(Spans spans, ErrorHandler errors, ParserSettings settings) {
     this.spans = spans;
@@ -47,6 +48,16 @@ final class Builders {
 
   SourceSpan span(Token token) {
     return spans.of(token);
+  }
+
+  /**
+   * The text of a name token, one String per distinct spelling: a big problem repeats a few predicate and
+   * object names millions of times, and the model keeps them.
+   */
+  String name(Token token) {
+    String text = token.getText();
+    String known = names.putIfAbsent(text, text);
+    return known == null ? text : known;
   }
 
   BigDecimal number(Token token) {

@@ -34,7 +34,7 @@ final class DocumentBuilder {
   }
 
   private Domain domain(PddlsGrammar.DomainContext ctx) {
-    Domain.Builder domain = Domain.builder(ctx.name().getStart().getText()).span(b.span(ctx));
+    Domain.Builder domain = Domain.builder(b.name(ctx.name().getStart())).span(b.span(ctx));
     SectionTracker sections = new SectionTracker(b, "domain", DOMAIN_ORDER);
     for (PddlsGrammar.DomainSectionContext section : ctx.domainSection()) {
       ParserRuleContext def = (ParserRuleContext) section.getChild(0);
@@ -76,7 +76,7 @@ final class DocumentBuilder {
   }
 
   private Problem problem(PddlsGrammar.ProblemContext ctx) {
-    Problem.Builder problem = Problem.builder(ctx.name().getStart().getText(), "").span(b.span(ctx));
+    Problem.Builder problem = Problem.builder(b.name(ctx.name().getStart()), "").span(b.span(ctx));
     SectionTracker sections = new SectionTracker(b, "problem", PROBLEM_ORDER);
     for (PddlsGrammar.ProblemSectionContext section : ctx.problemSection()) {
       ParserRuleContext def = (ParserRuleContext) section.getChild(0);
@@ -84,7 +84,7 @@ final class DocumentBuilder {
         continue;
       }
       if (def instanceof PddlsGrammar.DomainRefContext d) {
-        problem.domain(d.name().getStart().getText());
+        problem.domain(b.name(d.name().getStart()));
       } else if (def instanceof PddlsGrammar.RequirementsDefContext r) {
         problem.requirements(requirements(r));
       } else if (def instanceof PddlsGrammar.ObjectsDefContext o) {
@@ -132,7 +132,7 @@ final class DocumentBuilder {
     for (PddlsGrammar.PredicateSkeletonContext p : ctx.predicateSkeleton()) {
       result.add(
           new PredicateDeclaration(
-              p.name().getStart().getText(), b.typedLists.variables(p.typedVariables()), b.span(p)));
+              b.name(p.name().getStart()), b.typedLists.variables(p.typedVariables()), b.span(p)));
     }
     return result;
   }

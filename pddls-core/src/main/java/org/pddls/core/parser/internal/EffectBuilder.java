@@ -82,6 +82,6 @@ final class EffectBuilder extends PddlsGrammarBaseVisitor<Effect> {
   }
 
   private Atom atom(PddlsGrammar.AtomContext ctx) {
-    return new Atom(ctx.headName().getStart().getText(), b.terms.all(ctx.term()), b.span(ctx));
+    return new Atom(b.name(ctx.headName().getStart()), b.terms.all(ctx.term()), b.span(ctx));
   }
 }

@@ -84,13 +84,13 @@ final class ExpectedTokens {
       case PddlsLexer.IMPLY:
       case PddlsLexer.EXISTS:
       case PddlsLexer.FORALL:
-        return names ? "a keyword such as 'and', 'not', 'forall'" : "'" + literal(type) + "'";
+        return names ? null : "'" + literal(type) + "'";
       case PddlsLexer.ASSIGN:
       case PddlsLexer.INCREASE:
       case PddlsLexer.DECREASE:
       case PddlsLexer.SCALE_UP:
       case PddlsLexer.SCALE_DOWN:
-        return "an update ('assign', 'increase', 'decrease', 'scale-up', 'scale-down')";
+        return names ? null : "an update ('assign', 'increase', 'decrease', 'scale-up', 'scale-down')";
       case PddlsLexer.DURATION_VAR:
       case PddlsLexer.CONTINUOUS_TIME:
         return names ? null : "'" + literal(type) + "'";

@@ -84,7 +84,7 @@ final class ExpressionBuilder extends PddlsGrammarBaseVisitor<Expression> {
 
   @Override
   public Expression visitVariableExpression(PddlsGrammar.VariableExpressionContext ctx) {
-    return new Variable(ctx.getStart().getText(), b.span(ctx.getStart()));
+    return new Variable(b.name(ctx.getStart()), b.span(ctx.getStart()));
   }
 
   @Override
@@ -98,8 +98,8 @@ final class ExpressionBuilder extends PddlsGrammarBaseVisitor<Expression> {
         return new SpecialValue(SpecialValue.Kind.UNDEFINED, span);
       default:
         return bareName == BareName.OBJECT
-            ? new ObjectName(t.getText(), span)
-            : new FunctionTerm(t.getText(), List.of(), span);
+            ? new ObjectName(b.name(t), span)
+            : new FunctionTerm(b.name(t), List.of(), span);
     }
   }
 
@@ -132,6 +132,6 @@ final class ExpressionBuilder extends PddlsGrammarBaseVisitor<Expression> {
           "write (is-violated NAME)");
       return new IsViolated("", b.span(ctx));
     }
-    return new FunctionTerm(head.getText(), b.terms.all(args), b.span(ctx));
+    return new FunctionTerm(b.name(head), b.terms.all(args), b.span(ctx));
   }
 }

@@ -76,7 +76,7 @@ final class FormulaBuilder extends PddlsGrammarBaseVisitor<Formula> {
 
   @Override
   public Formula visitPreferenceGoal(PddlsGrammar.PreferenceGoalContext ctx) {
-    String name = ctx.name() == null ? null : ctx.name().getStart().getText();
+    String name = ctx.name() == null ? null : b.name(ctx.name().getStart());
     return new Preference(name, ctx.goal().accept(this), b.span(ctx));
   }
 
@@ -149,6 +149,6 @@ final class FormulaBuilder extends PddlsGrammarBaseVisitor<Formula> {
 
   @Override
   public Formula visitAtomGoal(PddlsGrammar.AtomGoalContext ctx) {
-    return new Atom(ctx.headName().getStart().getText(), b.terms.all(ctx.term()), b.span(ctx));
+    return new Atom(b.name(ctx.headName().getStart()), b.terms.all(ctx.term()), b.span(ctx));
   }
 }

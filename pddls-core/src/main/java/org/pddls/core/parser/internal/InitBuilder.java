@@ -59,9 +59,9 @@ final class InitBuilder extends PddlsGrammarBaseVisitor<InitElement> {
     } else {
       args = new ArrayList<>(names.size());
       for (PddlsGrammar.NameContext n : names) {
-        args.add(new ObjectName(n.getStart().getText(), b.span(n.getStart())));
+        args.add(new ObjectName(b.name(n.getStart()), b.span(n.getStart())));
       }
     }
-    return new Atom(ctx.headName().getStart().getText(), args, b.span(ctx));
+    return new Atom(b.name(ctx.headName().getStart()), args, b.span(ctx));
   }
 }

@@ -23,7 +23,7 @@ final class StructureBuilder {
   }
 
   Action action(PddlsGrammar.ActionDefContext ctx) {
-    String name = ctx.name().getStart().getText();
+    String name = b.name(ctx.name().getStart());
     SectionTracker parts = new SectionTracker(b, "action '" + name + "'", ACTION_ORDER);
     List<TypedName> parameters = List.of();
     Formula precondition = null;
@@ -44,7 +44,7 @@ final class StructureBuilder {
   }
 
   DurativeAction durativeAction(PddlsGrammar.DurativeActionDefContext ctx) {
-    String name = ctx.name().getStart().getText();
+    String name = b.name(ctx.name().getStart());
     SectionTracker parts = new SectionTracker(b, "durative action '" + name + "'", DURATIVE_ORDER);
     List<TypedName> parameters = List.of();
     Formula duration = null;
@@ -70,7 +70,7 @@ final class StructureBuilder {
   DerivedPredicate derived(PddlsGrammar.DerivedDefContext ctx) {
     PddlsGrammar.PredicateSkeletonContext head = ctx.predicateSkeleton();
     return new DerivedPredicate(
-        head.name().getStart().getText(),
+        b.name(head.name().getStart()),
         b.typedLists.variables(head.typedVariables()),
         ctx.goal().accept(b.formulas),
         b.span(ctx));

@@ -42,10 +42,67 @@ final class SyntaxErrorListener extends BaseErrorListener {
       return;
     }
     IntervalSet expected = expected(parser, e);
+    if (reported > 0 && found.getType() == PddlsLexer.RP && expected.size() == 1 && expected.contains(Token.EOF)) {
+      return; // the tail of the recovery from an earlier error, not an error of its own
+    }
+    reported++;
     ParserRuleContext ctx = e != null && e.getCtx() instanceof ParserRuleContext c ? c : parser.getContext();
     String where = where(ctx);
+    if (found.getType() == PddlsLexer.KEYWORD) {
+      errors.report(
+          Diagnostic.error(
+              spans.of(found),
+              "unknown-keyword",
+              "unknown keyword " + TokenText.quote(found) + where,
+              "known here: " + known(ctx, expected)));
+      return;
+    }
     String message = "unexpected " + TokenText.quote(found) + where + "; expected " + ExpectedTokens.describe(expected);
-    errors.report(Diagnostic.error(spans.of(found), "syntax", message, hint(found, expected, ctx)));
+    Token before = previous(parser, found);
+    String hint =
+        before != null && before.getType() == PddlsLexer.MINUS && !expected.contains(PddlsLexer.IRI)
+            ? "write a type after '-', such as '- object' or '- (either t1 t2)'"
+            : hint(found, expected, ctx);
+    errors.report(Diagnostic.error(spans.of(found), "syntax", message, hint));
+  }
+
+  private int reported;
+
+  private static final String DOMAIN_SECTIONS =
+      ":requirements, :types, :constants, :predicates, :functions, :constraints, :action, :durative-action, "
+          + ":derived, :context";
+  private static final String PROBLEM_SECTIONS =
+      ":domain, :requirements, :objects, :init, :goal, :constraints, :metric, :length, :context";
+
+  private static String known(ParserRuleContext ctx, IntervalSet expected) {
+    for (ParserRuleContext c = ctx; c != null; c = c.getParent()) {
+      if (c instanceof PddlsGrammar.ActionDefContext) {
+        return ":parameters, :precondition, :effect";
+      }
+      if (c instanceof PddlsGrammar.DurativeActionDefContext) {
+        return ":parameters, :duration, :condition, :effect";
+      }
+      if (c instanceof PddlsGrammar.DomainContext) {
+        return DOMAIN_SECTIONS;
+      }
+      if (c instanceof PddlsGrammar.ProblemContext) {
+        return PROBLEM_SECTIONS;
+      }
+    }
+    return ExpectedTokens.describe(expected);
+  }
+
+  private static Token previous(Parser parser, Token found) {
+    if (!(parser.getInputStream() instanceof org.antlr.v4.runtime.BufferedTokenStream tokens)) {
+      return null;
+    }
+    for (int i = found.getTokenIndex() - 1; i >= 0; i--) {
+      Token t = tokens.get(i);
+      if (t.getChannel() == Token.DEFAULT_CHANNEL) {
+        return t;
+      }
+    }
+    return null;
   }
 
   private static IntervalSet expected(Parser parser, RecognitionException e) {

@@ -31,24 +31,24 @@ final class TermBuilder extends PddlsGrammarBaseVisitor<Term> {
 
   @Override
   public Term visitNameTerm(PddlsGrammar.NameTermContext ctx) {
-    return new ObjectName(ctx.getStart().getText(), b.span(ctx.getStart()));
+    return new ObjectName(b.name(ctx.getStart()), b.span(ctx.getStart()));
   }
 
   @Override
   public Term visitVariableTerm(PddlsGrammar.VariableTermContext ctx) {
-    return new Variable(ctx.getStart().getText(), b.span(ctx.getStart()));
+    return new Variable(b.name(ctx.getStart()), b.span(ctx.getStart()));
   }
 
   @Override
   public Term visitFunctionTerm(PddlsGrammar.FunctionTermContext ctx) {
-    return new FunctionTerm(ctx.headName().getStart().getText(), all(ctx.term()), b.span(ctx));
+    return new FunctionTerm(b.name(ctx.headName().getStart()), all(ctx.term()), b.span(ctx));
   }
 
   /** The target of an update or an initial assignment: {@code (f t...)} or a bare 0-ary {@code f}. */
   FunctionTerm functionHead(PddlsGrammar.FunctionHeadContext ctx) {
     if (ctx.headName() != null) {
-      return new FunctionTerm(ctx.headName().getStart().getText(), all(ctx.term()), b.span(ctx));
+      return new FunctionTerm(b.name(ctx.headName().getStart()), all(ctx.term()), b.span(ctx));
     }
-    return new FunctionTerm(ctx.name().getStart().getText(), List.of(), b.span(ctx));
+    return new FunctionTerm(b.name(ctx.name().getStart()), List.of(), b.span(ctx));
   }
 }

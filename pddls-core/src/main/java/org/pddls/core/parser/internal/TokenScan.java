@@ -96,7 +96,7 @@ final class TokenScan {
       open = java.util.Arrays.copyOf(open, depth * 2);
     }
     open[depth++] = index;
-    if (depth > 1) {
+    if (depth > 1 && topClose == null) {
       reportedStray = false;
     }
     return true;
@@ -105,6 +105,10 @@ final class TokenScan {
   private void closeParen(Token t) {
     if (depth == 0) {
       structural = true;
+      if (reportedStray) {
+        return; // one error for a run of text after the end
+      }
+      reportedStray = true;
       errors.report(
           Diagnostic.error(
               spans.of(t), "unbalanced", "unexpected ')': there is no '(' left to close", "remove it"));
@@ -150,8 +154,10 @@ final class TokenScan {
             Diagnostic.error(
                 spans.of(t),
                 "unbalanced",
-                "unexpected " + TokenText.quote(t) + " outside of any '(define ...)'",
-                lastSectionClose == null ? "a PDDL file is one (define ...)" : "remove it, or a ')' before it is one too many"));
+                topClose == null
+                    ? "unexpected " + TokenText.quote(t) + " before '(define'"
+                    : "unexpected " + TokenText.quote(t) + " after the end of the '(define' closed at " + position(topClose),
+                topClose == null ? "a PDDL file is one (define ...)" : "a ')' before it may be one too many"));
       }
       return;
     }

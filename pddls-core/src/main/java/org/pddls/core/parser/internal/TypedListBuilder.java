@@ -35,11 +35,11 @@ final class TypedListBuilder {
 
   Type type(PddlsGrammar.TypeContext ctx) {
     if (ctx.EITHER() == null) {
-      return new Type.Primitive(ctx.name(0).getStart().getText());
+      return new Type.Primitive(b.name(ctx.name(0).getStart()));
     }
     List<String> names = new ArrayList<>(ctx.name().size());
     for (PddlsGrammar.NameContext n : ctx.name()) {
-      names.add(n.getStart().getText());
+      names.add(b.name(n.getStart()));
     }
     return new Type.Either(names);
   }
@@ -52,7 +52,7 @@ final class TypedListBuilder {
     for (int i = 0; i < count; i++) {
       ParseTree child = ctx.getChild(i);
       if (child instanceof PddlsGrammar.NameContext name) {
-        result.add(new TypedName(name.getStart().getText(), null, b.span(name)));
+        result.add(new TypedName(b.name(name.getStart()), null, b.span(name)));
       } else if (child instanceof TerminalNode t && t.getSymbol().getType() == PddlsLexer.VARIABLE) {
         result.add(new TypedName(t.getText(), null, b.span(t.getSymbol())));
       } else if (child instanceof TerminalNode t && t.getSymbol().getType() == PddlsLexer.MINUS) {
@@ -85,7 +85,7 @@ final class TypedListBuilder {
       if (skeleton != null) {
         result.add(
             new FunctionDeclaration(
-                skeleton.name().getStart().getText(),
+                b.name(skeleton.name().getStart()),
                 variables(skeleton.typedVariables()),
                 null,
                 b.span(skeleton)));

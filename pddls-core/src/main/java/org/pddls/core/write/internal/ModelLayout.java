@@ -207,12 +207,13 @@ final class ModelLayout {
 
   static Sx contextEntry(ContextEntry entry) {
     return entry instanceof TermMapping m
-        ? Sx.text(m.term() + " - " + iri(m.iri()))
-        : Sx.text(iri(((ContextReference) entry).document()));
+        ? Sx.text(m.term() + " - " + iri(m.iri(), false))
+        : Sx.text(iri(((ContextReference) entry).document(), true));
   }
 
-  static String iri(IriRef iri) {
-    return switch (iri.form()) {
+  /** Canonical, not as written: the form is presentation (see {@link IriRef}). */
+  static String iri(IriRef iri, boolean reference) {
+    return switch (IriRef.canonicalForm(iri.text(), reference)) {
       case BARE -> iri.text();
       case ANGLE -> "<" + iri.text() + ">";
       case QUOTED -> "\"" + iri.text() + "\"";

@@ -14,13 +14,7 @@ public final class IriForms {
   private IriForms() {}
 
   public static IriRef.Form canonical(String text, boolean reference) {
-    if (reference) {
-      return Iris.hasScheme(text) && angleSafe(text) ? IriRef.Form.ANGLE : IriRef.Form.QUOTED;
-    }
-    if (bareSafe(text)) {
-      return IriRef.Form.BARE;
-    }
-    return angleSafe(text) ? IriRef.Form.ANGLE : IriRef.Form.QUOTED;
+    return IriRef.canonicalForm(text, reference);
   }
 
   public static Context canonicalize(Context c) {
@@ -40,29 +34,5 @@ public final class IriForms {
 
   private static IriRef recast(IriRef iri, boolean reference) {
     return new IriRef(iri.text(), canonical(iri.text(), reference), iri.span());
-  }
-
-  /** One PDDL token: no white space, no parenthesis, no comment start, no quote or bracket. */
-  static boolean bareSafe(String text) {
-    if (text.isEmpty() || text.charAt(0) == '?' || text.charAt(0) == '-') {
-      return false;
-    }
-    for (int i = 0; i < text.length(); i++) {
-      char ch = text.charAt(i);
-      if (Character.isWhitespace(ch) || "()<>\";{}|\\^`".indexOf(ch) >= 0 || ch < 0x20) {
-        return false;
-      }
-    }
-    return true;
-  }
-
-  static boolean angleSafe(String text) {
-    for (int i = 0; i < text.length(); i++) {
-      char ch = text.charAt(i);
-      if (Character.isWhitespace(ch) || ch == '<' || ch == '>' || ch == '"' || ch < 0x20) {
-        return false;
-      }
-    }
-    return true;
   }
 }

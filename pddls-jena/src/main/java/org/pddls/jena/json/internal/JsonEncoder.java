@@ -2,7 +2,6 @@ package org.pddls.jena.json.internal;
 
 import static org.pddls.jena.json.internal.Keys.*;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonObjectBuilder;
@@ -61,7 +60,7 @@ public final class JsonEncoder {
     if (context == null) {
       return;
     }
-    JsonArrayBuilder a = Json.createArrayBuilder();
+    JsonArrayBuilder a = Jsons.PROVIDER.createArrayBuilder();
     for (ContextEntry e : context.entries()) {
       JsonObjectBuilder o;
       if (e instanceof TermMapping m) {
@@ -99,9 +98,9 @@ public final class JsonEncoder {
 
   private static JsonValue type(Type t) {
     if (t instanceof Type.Primitive p) {
-      return Json.createValue(p.name());
+      return Jsons.PROVIDER.createValue(p.name());
     } else if (t instanceof Type.Either e) {
-      return kind(Kind.EITHER).add(EITHER, Json.createArrayBuilder(e.types())).build();
+      return kind(Kind.EITHER).add(EITHER, Jsons.PROVIDER.createArrayBuilder(e.types())).build();
     }
     throw new IllegalArgumentException("unknown construct: " + t);
   }
@@ -179,7 +178,7 @@ public final class JsonEncoder {
     } else if (f instanceof Modal m) {
         JsonObjectBuilder b = kind(Kind.MODAL).add(OPERATOR, m.operator());
         if (!m.numbers().isEmpty()) {
-          b.add(NUMBERS, array(m.numbers(), n -> Json.createValue(decimal(n))));
+          b.add(NUMBERS, array(m.numbers(), n -> Jsons.PROVIDER.createValue(decimal(n))));
         }
         b.add(OPERANDS, array(m.operands(), JsonEncoder::formula));
         return b.build();
@@ -226,7 +225,7 @@ public final class JsonEncoder {
 
   static JsonValue expression(Expression x) {
     if (x instanceof ObjectName o) {
-      return Json.createValue(o.name());
+      return Jsons.PROVIDER.createValue(o.name());
     } else if (x instanceof Variable v) {
       return kind(Kind.VARIABLE).add(VARIABLE, v.name()).build();
     } else if (x instanceof FunctionTerm f) {
@@ -234,7 +233,7 @@ public final class JsonEncoder {
         list(b, ARGUMENTS, f.arguments(), JsonEncoder::expression);
         return b.build();
     } else if (x instanceof NumberLiteral n) {
-      return Json.createObjectBuilder().add(VALUE, decimal(n.value())).add(TYPE, Kind.DECIMAL).build();
+      return Jsons.PROVIDER.createObjectBuilder().add(VALUE, decimal(n.value())).add(TYPE, Kind.DECIMAL).build();
     } else if (x instanceof Arithmetic a) {
       return kind(Kind.ARITHMETIC).add(OPERATOR, a.operator()).add(OPERANDS, array(a.operands(), JsonEncoder::expression))
               .build();
@@ -290,7 +289,7 @@ public final class JsonEncoder {
   }
 
   private static JsonObjectBuilder kind(String kind) {
-    return Json.createObjectBuilder().add(TYPE, kind);
+    return Jsons.PROVIDER.createObjectBuilder().add(TYPE, kind);
   }
 
   private static <T> JsonObject listed(String kind, String key, List<T> items, Function<T, ? extends JsonValue> f) {
@@ -298,7 +297,7 @@ public final class JsonEncoder {
   }
 
   private static <T> JsonArrayBuilder array(List<T> items, Function<T, ? extends JsonValue> f) {
-    JsonArrayBuilder a = Json.createArrayBuilder();
+    JsonArrayBuilder a = Jsons.PROVIDER.createArrayBuilder();
     items.forEach(i -> a.add(f.apply(i)));
     return a;
   }
@@ -311,7 +310,7 @@ public final class JsonEncoder {
 
   private static void strings(JsonObjectBuilder b, String key, List<String> items) {
     if (!items.isEmpty()) {
-      b.add(key, Json.createArrayBuilder(items));
+      b.add(key, Jsons.PROVIDER.createArrayBuilder(items));
     }
   }
 

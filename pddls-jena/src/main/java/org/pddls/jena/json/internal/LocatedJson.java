@@ -1,6 +1,5 @@
 package org.pddls.jena.json.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonException;
 import jakarta.json.JsonObjectBuilder;
@@ -70,7 +69,7 @@ public final class LocatedJson {
   private JsonValue parse(Reader in) {
     Deque<Frame> stack = new ArrayDeque<>();
     JsonValue done = null;
-    try (JsonParser p = Json.createParser(in)) {
+    try (JsonParser p = Jsons.PROVIDER.createParser(in)) {
       while (p.hasNext()) {
         JsonParser.Event event = p.next();
         SourceSpan at = span(p.getLocation());
@@ -83,8 +82,8 @@ public final class LocatedJson {
             }
             stack.push(
                 event == JsonParser.Event.START_OBJECT
-                    ? new Frame(Json.createObjectBuilder(), null, at)
-                    : new Frame(null, Json.createArrayBuilder(), at));
+                    ? new Frame(Jsons.PROVIDER.createObjectBuilder(), null, at)
+                    : new Frame(null, Jsons.PROVIDER.createArrayBuilder(), at));
           }
           case KEY_NAME -> {
             Frame f = stack.peek();
@@ -105,8 +104,8 @@ public final class LocatedJson {
             value = f.array.build();
             spans.put(value, f.span);
           }
-          case VALUE_STRING -> value = located(Json.createValue(p.getString()), at);
-          case VALUE_NUMBER -> value = located(Json.createValue(p.getBigDecimal()), at);
+          case VALUE_STRING -> value = located(Jsons.PROVIDER.createValue(p.getString()), at);
+          case VALUE_NUMBER -> value = located(Jsons.PROVIDER.createValue(p.getBigDecimal()), at);
           case VALUE_TRUE -> value = JsonValue.TRUE;
           case VALUE_FALSE -> value = JsonValue.FALSE;
           case VALUE_NULL -> value = JsonValue.NULL;

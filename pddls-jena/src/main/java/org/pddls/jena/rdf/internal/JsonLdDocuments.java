@@ -1,8 +1,8 @@
 package org.pddls.jena.rdf.internal;
 
+import org.pddls.jena.json.internal.Jsons;
 import static org.pddls.jena.json.internal.Keys.*;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonObjectBuilder;
@@ -32,12 +32,12 @@ public final class JsonLdDocuments {
 
   public static JsonObject of(PddlDocument document) {
     JsonObject json = JsonEncoder.encode(document);
-    JsonArrayBuilder context = Json.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext());
+    JsonArrayBuilder context = Jsons.PROVIDER.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext());
     if (document.context() != null) {
       context.add(JsonLdContexts.toJsonLd(document.context()));
     }
     SymbolTables symbols = SymbolTables.of(json);
-    JsonObjectBuilder b = Json.createObjectBuilder().add(CONTEXT, context);
+    JsonObjectBuilder b = Jsons.PROVIDER.createObjectBuilder().add(CONTEXT, context);
     json.forEach(b::add);
     b.add(INSTANCE_SYMBOLS, table(symbols.instance));
     b.add(VOCABULARY_SYMBOLS, table(symbols.vocabulary));
@@ -46,7 +46,7 @@ public final class JsonLdDocuments {
 
   private static JsonObject localContext() {
     String local = PddlVocabulary.LOCAL;
-    return Json.createObjectBuilder()
+    return Jsons.PROVIDER.createObjectBuilder()
         .add("@base", local)
         .add("pddl", local + "pddl")
         .add("pddls", local + "pddls")
@@ -55,7 +55,7 @@ public final class JsonLdDocuments {
   }
 
   private static JsonObject table(Set<String> names) {
-    JsonObjectBuilder b = Json.createObjectBuilder();
+    JsonObjectBuilder b = Jsons.PROVIDER.createObjectBuilder();
     names.forEach(n -> b.add(n, n));
     return b.build();
   }

@@ -1,0 +1,2 @@
+(define (domain d)
+  (:action a :parameters (?x) :effect (increase (f) ?x)))

@@ -1,0 +1,4 @@
+(define (problem p)
+  (:domain d)
+  (:init (q a) (= (f a) ))
+  (:goal (q b)))

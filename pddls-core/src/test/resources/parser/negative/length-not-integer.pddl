@@ -1,0 +1,5 @@
+(define (problem p)
+  (:domain d)
+  (:init (q a))
+  (:goal (q b))
+  (:length (:serial 1.5)))

@@ -1,0 +1,7 @@
+(define (domain d)
+  (:predicates (p ?x))
+  (:action a
+    :parameters (?x)
+    :precondition (p ?x)
+    :effect (not (p ?x))
+  (:action b :parameters () :effect ()))

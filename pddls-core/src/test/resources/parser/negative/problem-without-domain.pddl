@@ -1,0 +1,4 @@
+(define (problem p)
+  (:objects a b)
+  (:init (q a))
+  (:goal (q b)))

@@ -1,0 +1,4 @@
+(define (domain d)
+  (:context
+    k - <http://example.org/k
+  ))

@@ -1,0 +1,132 @@
+package org.pddls.jena.rdf;
+
+import com.apicatalog.jsonld.JsonLdOptions;
+import jakarta.json.JsonObject;
+import java.io.OutputStream;
+import java.io.StringReader;
+import java.nio.file.Path;
+import org.apache.jena.rdf.model.Model;
+import org.apache.jena.rdf.model.ModelFactory;
+import org.apache.jena.riot.Lang;
+import org.apache.jena.riot.RDFDataMgr;
+import org.apache.jena.riot.RDFParser;
+import org.apache.jena.riot.RiotException;
+import org.apache.jena.riot.lang.LangJSONLD11;
+import org.apache.jena.sparql.util.Context;
+import org.apache.jena.vocabulary.RDF;
+import org.apache.jena.vocabulary.XSD;
+import org.pddls.core.diag.DiagnosticCollector;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.model.PddlDocument;
+import org.pddls.jena.json.PddlJson;
+import org.pddls.jena.rdf.internal.ClasspathContextLoader;
+import org.pddls.jena.rdf.internal.GraphReader;
+import org.pddls.jena.rdf.internal.JsonLdDocuments;
+import org.pddls.jena.rdf.internal.RiotDiagnostics;
+
+/**
+ * PDDL-JSON-LD and RDF: a document as JSON-LD (PDDL-JSON plus an {@code @context}), that JSON-LD as RDF
+ * through Jena's JSON-LD 1.1 reader (Titanium) with a document loader that serves the vocabulary context
+ * from the class path and loads nothing else unless the settings give a loader, and an RDF graph back as a
+ * model. Thread-safe.
+ */
+public final class PddlRdf {
+  private final PddlRdfSettings settings;
+
+  private PddlRdf(PddlRdfSettings settings) {
+    this.settings = settings;
+  }
+
+  public static PddlRdf create() {
+    return new PddlRdf(PddlRdfSettings.DEFAULT);
+  }
+
+  public static PddlRdf create(PddlRdfSettings settings) {
+    return new PddlRdf(settings);
+  }
+
+  /** The PDDL-JSON-LD document. */
+  public JsonObject toJsonLd(PddlDocument document) {
+    return JsonLdDocuments.of(document);
+  }
+
+  public String toJsonLdText(PddlDocument document) {
+    return PddlJson.toText(toJsonLd(document), true);
+  }
+
+  /** The RDF graph of a document: its JSON-LD, expanded by the JSON-LD processor. */
+  public Model toRdf(PddlDocument document) {
+    return jsonLdToRdf(PddlJson.toText(toJsonLd(document), false), "<document>", ErrorHandler.silent());
+  }
+
+  /** JSON-LD text to RDF; syntax and JSON-LD errors go to the handler and end in a {@link PddlRdfException}. */
+  public Model jsonLdToRdf(String jsonLd, String sourceName, ErrorHandler handler) {
+    DiagnosticCollector collector = collector(handler);
+    Model model = withPrefixes(ModelFactory.createDefaultModel());
+    try {
+      RDFParser.create()
+          .source(new StringReader(jsonLd))
+          .lang(Lang.JSONLD11)
+          .base(PddlVocabulary.LOCAL)
+          .context(jsonLdContext())
+          .errorHandler(RiotDiagnostics.to(collector, sourceName))
+          .parse(model);
+    } catch (RiotException e) {
+      RiotDiagnostics.failed(collector, sourceName, e);
+    }
+    collector.throwIfErrors();
+    return model;
+  }
+
+  /** Reads an RDF file (Turtle, N-Triples, JSON-LD, ... by {@code lang}). */
+  public Model readRdf(Path file, Lang lang, ErrorHandler handler) {
+    DiagnosticCollector collector = collector(handler);
+    Model model = ModelFactory.createDefaultModel();
+    try {
+      RDFParser.create()
+          .source(file)
+          .lang(lang)
+          .context(jsonLdContext())
+          .errorHandler(RiotDiagnostics.to(collector, file.toString()))
+          .parse(model);
+    } catch (RiotException e) {
+      RiotDiagnostics.failed(collector, file.toString(), e);
+    }
+    collector.throwIfErrors();
+    return model;
+  }
+
+  /** The model a graph holds; every problem of the graph is reported, then a {@link PddlRdfException}. */
+  public PddlDocument fromRdf(Model model, String sourceName, ErrorHandler handler) {
+    DiagnosticCollector collector = collector(handler);
+    PddlDocument d = GraphReader.read(model, sourceName, collector);
+    collector.throwIfErrors();
+    return d;
+  }
+
+  public void writeRdf(Model model, Lang lang, OutputStream out) {
+    RDFDataMgr.write(out, withPrefixes(model), lang);
+  }
+
+  /** The prefixes written in Turtle: the vocabularies and the local names. */
+  public static Model withPrefixes(Model model) {
+    model.setNsPrefix("pddl", PddlVocabulary.PDDL);
+    model.setNsPrefix("pddls", PddlVocabulary.PDDLS);
+    model.setNsPrefix("local", PddlVocabulary.LOCAL);
+    model.setNsPrefix("rdf", RDF.getURI());
+    model.setNsPrefix("xsd", XSD.getURI());
+    return model;
+  }
+
+  private Context jsonLdContext() {
+    JsonLdOptions options = new JsonLdOptions();
+    options.setDocumentLoader(new ClasspathContextLoader(settings.contextLoader()));
+    Context context = new Context();
+    context.set(LangJSONLD11.JSONLD_OPTIONS, options);
+    return context;
+  }
+
+  private DiagnosticCollector collector(ErrorHandler handler) {
+    return new DiagnosticCollector(handler, settings.maxErrors(), PddlRdfException::new);
+  }
+}

@@ -15,6 +15,7 @@
   <modules>
     <module>pddls-core</module>
     <module>pddls-jena</module>
+    <module>pddls-reasoning</module>
     <module>pddls-cli</module>
     <module>pddls-bench</module>
   </modules>
@@ -32,6 +33,10 @@
     <slf4j.version>2.0.17</slf4j.version>
     <jmh.version>1.37</jmh.version>
     <pddl4j.version>3.8.3</pddl4j.version>
+    <owlapi.version>5.5.1</owlapi.version>
+    <hermit.version>1.4.5.519</hermit.version>
+    <owlexplanation.version>5.0.0</owlexplanation.version>
+    <topbraid-shacl.version>1.4.4</topbraid-shacl.version>
     <json-schema-validator.version>3.0.9</json-schema-validator.version>
 
     <!-- The shared scenarios in src/test (used by several modules) and the IPC corpus. -->
@@ -67,6 +72,42 @@
         <groupId>org.pddls</groupId>
         <artifactId>pddls-jena</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-reasoning</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>net.sourceforge.owlapi</groupId>
+        <artifactId>owlapi-apibinding</artifactId>
+        <version>${owlapi.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>net.sourceforge.owlapi</groupId>
+        <artifactId>owlapi-api</artifactId>
+        <version>${owlapi.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>net.sourceforge.owlapi</groupId>
+        <artifactId>org.semanticweb.hermit</artifactId>
+        <version>${hermit.version}</version>
+        <exclusions>
+          <!-- HermiT drags the whole OWL API distribution, commons-logging and axiom: they clash. -->
+          <exclusion><groupId>net.sourceforge.owlapi</groupId><artifactId>owlapi-distribution</artifactId></exclusion>
+          <exclusion><groupId>commons-logging</groupId><artifactId>commons-logging</artifactId></exclusion>
+          <exclusion><groupId>org.apache.ws.commons.axiom</groupId><artifactId>*</artifactId></exclusion>
+        </exclusions>
+      </dependency>
+      <dependency>
+        <groupId>net.sourceforge.owlapi</groupId>
+        <artifactId>owlexplanation</artifactId>
+        <version>${owlexplanation.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.topbraid</groupId>
+        <artifactId>shacl</artifactId>
+        <version>${topbraid-shacl.version}</version>
       </dependency>
       <dependency>
         <groupId>org.antlr</groupId>

@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.regex.MatchResult;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
@@ -45,7 +46,7 @@ final class ExternalToolsVal {
         ExternalToolsRun.run(List.of(parser.toString(), domain.toString(), problem.toString()), workDir,
             timeout);
     String output = run.output();
-    Matcher summary = lastMatch(SUMMARY, output);
+    MatchResult summary = lastMatch(SUMMARY, output);
     if (run.timedOut() || summary == null) {
       throw new IllegalStateException(
           "VAL Parser gave no verdict on " + domain + " " + problem
@@ -61,12 +62,11 @@ final class ExternalToolsVal {
         Integer.parseInt(summary.group(1)), Integer.parseInt(summary.group(2)), List.copyOf(findings));
   }
 
-  private static Matcher lastMatch(Pattern pattern, String text) {
+  private static MatchResult lastMatch(Pattern pattern, String text) {
     Matcher m = pattern.matcher(text);
-    Matcher last = null;
+    MatchResult last = null;
     while (m.find()) {
-      last = pattern.matcher(text);
-      last.find(m.start());
+      last = m.toMatchResult();
     }
     return last;
   }

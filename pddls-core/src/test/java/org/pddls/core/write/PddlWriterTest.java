@@ -126,7 +126,7 @@ class PddlWriterTest {
           (:context
             truck - uri:cril/truck
             "contexts/k.jsonld"
-            @vocab - <http://example.org/>)
+            @vocab - http://example.org/)
           (:types Truck airplane - vehicle place - (either location city))
           (:constants depot - place)
           (:predicates

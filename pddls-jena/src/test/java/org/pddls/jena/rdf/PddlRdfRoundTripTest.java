@@ -15,7 +15,6 @@ import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFParser;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.DynamicTest;
-import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.TestFactory;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.PddlDocument;
@@ -33,17 +32,9 @@ class PddlRdfRoundTripTest {
   private static final PddlRdf RDF = PddlRdf.create();
   private static final PddlWriter WRITER = PddlWriter.create(WriterSettings.PDDLS);
 
-  /** Every domain and one problem per category (the whole corpus: {@link #wholeCorpusThroughTurtle}). */
+  /** The whole corpus: about 10 s on this machine, JSON-LD to RDF (Titanium) being most of it. */
   @TestFactory
-  Stream<DynamicTest> corpusSubsetThroughTurtle() {
-    Assumptions.assumeTrue(Examples.corpusPresent(), "IPC corpus absent (system property pddls.corpus): skipped");
-    return tests(Examples.corpusSubset(), List.of(Lang.TURTLE));
-  }
-
-  /** JSON-LD to RDF (Titanium) is the slow step: about 15 s for the corpus's 264,000 triples. */
-  @Tag("slow")
-  @TestFactory
-  Stream<DynamicTest> wholeCorpusThroughTurtle() {
+  Stream<DynamicTest> corpusThroughTurtle() {
     Assumptions.assumeTrue(Examples.corpusPresent(), "IPC corpus absent (system property pddls.corpus): skipped");
     return tests(Examples.corpusFiles(), List.of(Lang.TURTLE));
   }

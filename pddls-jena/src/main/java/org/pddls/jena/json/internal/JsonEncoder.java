@@ -122,23 +122,23 @@ public final class JsonEncoder {
 
   private static JsonObject structure(Structure s) {
     if (s instanceof Action a) {
-        JsonObjectBuilder b = kind(Kind.ACTION).add(ACTION, a.name());
-        list(b, PARAMETERS, a.parameters(), JsonEncoder::parameter);
-        optional(b, PRECONDITION, a.precondition(), JsonEncoder::formula);
-        optional(b, EFFECT, a.effect(), JsonEncoder::effect);
-        return b.build();
+      JsonObjectBuilder b = kind(Kind.ACTION).add(ACTION, a.name());
+      list(b, PARAMETERS, a.parameters(), JsonEncoder::parameter);
+      optional(b, PRECONDITION, a.precondition(), JsonEncoder::formula);
+      optional(b, EFFECT, a.effect(), JsonEncoder::effect);
+      return b.build();
     } else if (s instanceof DurativeAction a) {
-        JsonObjectBuilder b = kind(Kind.DURATIVE_ACTION).add(ACTION, a.name());
-        list(b, PARAMETERS, a.parameters(), JsonEncoder::parameter);
-        optional(b, DURATION, a.duration(), JsonEncoder::formula);
-        optional(b, CONDITION, a.condition(), JsonEncoder::formula);
-        optional(b, EFFECT, a.effect(), JsonEncoder::effect);
-        return b.build();
+      JsonObjectBuilder b = kind(Kind.DURATIVE_ACTION).add(ACTION, a.name());
+      list(b, PARAMETERS, a.parameters(), JsonEncoder::parameter);
+      optional(b, DURATION, a.duration(), JsonEncoder::formula);
+      optional(b, CONDITION, a.condition(), JsonEncoder::formula);
+      optional(b, EFFECT, a.effect(), JsonEncoder::effect);
+      return b.build();
     } else if (s instanceof DerivedPredicate d) {
-        JsonObjectBuilder b = kind(Kind.DERIVED_PREDICATE).add(PREDICATE, d.predicate());
-        list(b, PARAMETERS, d.parameters(), JsonEncoder::parameter);
-        optional(b, BODY, d.body(), JsonEncoder::formula);
-        return b.build();
+      JsonObjectBuilder b = kind(Kind.DERIVED_PREDICATE).add(PREDICATE, d.predicate());
+      list(b, PARAMETERS, d.parameters(), JsonEncoder::parameter);
+      optional(b, BODY, d.body(), JsonEncoder::formula);
+      return b.build();
     }
     throw new IllegalArgumentException("unknown construct: " + s);
   }
@@ -155,33 +155,33 @@ public final class JsonEncoder {
     } else if (f instanceof Or o) {
       return listed(Kind.OR, OPERANDS, o.operands(), JsonEncoder::formula);
     } else if (f instanceof Imply i) {
-        JsonObjectBuilder b = with(kind(Kind.IMPLY), ANTECEDENT, i.antecedent(), JsonEncoder::formula);
-        return with(b, CONSEQUENT, i.consequent(), JsonEncoder::formula).build();
+      JsonObjectBuilder b = with(kind(Kind.IMPLY), ANTECEDENT, i.antecedent(), JsonEncoder::formula);
+      return with(b, CONSEQUENT, i.consequent(), JsonEncoder::formula).build();
     } else if (f instanceof Quantified q) {
-        String k = q.quantifier() == Quantifier.EXISTS ? Kind.EXISTS : Kind.FORALL;
-        JsonObjectBuilder b = kind(k);
-        b.add(VARIABLES, array(q.variables(), JsonEncoder::parameter));
-        optional(b, BODY, q.body(), JsonEncoder::formula);
-        return b.build();
+      String k = q.quantifier() == Quantifier.EXISTS ? Kind.EXISTS : Kind.FORALL;
+      JsonObjectBuilder b = kind(k);
+      b.add(VARIABLES, array(q.variables(), JsonEncoder::parameter));
+      optional(b, BODY, q.body(), JsonEncoder::formula);
+      return b.build();
     } else if (f instanceof Comparison c) {
-        JsonObjectBuilder b = with(kind(Kind.COMPARISON).add(OPERATOR, c.operator()), LEFT, c.left(), JsonEncoder::expression);
-        return with(b, RIGHT, c.right(), JsonEncoder::expression).build();
+      JsonObjectBuilder b = with(kind(Kind.COMPARISON).add(OPERATOR, c.operator()), LEFT, c.left(), JsonEncoder::expression);
+      return with(b, RIGHT, c.right(), JsonEncoder::expression).build();
     } else if (f instanceof Preference p) {
-        JsonObjectBuilder b = kind(Kind.PREFERENCE);
-        if (p.name() != null) {
-          b.add(PREFERENCE, p.name());
-        }
-        optional(b, BODY, p.body(), JsonEncoder::formula);
-        return b.build();
+      JsonObjectBuilder b = kind(Kind.PREFERENCE);
+      if (p.name() != null) {
+        b.add(PREFERENCE, p.name());
+      }
+      optional(b, BODY, p.body(), JsonEncoder::formula);
+      return b.build();
     } else if (f instanceof Timed t) {
       return with(kind(Kind.TIMED).add(WHEN, t.when().keyword()), BODY, t.body(), JsonEncoder::formula).build();
     } else if (f instanceof Modal m) {
-        JsonObjectBuilder b = kind(Kind.MODAL).add(OPERATOR, m.operator());
-        if (!m.numbers().isEmpty()) {
-          b.add(NUMBERS, array(m.numbers(), n -> Jsons.PROVIDER.createValue(decimal(n))));
-        }
-        b.add(OPERANDS, array(m.operands(), JsonEncoder::formula));
-        return b.build();
+      JsonObjectBuilder b = kind(Kind.MODAL).add(OPERATOR, m.operator());
+      if (!m.numbers().isEmpty()) {
+        b.add(NUMBERS, array(m.numbers(), n -> Jsons.PROVIDER.createValue(decimal(n))));
+      }
+      b.add(OPERANDS, array(m.operands(), JsonEncoder::formula));
+      return b.build();
     }
     throw new IllegalArgumentException("unknown construct: " + f);
   }
@@ -203,18 +203,18 @@ public final class JsonEncoder {
       return listed(Kind.AND_EFFECT, EFFECTS, a.effects(), JsonEncoder::effect);
     } else if (e instanceof ForallEffect f) {
       return with(kind(Kind.FORALL_EFFECT).add(VARIABLES, array(f.variables(), JsonEncoder::parameter)), EFFECT, f.effect(),
-                  JsonEncoder::effect).build();
+                JsonEncoder::effect).build();
     } else if (e instanceof WhenEffect w) {
       return with(with(kind(Kind.WHEN), CONDITION, w.condition(), JsonEncoder::formula), EFFECT, w.effect(),
-                  JsonEncoder::effect).build();
+                JsonEncoder::effect).build();
     } else if (e instanceof FluentUpdate u) {
-        String k = Vocabulary.UPDATE_KINDS.get(u.operator());
-        JsonObjectBuilder b = kind(k == null ? Kind.FLUENT_UPDATE : k);
-        if (k == null) {
-          // An operator spelled otherwise than PDDL's keyword keeps its spelling.
-          b.add(OPERATOR, u.operator());
-        }
-        return with(with(b, TARGET, u.target(), JsonEncoder::expression), FLUENT_VALUE, u.value(), JsonEncoder::expression).build();
+      String k = Vocabulary.UPDATE_KINDS.get(u.operator());
+      JsonObjectBuilder b = kind(k == null ? Kind.FLUENT_UPDATE : k);
+      if (k == null) {
+        // An operator spelled otherwise than PDDL's keyword keeps its spelling.
+        b.add(OPERATOR, u.operator());
+      }
+      return with(with(b, TARGET, u.target(), JsonEncoder::expression), FLUENT_VALUE, u.value(), JsonEncoder::expression).build();
     } else if (e instanceof TimedEffect t) {
       return with(kind(Kind.TIMED_EFFECT).add(WHEN, t.when().keyword()), EFFECT, t.effect(), JsonEncoder::effect).build();
     }
@@ -229,14 +229,14 @@ public final class JsonEncoder {
     } else if (x instanceof Variable v) {
       return kind(Kind.VARIABLE).add(VARIABLE, v.name()).build();
     } else if (x instanceof FunctionTerm f) {
-        JsonObjectBuilder b = kind(Kind.FUNCTION_TERM).add(FUNCTION, f.function());
-        list(b, ARGUMENTS, f.arguments(), JsonEncoder::expression);
-        return b.build();
+      JsonObjectBuilder b = kind(Kind.FUNCTION_TERM).add(FUNCTION, f.function());
+      list(b, ARGUMENTS, f.arguments(), JsonEncoder::expression);
+      return b.build();
     } else if (x instanceof NumberLiteral n) {
       return Jsons.PROVIDER.createObjectBuilder().add(VALUE, decimal(n.value())).add(TYPE, Kind.DECIMAL).build();
     } else if (x instanceof Arithmetic a) {
       return kind(Kind.ARITHMETIC).add(OPERATOR, a.operator()).add(OPERANDS, array(a.operands(), JsonEncoder::expression))
-              .build();
+            .build();
     } else if (x instanceof SpecialValue s) {
       return kind(Vocabulary.SPECIAL_KINDS.get(s.kind())).build();
     } else if (x instanceof IsViolated v) {
@@ -254,7 +254,7 @@ public final class JsonEncoder {
       return formula(n);
     } else if (e instanceof FluentAssignment f) {
       return with(with(kind(Kind.FLUENT_ASSIGNMENT), TARGET, f.function(), JsonEncoder::expression), FLUENT_VALUE, f.value(),
-                  JsonEncoder::expression).build();
+                JsonEncoder::expression).build();
     } else if (e instanceof TimedLiteral t) {
       return with(kind(Kind.TIMED_LITERAL).add(TIME, decimal(t.time())), LITERAL, t.literal(), JsonEncoder::init).build();
     }

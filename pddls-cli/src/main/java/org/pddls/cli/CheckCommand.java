@@ -15,7 +15,9 @@ import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.ParserSettings;
+import org.pddls.jena.context.ContextResolver;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -30,6 +32,8 @@ import picocli.CommandLine.Parameters;
       "Parse and check PDDL / PDDLS domains and problems (in any order).",
       "Each problem is checked against the domain among FILE that its (:domain ...) names;"
           + " without it, the problem is only parsed, with a warning.",
+      "Each :context is given its JSON-LD 1.1 meaning: undefined prefixes, invalid IRIs, conflicting"
+          + " terms and unloadable context references are errors.",
       "Diagnostics go to stderr as FILE:LINE:COL: error: MESSAGE (hint) [code].",
       "Exit status: 0 all files parse and check, 2 any error, 1 internal error."
     },
@@ -50,12 +54,15 @@ final class CheckCommand extends CliCommand {
               + " objects declared twice, ...) instead of warning about them.")
   boolean strict;
 
+  @Mixin ContextOptions contextOptions = new ContextOptions();
+
   private record Parsed(Path file, PddlDocument document) {}
 
   @Override
   protected int run(Reporter reporter) {
     InputFiles input = new InputFiles(Formats.load(), parserSettings());
     ModelChecker checker = ModelChecker.create(strict ? CheckSettings.STRICT : CheckSettings.LENIENT);
+    ContextResolver contexts = contextOptions.resolver();
     boolean failed = false;
 
     List<Parsed> parsed = new ArrayList<>();
@@ -73,8 +80,12 @@ final class CheckCommand extends CliCommand {
       try {
         if (p.document() instanceof Domain d) {
           checker.check(d, reporter);
+          if (d.context() != null) {
+            contexts.resolve(d, reporter);
+          }
         } else if (p.document() instanceof Problem problem) {
           checkProblem(problem, p.file(), domains, checker, reporter);
+          checkProblemContext(problem, domains.get(key(problem.domain())), contexts, reporter);
         }
       } catch (InputException e) {
         reporter.report(e);
@@ -111,6 +122,15 @@ final class CheckCommand extends CliCommand {
         "domain '" + problem.domain() + "' of problem '" + problem.name()
             + "' is not among the files checked (or did not parse): domain-dependent checks skipped",
         "pass its domain file too"));
+  }
+
+  /** A problem's names see its domain's context too (the domain's own errors were reported with it). */
+  private static void checkProblemContext(
+      Problem problem, Domain domain, ContextResolver contexts, Reporter reporter) {
+    if (problem.context() == null) {
+      return;
+    }
+    contexts.resolve(problem, domain, reporter);
   }
 
   /** PDDL names are case-insensitive; the first domain of a name wins, a second one is worth a warning. */

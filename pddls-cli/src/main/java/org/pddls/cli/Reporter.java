@@ -1,8 +1,7 @@
 package org.pddls.cli;
 
 import java.io.PrintWriter;
-import java.util.Collections;
-import java.util.IdentityHashMap;
+import java.util.HashSet;
 import java.util.Set;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
@@ -13,7 +12,8 @@ import org.pddls.core.model.SourceSpan;
 /**
  * Prints diagnostics gcc-style on the command's error stream as the library reports them, and counts them
  * so that a command can tell at the end whether it failed. Diagnostics already printed are remembered, so
- * that an {@link InputException} carrying them does not print them twice.
+ * that an {@link InputException} carrying them, or a later stage finding the same thing at the same place
+ * (a domain's context seen again through its problem), does not print them twice.
  */
 final class Reporter implements ErrorHandler {
 
@@ -21,7 +21,7 @@ final class Reporter implements ErrorHandler {
   static final SourceSpan TOOL = new SourceSpan("pddls", 0, 0, 0, 0);
 
   private final PrintWriter err;
-  private final Set<Diagnostic> printed = Collections.newSetFromMap(new IdentityHashMap<>());
+  private final Set<String> printed = new HashSet<>();
   private int errors;
   private int warnings;
 
@@ -31,7 +31,8 @@ final class Reporter implements ErrorHandler {
 
   @Override
   public void report(Diagnostic diagnostic) {
-    if (!printed.add(diagnostic)) {
+    String line = diagnostic.format();
+    if (!printed.add(line)) {
       return;
     }
     if (diagnostic.severity() == Severity.WARNING) {
@@ -39,7 +40,7 @@ final class Reporter implements ErrorHandler {
     } else {
       errors++;
     }
-    err.println(diagnostic.format());
+    err.println(line);
     err.flush();
   }
 

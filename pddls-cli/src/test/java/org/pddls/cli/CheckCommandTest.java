@@ -48,6 +48,9 @@ class CheckCommandTest {
           wrong arity            | (define (domain d) (:requirements :strips) (:predicates (p ?x)) (:action a :parameters (?y) :precondition (p ?y ?y) :effect (p ?y)))
           undeclared variable    | (define (domain d) (:requirements :strips) (:predicates (p ?x)) (:action a :parameters () :precondition (p ?z) :effect (p ?z)))
           undeclared type        | (define (domain d) (:requirements :strips :typing) (:predicates (p ?x - nothing)))
+          undefined prefix       | (define (domain d) (:requirements :strips :semantics) (:context p - kk:available) (:predicates (p)))
+          conflicting term       | (define (domain d) (:requirements :strips :semantics) (:context p - uri:a p - uri:b) (:predicates (p)))
+          unloadable reference   | (define (domain d) (:requirements :strips :semantics) (:context <https://example.org/ctx.jsonld>) (:predicates (p)))
           """)
   void badDomainFailsWithGccStyleError(String what, String text) throws IOException {
     Path file = write("bad.pddl", text);

@@ -49,17 +49,18 @@
 
   <dependencyManagement>
     <dependencies>
-      <dependency>
-        <groupId>org.apache.jena</groupId>
-        <artifactId>jena-bom</artifactId>
-        <version>${jena.version}</version>
-        <type>pom</type>
-        <scope>import</scope>
-      </dependency>
+      <!-- junit-bom first: the first import wins, and jena-bom 5.6.0 also names JUnit (6.0.0). -->
       <dependency>
         <groupId>org.junit</groupId>
         <artifactId>junit-bom</artifactId>
         <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+      <dependency>
+        <groupId>org.apache.jena</groupId>
+        <artifactId>jena-bom</artifactId>
+        <version>${jena.version}</version>
         <type>pom</type>
         <scope>import</scope>
       </dependency>
@@ -86,6 +87,17 @@
       <dependency>
         <groupId>net.sourceforge.owlapi</groupId>
         <artifactId>owlapi-api</artifactId>
+        <version>${owlapi.version}</version>
+      </dependency>
+      <!-- owlexplanation 5.0.0 (via telemetry) asks for OWL API 5.0.0 parts: the 5.5.1 ones win. -->
+      <dependency>
+        <groupId>net.sourceforge.owlapi</groupId>
+        <artifactId>owlapi-parsers</artifactId>
+        <version>${owlapi.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>net.sourceforge.owlapi</groupId>
+        <artifactId>owlapi-tools</artifactId>
         <version>${owlapi.version}</version>
       </dependency>
       <dependency>

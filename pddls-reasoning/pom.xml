@@ -28,6 +28,37 @@
       <artifactId>slf4j-api</artifactId>
     </dependency>
     <dependency>
+      <!-- SHACL and SHACL-AF rules for conditional predicates. Built on Jena 5.2.0: its Jena artifacts are
+           excluded so that Jena 5.6.0 from the BOM (pddls-jena, jena-arq above) is the only one. -->
+      <groupId>org.topbraid</groupId>
+      <artifactId>shacl</artifactId>
+      <exclusions>
+        <exclusion><groupId>org.apache.jena</groupId><artifactId>*</artifactId></exclusion>
+      </exclusions>
+    </dependency>
+    <!-- OWL reasoning (org.pddls.reasoning.owl): OWL API 5, HermiT, justifications for inconsistency. -->
+    <dependency>
+      <groupId>net.sourceforge.owlapi</groupId>
+      <artifactId>owlapi-api</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>net.sourceforge.owlapi</groupId>
+      <artifactId>owlapi-apibinding</artifactId>
+      <exclusions>
+        <!-- The RDF4J (Rio) parsers bring jsonld-java and its Apache httpclient (clashing versions, and a
+             JSON-LD loader that fetches): the OWL API's own parsers cover every format read here. -->
+        <exclusion><groupId>net.sourceforge.owlapi</groupId><artifactId>owlapi-rio</artifactId></exclusion>
+      </exclusions>
+    </dependency>
+    <dependency>
+      <groupId>net.sourceforge.owlapi</groupId>
+      <artifactId>org.semanticweb.hermit</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>net.sourceforge.owlapi</groupId>
+      <artifactId>owlexplanation</artifactId>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>

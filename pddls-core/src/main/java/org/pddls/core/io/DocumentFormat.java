@@ -20,9 +20,14 @@ public interface DocumentFormat {
   /** File name endings that select this format for reading, with the dot, e.g. {@code .jsonld}. */
   List<String> fileExtensions();
 
-  boolean canRead();
+  /** Most formats read and write; a write-only or read-only one says so. */
+  default boolean canRead() {
+    return true;
+  }
 
-  boolean canWrite();
+  default boolean canWrite() {
+    return true;
+  }
 
   /**
    * Reads one document. Diagnostics go to the handler; bad input ends in an

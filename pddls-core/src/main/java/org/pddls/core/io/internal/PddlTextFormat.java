@@ -42,16 +42,6 @@ abstract class PddlTextFormat implements DocumentFormat {
   }
 
   @Override
-  public boolean canRead() {
-    return true;
-  }
-
-  @Override
-  public boolean canWrite() {
-    return true;
-  }
-
-  @Override
   public PddlDocument read(Path file, ErrorHandler handler) {
     return PddlParser.create().parse(file, handler);
   }

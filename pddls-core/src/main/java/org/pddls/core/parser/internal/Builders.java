@@ -26,10 +26,15 @@ final class Builders {
   final EffectBuilder effects;
   final InitBuilder init;
   final ContextBuilder contexts;
-  private final java.util.HashMap<String, String> names = new java.util.HashMap<>();
+  private final NameTable names;
 
-  Builders(Spans spans, ErrorHandler errors, ParserSettings settings) {
+  /**
+   * @param source the text the tokens were lexed from when their indexes are char indexes into it (no
+   *     supplementary characters), else null; it lets names be looked up without a String per token
+   */
+  Builders(Spans spans, ErrorHandler errors, ParserSettings settings, String source) {
     this.spans = spans;
+    this.names = new NameTable(source);
     this.errors = errors;
     this.settings = settings;
     this.typedLists = new TypedListBuilder(this);
@@ -55,9 +60,7 @@ final class Builders {
    * object names millions of times, and the model keeps them.
    */
   String name(Token token) {
-    String text = token.getText();
-    String known = names.putIfAbsent(text, text);
-    return known == null ? text : known;
+    return names.of(token);
   }
 
   BigDecimal number(Token token) {

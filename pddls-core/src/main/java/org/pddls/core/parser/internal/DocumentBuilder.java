@@ -35,83 +35,103 @@ final class DocumentBuilder {
 
   private Domain domain(PddlsGrammar.DomainContext ctx) {
     Domain.Builder domain = Domain.builder(b.name(ctx.name().getStart())).span(b.span(ctx));
-    SectionTracker sections = new SectionTracker(b, "domain", DOMAIN_ORDER);
+    SectionTracker sections = domainSections();
     for (PddlsGrammar.DomainSectionContext section : ctx.domainSection()) {
-      ParserRuleContext def = (ParserRuleContext) section.getChild(0);
-      if (def instanceof PddlsGrammar.ActionDefContext a) {
-        sections.enter("structures", b.span(def), true);
-        domain.structure(structures.action(a));
-        continue;
-      }
-      if (def instanceof PddlsGrammar.DurativeActionDefContext a) {
-        sections.enter("structures", b.span(def), true);
-        domain.structure(structures.durativeAction(a));
-        continue;
-      }
-      if (def instanceof PddlsGrammar.DerivedDefContext d) {
-        sections.enter("structures", b.span(def), true);
-        domain.structure(structures.derived(d));
-        continue;
-      }
-      if (!sections.enter(keyword(def).getText(), b.span(def), false)) {
-        continue;
-      }
-      if (def instanceof PddlsGrammar.RequirementsDefContext r) {
-        domain.requirements(requirements(r));
-      } else if (def instanceof PddlsGrammar.TypesDefContext t) {
-        domain.types(b.typedLists.names(t.typedNames()));
-      } else if (def instanceof PddlsGrammar.ConstantsDefContext c) {
-        domain.constants(b.typedLists.names(c.typedNames()));
-      } else if (def instanceof PddlsGrammar.PredicatesDefContext p) {
-        domain.predicates(predicates(p));
-      } else if (def instanceof PddlsGrammar.FunctionsDefContext f) {
-        domain.functions(b.typedLists.functions(f));
-      } else if (def instanceof PddlsGrammar.ConstraintsDefContext c) {
-        domain.constraints(b.formulas.goalOrEmpty(c.goalOrEmpty()));
-      } else if (def instanceof PddlsGrammar.ContextDefContext c) {
-        domain.context(b.contexts.context(c));
-      }
+      domainSection(domain, sections, (ParserRuleContext) section.getChild(0));
     }
     return domain.build();
   }
 
+  SectionTracker domainSections() {
+    return new SectionTracker(b, "domain", DOMAIN_ORDER);
+  }
+
+  SectionTracker problemSections() {
+    return new SectionTracker(b, "problem", PROBLEM_ORDER);
+  }
+
+  /** One section of a domain; the streaming parse calls this once per section, the tree walk above too. */
+  void domainSection(Domain.Builder domain, SectionTracker sections, ParserRuleContext def) {
+    if (def instanceof PddlsGrammar.ActionDefContext a) {
+      sections.enter("structures", b.span(def), true);
+      domain.structure(structures.action(a));
+      return;
+    }
+    if (def instanceof PddlsGrammar.DurativeActionDefContext a) {
+      sections.enter("structures", b.span(def), true);
+      domain.structure(structures.durativeAction(a));
+      return;
+    }
+    if (def instanceof PddlsGrammar.DerivedDefContext d) {
+      sections.enter("structures", b.span(def), true);
+      domain.structure(structures.derived(d));
+      return;
+    }
+    if (!sections.enter(keyword(def).getText(), b.span(def), false)) {
+      return;
+    }
+    if (def instanceof PddlsGrammar.RequirementsDefContext r) {
+      domain.requirements(requirements(r));
+    } else if (def instanceof PddlsGrammar.TypesDefContext t) {
+      domain.types(b.typedLists.names(t.typedNames()));
+    } else if (def instanceof PddlsGrammar.ConstantsDefContext c) {
+      domain.constants(b.typedLists.names(c.typedNames()));
+    } else if (def instanceof PddlsGrammar.PredicatesDefContext p) {
+      domain.predicates(predicates(p));
+    } else if (def instanceof PddlsGrammar.FunctionsDefContext f) {
+      domain.functions(b.typedLists.functions(f));
+    } else if (def instanceof PddlsGrammar.ConstraintsDefContext c) {
+      domain.constraints(b.formulas.goalOrEmpty(c.goalOrEmpty()));
+    } else if (def instanceof PddlsGrammar.ContextDefContext c) {
+      domain.context(b.contexts.context(c));
+    }
+  }
+
   private Problem problem(PddlsGrammar.ProblemContext ctx) {
     Problem.Builder problem = Problem.builder(b.name(ctx.name().getStart()), "").span(b.span(ctx));
-    SectionTracker sections = new SectionTracker(b, "problem", PROBLEM_ORDER);
+    SectionTracker sections = problemSections();
     for (PddlsGrammar.ProblemSectionContext section : ctx.problemSection()) {
-      ParserRuleContext def = (ParserRuleContext) section.getChild(0);
-      if (!sections.enter(keyword(def).getText(), b.span(def), false)) {
-        continue;
-      }
-      if (def instanceof PddlsGrammar.DomainRefContext d) {
-        problem.domain(b.name(d.name().getStart()));
-      } else if (def instanceof PddlsGrammar.RequirementsDefContext r) {
-        problem.requirements(requirements(r));
-      } else if (def instanceof PddlsGrammar.ObjectsDefContext o) {
-        problem.objects(b.typedLists.names(o.typedNames()));
-      } else if (def instanceof PddlsGrammar.InitDefContext i) {
-        problem.init(b.init.all(i));
-      } else if (def instanceof PddlsGrammar.GoalDefContext g) {
-        problem.goal(b.formulas.goalOrEmpty(g.goalOrEmpty()));
-      } else if (def instanceof PddlsGrammar.ConstraintsDefContext c) {
-        problem.constraints(b.formulas.goalOrEmpty(c.goalOrEmpty()));
-      } else if (def instanceof PddlsGrammar.MetricDefContext m) {
-        problem.metric(metric(m));
-      } else if (def instanceof PddlsGrammar.LengthDefContext l) {
-        problem.length(length(l));
-      } else if (def instanceof PddlsGrammar.ContextDefContext c) {
-        problem.context(b.contexts.context(c));
-      }
+      problemSection(problem, sections, (ParserRuleContext) section.getChild(0));
     }
+    requireDomain(sections, ctx.name().getStart(), b.span(ctx));
+    return problem.build();
+  }
+
+  /** One section of a problem; the streaming parse calls this once per section, the tree walk above too. */
+  void problemSection(Problem.Builder problem, SectionTracker sections, ParserRuleContext def) {
+    if (!sections.enter(keyword(def).getText(), b.span(def), false)) {
+      return;
+    }
+    if (def instanceof PddlsGrammar.DomainRefContext d) {
+      problem.domain(b.name(d.name().getStart()));
+    } else if (def instanceof PddlsGrammar.RequirementsDefContext r) {
+      problem.requirements(requirements(r));
+    } else if (def instanceof PddlsGrammar.ObjectsDefContext o) {
+      problem.objects(b.typedLists.names(o.typedNames()));
+    } else if (def instanceof PddlsGrammar.InitDefContext i) {
+      problem.init(b.init.all(i));
+    } else if (def instanceof PddlsGrammar.GoalDefContext g) {
+      problem.goal(b.formulas.goalOrEmpty(g.goalOrEmpty()));
+    } else if (def instanceof PddlsGrammar.ConstraintsDefContext c) {
+      problem.constraints(b.formulas.goalOrEmpty(c.goalOrEmpty()));
+    } else if (def instanceof PddlsGrammar.MetricDefContext m) {
+      problem.metric(metric(m));
+    } else if (def instanceof PddlsGrammar.LengthDefContext l) {
+      problem.length(length(l));
+    } else if (def instanceof PddlsGrammar.ContextDefContext c) {
+      problem.context(b.contexts.context(c));
+    }
+  }
+
+  /** The end of a problem: it must have named its domain. */
+  void requireDomain(SectionTracker sections, Token name, org.pddls.core.model.SourceSpan problemSpan) {
     if (!sections.has(":domain")) {
-      Token name = ctx.name().getStart();
       b.error(
-          b.span(ctx),
+          problemSpan,
           "missing-domain",
           "problem '" + name.getText() + "' names no domain",
           "add (:domain NAME) after (problem " + name.getText() + ")");
     }
-    return problem.build();
   }
 
   /** The section keyword: the token after the '('. */

@@ -2,6 +2,7 @@ package org.pddls.core.parser.internal;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.antlr.v4.runtime.Token;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.FluentAssignment;
 import org.pddls.core.model.InitElement;
@@ -11,6 +12,7 @@ import org.pddls.core.model.Term;
 import org.pddls.core.model.TimedLiteral;
 import org.pddls.core.parser.antlr.PddlsGrammar;
 import org.pddls.core.parser.antlr.PddlsGrammarBaseVisitor;
+import org.pddls.core.parser.antlr.PddlsLexer;
 
 /** The elements of {@code :init}; the hot path of big problems, so no detours. */
 final class InitBuilder extends PddlsGrammarBaseVisitor<InitElement> {
@@ -49,6 +51,38 @@ final class InitBuilder extends PddlsGrammarBaseVisitor<InitElement> {
   @Override
   public InitElement visitInitTimed(PddlsGrammar.InitTimedContext ctx) {
     return new TimedLiteral(b.number(ctx.NUMBER().getSymbol()), ctx.initElement().accept(this), b.span(ctx));
+  }
+
+  /**
+   * The overwhelmingly common init element, a plain atom {@code ( headName name* )} with nothing nested:
+   * exactly the grammar's {@code initPositive}/{@code initAtom} alternative (no other alternative of
+   * {@code initElement} starts with a headName token and has names only), built straight from the tokens
+   * of one element. Null for anything else, which then goes through the grammar.
+   */
+  Atom plainAtom(List<Token> tokens) {
+    int n = tokens.size();
+    if (n < 3
+        || tokens.get(0).getType() != PddlsLexer.LP
+        || tokens.get(n - 1).getType() != PddlsLexer.RP
+        || !TokenSets.isHeadName(tokens.get(1).getType())) {
+      return null;
+    }
+    for (int i = 2; i < n - 1; i++) {
+      if (!TokenSets.isName(tokens.get(i).getType())) {
+        return null;
+      }
+    }
+    List<Term> args;
+    if (n == 3) {
+      args = List.of();
+    } else {
+      args = new ArrayList<>(n - 3);
+      for (int i = 2; i < n - 1; i++) {
+        Token t = tokens.get(i);
+        args.add(new ObjectName(b.name(t), b.span(t)));
+      }
+    }
+    return new Atom(b.name(tokens.get(1)), args, b.spans.between(tokens.get(0), tokens.get(n - 1)));
   }
 
   private Atom atom(PddlsGrammar.InitAtomContext ctx) {

@@ -24,8 +24,9 @@ import org.pddls.core.parser.antlr.PddlsGrammar;
 import org.pddls.core.parser.antlr.PddlsLexer;
 
 /**
- * One parse, start to end: read and decode, lex, pre-scan, parse (fast SLL first, full LL with error
- * reporting only when that fails), build the model. Every problem becomes a diagnostic and, at the end of
+ * One parse, start to end: read and decode, then the streaming parse ({@link StreamingParse}: linear, one
+ * section at a time) and, only when that gives up on bad input, the classic one: lex, pre-scan, parse (fast
+ * SLL first, full LL with error reporting only when that fails), build the model. Every problem becomes a diagnostic and, at the end of
  * the pass, a {@link SyntaxException}; nothing else leaves.
  */
 public final class ParserEngine {
@@ -90,6 +91,25 @@ public final class ParserEngine {
 
   private PddlDocument parseText(String text, Spans spans, DiagnosticCollector collector) {
     CodePointCharStream chars = CharStreams.fromString(text, spans.file());
+    // Token indexes count code points; they are char indexes into text when it has no surrogate pairs.
+    String source = chars.size() == text.length() ? text : null;
+    StreamingParse streaming = new StreamingParse(chars, source, spans, settings);
+    PddlDocument streamed = streaming.parse();
+    if (streamed != null) {
+      streaming.replayDiagnostics(collector);
+      collector.throwIfErrors();
+      return streamed;
+    }
+    return parseClassic(chars, source, spans, collector);
+  }
+
+  /**
+   * The whole file at once: all tokens, the pre-scan, one parse tree. Only for input the streaming parse
+   * gave up on (it has an error, or is pathological), so its job is the best diagnostics, not speed.
+   */
+  private PddlDocument parseClassic(
+      CodePointCharStream chars, String source, Spans spans, DiagnosticCollector collector) {
+    chars.seek(0);
     PddlsLexer lexer = new PddlsLexer(chars);
     lexer.removeErrorListeners();
     SyntaxErrorListener listener = new SyntaxErrorListener(spans, collector);
@@ -106,9 +126,17 @@ public final class ParserEngine {
     PddlsGrammar.DocumentContext tree = parseTree(tokens, listener);
     collector.throwIfErrors();
 
-    PddlDocument document = new DocumentBuilder(new Builders(spans, collector, settings)).document(tree);
+    PddlDocument document = new DocumentBuilder(new Builders(spans, collector, settings, source)).document(tree);
     collector.throwIfErrors();
     return document;
+  }
+
+  /** The classic parse alone (package-private): tests hold the streaming parse to it. */
+  PddlDocument parseClassic(String text, String sourceName, ErrorHandler handler) {
+    DiagnosticCollector collector = collector(handler);
+    Spans spans = new Spans(sourceName);
+    CodePointCharStream chars = CharStreams.fromString(text, sourceName);
+    return parseClassic(chars, chars.size() == text.length() ? text : null, spans, collector);
   }
 
   /** SLL with bail-out is right for nearly all input and much faster; LL gives the real error messages. */

@@ -76,6 +76,52 @@ final class TypedListBuilder {
     return result;
   }
 
+  /**
+   * Whether {@code tokens[from, to)} is a typed list of names and {@code - name} only (no {@code either}):
+   * what big {@code :objects} sections are, and what {@link #plainNames} builds without a parse tree.
+   */
+  static boolean isPlain(List<Token> tokens, int from, int to) {
+    for (int i = from; i < to; i++) {
+      int type = tokens.get(i).getType();
+      if (type == PddlsLexer.MINUS) {
+        if (++i >= to || !TokenSets.isName(tokens.get(i).getType())) {
+          return false;
+        }
+      } else if (!TokenSets.isName(type)) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /** The grouping of {@link #group} over a plain list (see {@link #isPlain}), straight from the tokens. */
+  List<TypedName> plainNames(List<Token> tokens, int from, int to) {
+    List<TypedName> result = new ArrayList<>(to - from);
+    int pendingFrom = 0;
+    for (int i = from; i < to; i++) {
+      Token t = tokens.get(i);
+      if (t.getType() != PddlsLexer.MINUS) {
+        result.add(new TypedName(b.name(t), null, b.span(t)));
+        continue;
+      }
+      Token typeName = tokens.get(++i);
+      Type type = new Type.Primitive(b.name(typeName));
+      if (pendingFrom == result.size()) {
+        b.quirk(
+            b.span(t),
+            "typed-list",
+            "'- " + typeName.getText() + "' has no names before it",
+            "write the names of this type before the '-'");
+      }
+      for (int k = pendingFrom; k < result.size(); k++) {
+        TypedName n = result.get(k);
+        result.set(k, new TypedName(n.name(), type, n.span()));
+      }
+      pendingFrom = result.size();
+    }
+    return result;
+  }
+
   /** {@code (f ?x - t) (g) - number (h) - location}: the same grouping over function skeletons. */
   List<FunctionDeclaration> functions(PddlsGrammar.FunctionsDefContext ctx) {
     List<FunctionDeclaration> result = new ArrayList<>();

@@ -23,16 +23,6 @@ public final class JsonDocumentFormat implements DocumentFormat {
   }
 
   @Override
-  public boolean canRead() {
-    return true;
-  }
-
-  @Override
-  public boolean canWrite() {
-    return true;
-  }
-
-  @Override
   public PddlDocument read(Path file, ErrorHandler handler) {
     return json.read(file, handler);
   }

@@ -29,16 +29,6 @@ public final class JsonLdDocumentFormat implements DocumentFormat {
   }
 
   @Override
-  public boolean canRead() {
-    return true;
-  }
-
-  @Override
-  public boolean canWrite() {
-    return true;
-  }
-
-  @Override
   public PddlDocument read(Path file, ErrorHandler handler) {
     return json.read(file, handler);
   }

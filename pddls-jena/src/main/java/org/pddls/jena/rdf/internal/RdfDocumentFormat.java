@@ -34,16 +34,6 @@ abstract class RdfDocumentFormat implements DocumentFormat {
   }
 
   @Override
-  public boolean canRead() {
-    return true;
-  }
-
-  @Override
-  public boolean canWrite() {
-    return true;
-  }
-
-  @Override
   public PddlDocument read(Path file, ErrorHandler handler) {
     Model model = rdf.readRdf(file, lang, handler);
     return rdf.fromRdf(model, file.toString(), handler);

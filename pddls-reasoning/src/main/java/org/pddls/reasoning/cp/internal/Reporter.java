@@ -1,0 +1,48 @@
+package org.pddls.reasoning.cp.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.diag.Severity;
+import org.pddls.core.model.SourceSpan;
+
+/**
+ * Forwards diagnostics to the caller's handler and keeps them, so that a stage can finish its pass and then
+ * throw with every error, and return its warnings in its result.
+ */
+public final class Reporter implements ErrorHandler {
+
+  private final ErrorHandler downstream;
+  private final List<Diagnostic> all = new ArrayList<>();
+
+  public Reporter(ErrorHandler downstream) {
+    this.downstream = downstream == null ? ErrorHandler.silent() : downstream;
+  }
+
+  @Override
+  public void report(Diagnostic diagnostic) {
+    all.add(diagnostic);
+    downstream.report(diagnostic);
+  }
+
+  public void warning(String code, String message, String hint) {
+    report(Diagnostic.warning(SourceSpan.NONE, code, message, hint));
+  }
+
+  public void error(String code, String message, String hint) {
+    report(Diagnostic.error(SourceSpan.NONE, code, message, hint));
+  }
+
+  public List<Diagnostic> warnings() {
+    return all.stream().filter(d -> d.severity() == Severity.WARNING).toList();
+  }
+
+  public boolean hasErrors() {
+    return all.stream().anyMatch(d -> d.severity() != Severity.WARNING);
+  }
+
+  public List<Diagnostic> diagnostics() {
+    return List.copyOf(all);
+  }
+}

@@ -1,0 +1,88 @@
+package org.pddls.reasoning.cp.internal;
+
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.NodeFactory;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.reasoning.cp.ConditionalRule;
+import org.pddls.reasoning.cp.CpException;
+import org.pddls.reasoning.cp.CpResult;
+import org.pddls.reasoning.cp.CpSettings;
+import org.pddls.reasoning.cp.EstablishedFact;
+import org.pddls.reasoning.cp.PredicateSignature;
+import org.pddls.reasoning.cp.RuleForm;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/** One evaluation pass over a data graph: every rule is tried, then errors (if any) are thrown together. */
+public final class RuleEvaluation {
+
+  private static final Logger LOG = LoggerFactory.getLogger(RuleEvaluation.class);
+
+  private final CpSettings settings;
+  private final Graph data;
+  private final Map<String, PredicateSignature> signatures = new LinkedHashMap<>();
+  private final Reporter reporter;
+
+  public RuleEvaluation(
+      CpSettings settings, Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler) {
+    this.settings = settings;
+    this.data = data;
+    for (PredicateSignature s : signatures) {
+      this.signatures.put(s.iri(), s);
+    }
+    this.reporter = handler instanceof Reporter r ? r : new Reporter(handler);
+  }
+
+  public CpResult run(List<ConditionalRule> rules) {
+    Set<EstablishedFact> facts = new LinkedHashSet<>();
+    Map<String, Long> millis = new LinkedHashMap<>();
+    for (ConditionalRule rule : rules) {
+      long start = System.nanoTime();
+      List<EstablishedFact> found = evaluate(rule);
+      long ms = (System.nanoTime() - start) / 1_000_000;
+      millis.merge(rule.id(), ms, Long::sum);
+      LOG.debug("{}: {} facts in {} ms", rule.describe(), found.size(), ms);
+      facts.addAll(found);
+    }
+    if (reporter.hasErrors()) {
+      throw new CpException(reporter.diagnostics());
+    }
+    return new CpResult(List.copyOf(facts), rules, millis, reporter.warnings());
+  }
+
+  private List<EstablishedFact> evaluate(ConditionalRule rule) {
+    PredicateSignature signature =
+        signatures.getOrDefault(rule.predicate(), PredicateSignature.unknownArity(rule.predicate()));
+    if (rule.form() == RuleForm.SPARQL) {
+      return SparqlRuleRunner.run(rule, signature, data, settings, reporter);
+    }
+    Node shape = rule.body().contains(":")
+        ? NodeFactory.createURI(rule.body())
+        : NodeFactory.createBlankNode(rule.body());
+    Graph closure = ShapeClosure.of(data, shape);
+    String service = ShapeClosure.firstServiceQuery(closure);
+    if (service != null) {
+      reporter.error(Codes.SERVICE_REFUSED,
+          rule.describe() + " has a SPARQL query that calls SERVICE: federated queries are refused",
+          "rules run over the local knowledge base only");
+      return List.of();
+    }
+    if (ShapeClosure.hasRules(closure, shape)) {
+      if (signature.hasArity() && signature.arity() != 2) {
+        reporter.error(Codes.ARITY,
+            rule.describe() + " has SHACL-AF rules, which infer triples (binary facts), but the predicate has "
+                + signature.arity() + " arguments", "");
+        return List.of();
+      }
+      return ShaclRuleRunner.run(rule, shape, closure, data, settings, reporter);
+    }
+    return PairShapeRunner.run(rule, signature, shape, closure, data, settings, reporter);
+  }
+}

@@ -1,0 +1,133 @@
+package org.pddls.reasoning.cp.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.apache.jena.query.Query;
+import org.apache.jena.query.QueryFactory;
+import org.apache.jena.query.QueryParseException;
+import org.apache.jena.query.Syntax;
+import org.apache.jena.sparql.algebra.Algebra;
+import org.apache.jena.sparql.algebra.Op;
+import org.apache.jena.sparql.algebra.OpVisitorBase;
+import org.apache.jena.sparql.algebra.op.OpService;
+import org.apache.jena.sparql.algebra.walker.Walker;
+import org.apache.jena.sparql.expr.E_Function;
+import org.apache.jena.sparql.expr.ExprFunctionN;
+import org.apache.jena.sparql.expr.ExprVisitorBase;
+import org.apache.jena.sparql.function.scripting.ScriptFunction;
+import org.apache.jena.sparql.syntax.ElementService;
+import org.apache.jena.sparql.syntax.ElementVisitorBase;
+import org.apache.jena.sparql.syntax.ElementWalker;
+import org.apache.jena.update.UpdateFactory;
+
+/**
+ * Parses a rule's SPARQL text and refuses what a rule must not do: update, describe, call remote services or
+ * script functions. Nothing is executed here; an UPDATE is only parsed, to say what it is.
+ */
+final class SparqlCheck {
+
+  /** A parsed, allowed query, or the reason it is refused (a code and a message). */
+  record Outcome(Query query, String code, String message, String hint) {
+    boolean ok() {
+      return query != null;
+    }
+  }
+
+  private static final Pattern POSITION = Pattern.compile("\\s*at line (\\d+), column (\\d+)\\.?");
+
+  private SparqlCheck() {}
+
+  static Outcome check(String text, String ruleName) {
+    Query query;
+    try {
+      query = QueryFactory.create(text, Syntax.syntaxSPARQL_11);
+    } catch (QueryParseException e) {
+      if (parsesAsUpdate(text)) {
+        return refused(Codes.UPDATE_REFUSED,
+            ruleName + " is a SPARQL Update: refused, rules are read-only and nothing was changed",
+            "write a SELECT (one variable per argument), ASK or CONSTRUCT query");
+      }
+      // JavaCC's message names the offending token's position; the exception's fields may be the previous one.
+      String detail = firstLine(e.getMessage());
+      int line = e.getLine();
+      int column = e.getColumn();
+      Matcher m = POSITION.matcher(detail);
+      if (m.find()) {
+        line = Integer.parseInt(m.group(1));
+        column = Integer.parseInt(m.group(2));
+        detail = (detail.substring(0, m.start()) + detail.substring(m.end())).strip();
+      }
+      return refused(Codes.SPARQL_SYNTAX,
+          ruleName + ": SPARQL syntax error at line " + line + ", column " + column + " of the query: "
+              + detail,
+          "lines and columns count from the start of the literal");
+    } catch (RuntimeException e) {
+      return refused(Codes.SPARQL_SYNTAX, ruleName + ": bad SPARQL query: " + firstLine(e.getMessage()), "");
+    }
+    if (!(query.isSelectType() || query.isAskType() || query.isConstructType())) {
+      return refused(Codes.FORM_REFUSED,
+          ruleName + " is a " + query.queryType() + " query: only SELECT, ASK and CONSTRUCT establish facts", "");
+    }
+    List<String> services = new ArrayList<>();
+    List<String> scripts = new ArrayList<>();
+    ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
+      @Override
+      public void visit(ElementService el) {
+        services.add(name(el.getServiceNode()));
+      }
+    });
+    // The algebra walk also reaches EXISTS patterns and every expression (FILTER, BIND, SELECT expressions).
+    Op op = Algebra.compile(query);
+    Walker.walk(op, new OpVisitorBase() {
+      @Override
+      public void visit(OpService s) {
+        services.add(name(s.getService()));
+      }
+    }, new ExprVisitorBase() {
+      @Override
+      public void visit(ExprFunctionN f) {
+        if (f instanceof E_Function fn && fn.getFunctionIRI() != null
+            && ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
+          scripts.add(fn.getFunctionIRI());
+        }
+      }
+    });
+    if (!services.isEmpty()) {
+      return refused(Codes.SERVICE_REFUSED,
+          ruleName + " calls SERVICE " + services.get(0) + ": federated queries are refused",
+          "rules run over the local knowledge base only");
+    }
+    if (!scripts.isEmpty()) {
+      return refused(Codes.SCRIPT_REFUSED,
+          ruleName + " calls the script function <" + scripts.get(0) + ">: script functions are refused", "");
+    }
+    return new Outcome(query, "", "", "");
+  }
+
+  private static String name(org.apache.jena.graph.Node n) {
+    return n.isURI() ? "<" + n.getURI() + ">" : n.toString();
+  }
+
+  private static boolean parsesAsUpdate(String text) {
+    try {
+      UpdateFactory.create(text);
+      return true;
+    } catch (RuntimeException e) {
+      return false;
+    }
+  }
+
+  private static Outcome refused(String code, String message, String hint) {
+    return new Outcome(null, code, message, hint);
+  }
+
+  static String firstLine(String s) {
+    if (s == null) {
+      return "";
+    }
+    int nl = s.indexOf('\n');
+    return nl < 0 ? s : s.substring(0, nl);
+  }
+}

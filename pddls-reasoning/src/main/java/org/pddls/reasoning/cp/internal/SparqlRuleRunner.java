@@ -1,0 +1,117 @@
+package org.pddls.reasoning.cp.internal;
+
+import java.util.Iterator;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.Triple;
+import org.apache.jena.query.ARQ;
+import org.apache.jena.query.Query;
+import org.apache.jena.query.QueryCancelledException;
+import org.apache.jena.sparql.core.Var;
+import org.apache.jena.sparql.engine.binding.Binding;
+import org.apache.jena.sparql.exec.QueryExec;
+import org.apache.jena.sparql.exec.RowSet;
+import org.pddls.reasoning.cp.ConditionalRule;
+import org.pddls.reasoning.cp.CpSettings;
+import org.pddls.reasoning.cp.EstablishedFact;
+import org.pddls.reasoning.cp.PredicateSignature;
+
+/** Evaluates one SPARQL rule with Jena ARQ: read-only, no SERVICE, bounded in time and result size. */
+final class SparqlRuleRunner {
+
+  private SparqlRuleRunner() {}
+
+  static List<EstablishedFact> run(
+      ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, Reporter reporter) {
+    SparqlCheck.Outcome outcome = SparqlCheck.check(rule.body(), rule.describe());
+    if (!outcome.ok()) {
+      reporter.error(outcome.code(), outcome.message(), outcome.hint());
+      return List.of();
+    }
+    Query query = outcome.query();
+    if (!arityFits(rule, query, signature, reporter)) {
+      return List.of();
+    }
+    FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
+    try (QueryExec exec = QueryExec.graph(data)
+        .query(query)
+        .timeout(settings.timeout().toMillis(), TimeUnit.MILLISECONDS)
+        .set(ARQ.httpServiceAllowed, false)
+        .build()) {
+      if (query.isAskType()) {
+        if (exec.ask()) {
+          sink.add(List.of());
+        }
+      } else if (query.isSelectType()) {
+        collectRows(exec.select(), query.getProjectVars(), sink);
+      } else {
+        collectTriples(rule, exec.constructTriples(), sink, reporter);
+      }
+    } catch (FactSink.CapExceeded e) {
+      sink.capError();
+      return List.of();
+    } catch (QueryCancelledException e) {
+      reporter.error(Codes.TIMEOUT,
+          rule.describe() + " timed out after " + settings.timeout().toMillis() + " ms: nothing established",
+          "raise CpSettings.timeout or simplify the query");
+      return List.of();
+    } catch (RuntimeException e) {
+      reporter.error(Codes.FORM_REFUSED,
+          rule.describe() + " failed: " + SparqlCheck.firstLine(e.getMessage()), "");
+      return List.of();
+    }
+    return sink.facts();
+  }
+
+  private static boolean arityFits(
+      ConditionalRule rule, Query query, PredicateSignature signature, Reporter reporter) {
+    if (query.isSelectType() && query.isQueryResultStar()) {
+      reporter.error(Codes.ARITY, rule.describe() + " is SELECT *: the argument order is not defined",
+          "select one variable per argument, in argument order");
+      return false;
+    }
+    int given = query.isAskType() ? 0 : query.isConstructType() ? 2 : query.getProjectVars().size();
+    if (signature.hasArity() && signature.arity() != given) {
+      String form = query.isAskType() ? "an ASK query (0-ary)"
+          : query.isConstructType() ? "a CONSTRUCT query (binary)"
+          : "a SELECT of " + given + " variable" + (given == 1 ? "" : "s");
+      reporter.error(Codes.ARITY,
+          rule.describe() + " is " + form + ", but the predicate has " + signature.arity() + " argument"
+              + (signature.arity() == 1 ? "" : "s"),
+          "SELECT one variable per argument in argument order; ASK for 0-ary; CONSTRUCT for binary");
+      return false;
+    }
+    return true;
+  }
+
+  private static void collectRows(RowSet rows, List<Var> vars, FactSink sink) {
+    while (rows.hasNext()) {
+      Binding b = rows.next();
+      sink.count();
+      sink.add(vars.stream().map(b::get).toList());
+    }
+  }
+
+  private static void collectTriples(
+      ConditionalRule rule, Iterator<Triple> triples, FactSink sink, Reporter reporter) {
+    long foreign = 0;
+    while (triples.hasNext()) {
+      Triple t = triples.next();
+      sink.count();
+      Node p = t.getPredicate();
+      if (p.isURI() && p.getURI().equals(rule.predicate())) {
+        sink.add(List.of(t.getSubject(), t.getObject()));
+      } else {
+        foreign++;
+      }
+    }
+    if (foreign > 0) {
+      reporter.warning(Codes.FOREIGN_TRIPLES,
+          rule.describe() + " constructed " + foreign + " triple" + (foreign == 1 ? "" : "s")
+              + " with another predicate: ignored",
+          "a rule establishes its own predicate only");
+    }
+  }
+}

@@ -1,0 +1,97 @@
+package org.pddls.reasoning.owl;
+
+import java.time.Duration;
+import java.util.Objects;
+
+/**
+ * How HermiT is run and what is materialized. Immutable; build with {@link #builder()}.
+ *
+ * @param timeout the longest one reasoning task (loading, classification, realization, one
+ *     materialization) may take; HermiT's own timeout and a watchdog that interrupts it
+ * @param explanationTimeout the time given to finding a justification of an inconsistency; after it the
+ *     error is reported without one
+ * @param checkProfile warn when the ontology is outside OWL 2 DL
+ * @param maxProfileWarnings how many OWL 2 DL violations are listed (the count is always given)
+ * @param classHierarchy materialize {@code rdfs:subClassOf} between named classes (transitive closure,
+ *     without {@code owl:Thing}) and {@code owl:equivalentClass}
+ * @param propertyHierarchy materialize {@code rdfs:subPropertyOf} between named object properties and
+ *     {@code owl:equivalentProperty}
+ * @param propertyAssertions materialize object property assertions among the individuals asked for
+ */
+public record ReasonerSettings(
+    Duration timeout,
+    Duration explanationTimeout,
+    boolean checkProfile,
+    int maxProfileWarnings,
+    boolean classHierarchy,
+    boolean propertyHierarchy,
+    boolean propertyAssertions) {
+
+  public static final ReasonerSettings DEFAULT = builder().build();
+
+  public ReasonerSettings {
+    Objects.requireNonNull(timeout, "timeout");
+    Objects.requireNonNull(explanationTimeout, "explanationTimeout");
+    if (timeout.isNegative() || timeout.isZero()) {
+      throw new IllegalArgumentException("timeout must be positive: " + timeout);
+    }
+  }
+
+  public static Builder builder() {
+    return new Builder();
+  }
+
+  /** Builds {@link ReasonerSettings}; not thread-safe. */
+  public static final class Builder {
+    private Duration timeout = Duration.ofSeconds(60);
+    private Duration explanationTimeout = Duration.ofSeconds(10);
+    private boolean checkProfile = true;
+    private int maxProfileWarnings = 5;
+    private boolean classHierarchy = true;
+    private boolean propertyHierarchy = true;
+    private boolean propertyAssertions = true;
+
+    private Builder() {}
+
+    public Builder timeout(Duration value) {
+      this.timeout = value;
+      return this;
+    }
+
+    public Builder explanationTimeout(Duration value) {
+      this.explanationTimeout = value;
+      return this;
+    }
+
+    public Builder checkProfile(boolean value) {
+      this.checkProfile = value;
+      return this;
+    }
+
+    public Builder maxProfileWarnings(int value) {
+      this.maxProfileWarnings = value;
+      return this;
+    }
+
+    public Builder classHierarchy(boolean value) {
+      this.classHierarchy = value;
+      return this;
+    }
+
+    public Builder propertyHierarchy(boolean value) {
+      this.propertyHierarchy = value;
+      return this;
+    }
+
+    public Builder propertyAssertions(boolean value) {
+      this.propertyAssertions = value;
+      return this;
+    }
+
+    public ReasonerSettings build() {
+      return new ReasonerSettings(
+          timeout, explanationTimeout, checkProfile, maxProfileWarnings, classHierarchy,
+          propertyHierarchy, propertyAssertions);
+    }
+  }
+}

@@ -1,0 +1,198 @@
+package org.pddls.reasoning.owl.internal;
+
+import java.time.Duration;
+import java.util.Collection;
+import java.util.Collections;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.Callable;
+import java.util.stream.Collectors;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.sparql.graph.GraphReadOnly;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.internal.Graphs;
+import org.pddls.reasoning.kb.internal.OfflineOwlApi;
+import org.pddls.reasoning.owl.OwlInferences;
+import org.pddls.reasoning.owl.ReasonerSettings;
+import org.semanticweb.HermiT.Configuration;
+import org.semanticweb.HermiT.Reasoner;
+import org.semanticweb.owlapi.model.IRI;
+import org.semanticweb.owlapi.model.OWLAxiom;
+import org.semanticweb.owlapi.model.OWLNamedIndividual;
+import org.semanticweb.owlapi.model.OWLOntology;
+import org.semanticweb.owlapi.model.OWLOntologyManager;
+import org.semanticweb.owlapi.model.parameters.Imports;
+import org.semanticweb.owlapi.reasoner.InferenceType;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * One HermiT reasoner over one knowledge base's ontology, classified and realized once. Extra facts are
+ * added to that ontology and HermiT is flushed; only the difference to the previous call's facts is
+ * applied, so a control loop whose scene changes a little sends HermiT a little. The base axioms are never
+ * removed.
+ */
+public final class WarmReasoner implements OwlInferences {
+
+  private static final Logger LOG = LoggerFactory.getLogger(WarmReasoner.class);
+
+  private final KnowledgeBase kb;
+  private final ReasonerSettings settings;
+  private final OWLOntologyManager manager;
+  private final OWLOntology ontology;
+  private final Set<OWLAxiom> baseAxioms;
+  private final Reasoner reasoner;
+  private final Map<String, Duration> timings;
+  private Set<OWLAxiom> currentExtra = Set.of();
+  private Graph baseInferred;
+
+  private WarmReasoner(KnowledgeBase kb, ReasonerSettings settings, OWLOntologyManager manager,
+      OWLOntology ontology, Reasoner reasoner, Map<String, Duration> timings) {
+    this.kb = kb;
+    this.settings = settings;
+    this.manager = manager;
+    this.ontology = ontology;
+    this.baseAxioms = ontology.axioms().collect(Collectors.toUnmodifiableSet());
+    this.reasoner = reasoner;
+    this.timings = Collections.unmodifiableMap(timings);
+  }
+
+  public static WarmReasoner prepare(KnowledgeBase kb, ReasonerSettings settings, ErrorHandler handler) {
+    Map<String, Duration> timings = new LinkedHashMap<>();
+    OWLOntologyManager manager = OfflineOwlApi.manager();
+    OWLOntology ontology =
+        timed(timings, "bridge", () -> OntologyBridge.toOntology(manager, kb.graph(), Collections.emptyIterator()));
+    if (settings.checkProfile()) {
+      timed(timings, "profile", () -> {
+        ProfileCheck.warn(ontology, settings.maxProfileWarnings(), handler);
+        return null;
+      });
+    }
+    Configuration c = new Configuration();
+    c.individualTaskTimeout = settings.timeout().toMillis();
+    c.throwInconsistentOntologyException = false;
+    c.ignoreUnsupportedDatatypes = true;
+    c.bufferChanges = true;
+    Reasoner[] holder = new Reasoner[1];
+    Runnable interrupt = () -> {
+      if (holder[0] != null) {
+        holder[0].interrupt();
+      }
+    };
+    Reasoner reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings.timeout(), interrupt,
+        () -> new Reasoner(c, ontology)));
+    holder[0] = reasoner;
+    boolean consistent = timed(timings, "consistency",
+        () -> Watchdog.run("consistency check", settings.timeout(), reasoner::interrupt, reasoner::isConsistent));
+    if (!consistent) {
+      reasoner.dispose();
+      throw Explainer.inconsistent(ontology, kb, null, settings.explanationTimeout());
+    }
+    timed(timings, "classify", () -> Watchdog.run("classification", settings.timeout(), reasoner::interrupt, () -> {
+      reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.OBJECT_PROPERTY_HIERARCHY);
+      return null;
+    }));
+    timed(timings, "realize", () -> Watchdog.run("realization", settings.timeout(), reasoner::interrupt, () -> {
+      reasoner.precomputeInferences(InferenceType.CLASS_ASSERTIONS);
+      return null;
+    }));
+    LOG.debug("HermiT prepared {} axioms: {}", ontology.getAxiomCount(), timings);
+    return new WarmReasoner(kb, settings, manager, ontology, reasoner, timings);
+  }
+
+  @Override
+  public synchronized Graph inferred() {
+    if (baseInferred == null) {
+      baseInferred = new GraphReadOnly(inferFor(null, null));
+    }
+    return baseInferred;
+  }
+
+  @Override
+  public synchronized Graph infer(Graph extraAssertions, Collection<String> individualIris) {
+    return inferFor(extraAssertions, individualIris);
+  }
+
+  @Override
+  public synchronized Graph materialize(Graph data) {
+    Graph extra = Graphs.newGraph();
+    Graph asserted = kb.graph();
+    data.find().forEachRemaining(t -> {
+      if (!asserted.contains(t)) {
+        extra.add(t);
+      }
+    });
+    return inferFor(extra, null);
+  }
+
+  @Override
+  public Map<String, Duration> timings() {
+    return timings;
+  }
+
+  /** Null individuals: every named individual of the ontology with the extra facts. */
+  private Graph inferFor(Graph extra, Collection<String> individualIris) {
+    Set<OWLAxiom> wanted = extra == null || extra.isEmpty()
+        ? Set.of()
+        : OntologyBridge.axiomsOf(manager, ontology, extra).stream()
+            .filter(a -> !baseAxioms.contains(a))
+            .collect(Collectors.toSet());
+    applyExtra(wanted);
+    boolean consistent = Watchdog.run("consistency check", settings.timeout(), reasoner::interrupt, reasoner::isConsistent);
+    if (!consistent) {
+      throw Explainer.inconsistent(ontology, kb, extra, settings.explanationTimeout());
+    }
+    Set<OWLNamedIndividual> individuals = individuals(individualIris);
+    Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), extra);
+    return Watchdog.run("materialization", settings.timeout(), reasoner::interrupt, () -> m.run(individuals));
+  }
+
+  private void applyExtra(Set<OWLAxiom> wanted) {
+    if (wanted.equals(currentExtra)) {
+      return;
+    }
+    Set<OWLAxiom> remove = new HashSet<>(currentExtra);
+    remove.removeAll(wanted);
+    Set<OWLAxiom> add = new HashSet<>(wanted);
+    add.removeAll(currentExtra);
+    manager.removeAxioms(ontology, remove.stream());
+    manager.addAxioms(ontology, add.stream());
+    currentExtra = Set.copyOf(wanted);
+    long start = System.nanoTime();
+    boolean incremental = reasoner.canProcessPendingChangesIncrementally();
+    Watchdog.run("update", settings.timeout(), reasoner::interrupt, () -> {
+      reasoner.flush();
+      reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.CLASS_ASSERTIONS);
+      return null;
+    });
+    LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms", add.size(), remove.size(),
+        incremental, (System.nanoTime() - start) / 1_000_000);
+  }
+
+  private Set<OWLNamedIndividual> individuals(Collection<String> iris) {
+    if (iris == null) {
+      return ontology.individualsInSignature(Imports.INCLUDED).collect(Collectors.toCollection(LinkedHashSet::new));
+    }
+    var df = manager.getOWLDataFactory();
+    return iris.stream().map(i -> df.getOWLNamedIndividual(IRI.create(i)))
+        .collect(Collectors.toCollection(LinkedHashSet::new));
+  }
+
+  private static <T> T timed(Map<String, Duration> timings, String step, Callable<T> work) {
+    long start = System.nanoTime();
+    try {
+      return work.call();
+    } catch (RuntimeException e) {
+      throw e;
+    } catch (Exception e) {
+      throw new IllegalStateException(e);
+    } finally {
+      timings.put(step, Duration.ofNanos(System.nanoTime() - start));
+    }
+  }
+
+}

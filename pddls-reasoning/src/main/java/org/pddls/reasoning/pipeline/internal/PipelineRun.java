@@ -1,0 +1,125 @@
+package org.pddls.reasoning.pipeline.internal;
+
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.GraphMemFactory;
+import org.apache.jena.graph.Triple;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.reasoning.cp.ConditionalPredicates;
+import org.pddls.reasoning.cp.CpResult;
+import org.pddls.reasoning.cp.EstablishedFact;
+import org.pddls.reasoning.cp.PredicateSignature;
+import org.pddls.reasoning.cp.internal.Reporter;
+import org.pddls.reasoning.pipeline.KnowledgeSource;
+import org.pddls.reasoning.pipeline.Materializer;
+import org.pddls.reasoning.pipeline.PipelineResult;
+import org.pddls.reasoning.pipeline.PipelineSettings;
+import org.pddls.reasoning.pipeline.Provenance;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/** One run of OWL → CP → OWL (→ CP → OWL ...): a working graph and its provenance ledger. */
+public final class PipelineRun {
+
+  private static final Logger LOG = LoggerFactory.getLogger(PipelineRun.class);
+
+  private final Materializer materializer;
+  private final PipelineSettings settings;
+  private final Reporter reporter;
+  private final Graph graph = GraphMemFactory.createDefaultGraph();
+  private final Map<Triple, Provenance> provenance = new LinkedHashMap<>();
+  private final Set<Triple> added = new LinkedHashSet<>();
+
+  public PipelineRun(Materializer materializer, PipelineSettings settings, ErrorHandler handler) {
+    this.materializer = materializer;
+    this.settings = settings;
+    this.reporter = new Reporter(handler);
+  }
+
+  public PipelineResult run(List<KnowledgeSource> sources, Collection<PredicateSignature> signatures) {
+    assertSources(sources);
+    materialize(0);
+    ConditionalPredicates cp = ConditionalPredicates.create(settings.cp());
+    Set<EstablishedFact> facts = new LinkedHashSet<>();
+    int maxRounds = settings.untilFixpoint() ? settings.maxRounds() : 1;
+    int round = 0;
+    boolean fixpoint = false;
+    while (round < maxRounds) {
+      round++;
+      CpResult result = cp.evaluate(graph, signatures, reporter);
+      int newFacts = 0;
+      int newTriples = 0;
+      for (EstablishedFact fact : result.facts()) {
+        if (facts.add(fact)) {
+          newFacts++;
+        }
+        Optional<Triple> triple = fact.toTriple();
+        if (triple.isPresent() && add(triple.get(),
+            new Provenance.Established(fact.predicate(), fact.rule().id(), round))) {
+          newTriples++;
+        }
+      }
+      LOG.debug("CP round {}: {} new facts, {} new triples", round, newFacts, newTriples);
+      if (newFacts == 0 && newTriples == 0) {
+        fixpoint = true;
+        break;
+      }
+      materialize(round);
+    }
+    if (settings.untilFixpoint() && !fixpoint) {
+      reporter.warning("cp-no-fixpoint",
+          "conditional predicates still established new facts after " + maxRounds + " rounds: stopped",
+          "raise PipelineSettings.maxRounds, or check for rules that create new nodes");
+    }
+    return new PipelineResult(
+        graph, added, provenance, new ArrayList<>(facts), round, fixpoint, reporter.warnings());
+  }
+
+  private void assertSources(List<KnowledgeSource> sources) {
+    Map<Triple, List<String>> bySource = new LinkedHashMap<>();
+    for (KnowledgeSource source : sources) {
+      source.graph().find().forEach(t -> {
+        List<String> names = bySource.computeIfAbsent(t, k -> new ArrayList<>(1));
+        if (!names.contains(source.name())) {
+          names.add(source.name());
+        }
+      });
+      graph.getPrefixMapping().setNsPrefixes(source.graph().getPrefixMapping());
+    }
+    bySource.forEach((t, names) -> {
+      graph.add(t);
+      provenance.put(t, new Provenance.Asserted(names));
+    });
+  }
+
+  private void materialize(int round) {
+    Graph inferred = materializer.infer(graph);
+    // Copy first: the inferred graph may be a view over the working graph.
+    List<Triple> triples = inferred.find().toList();
+    Provenance p = new Provenance.Inferred(materializer.name(), round);
+    int n = 0;
+    for (Triple t : triples) {
+      if (add(t, p)) {
+        n++;
+      }
+    }
+    LOG.debug("{} round {}: {} new triples", materializer.name(), round, n);
+  }
+
+  private boolean add(Triple t, Provenance p) {
+    if (graph.contains(t)) {
+      return false;
+    }
+    graph.add(t);
+    added.add(t);
+    provenance.put(t, p);
+    return true;
+  }
+}

@@ -1,0 +1,65 @@
+package org.pddls.reasoning.kb;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
+import org.pddls.core.diag.ErrorHandler;
+
+/** External entities are never read, and entity expansion fails fast, in every XML syntax. */
+class XmlSafetyTest {
+
+  private static final String SECRET = "TOP-SECRET-VALUE";
+
+  @TempDir Path dir;
+
+  @ParameterizedTest(name = "{0}: external entity not read")
+  @EnumSource(value = KnowledgeFormat.class, names = {"RDF_XML", "OWL_XML"})
+  void externalEntityIsNotRead(KnowledgeFormat format) throws IOException {
+    Path secret = Files.writeString(dir.resolve("secret.txt"), SECRET);
+    String doctype = "<!DOCTYPE r [<!ENTITY xxe SYSTEM \"" + secret.toUri() + "\">]>\n";
+    Path file = Files.writeString(dir.resolve("xxe." + format.extensions().get(0)), document(format, doctype, "&xxe;"));
+    KnowledgeException e = assertThrows(KnowledgeException.class, () -> load(file));
+    assertEquals("xml-unsafe", e.errors().get(0).code());
+    assertFalse(e.getMessage().contains(SECRET));
+  }
+
+  @ParameterizedTest(name = "{0}: billion laughs fails fast")
+  @EnumSource(value = KnowledgeFormat.class, names = {"RDF_XML", "OWL_XML"})
+  void billionLaughsFailsFast(KnowledgeFormat format) throws IOException {
+    StringBuilder doctype = new StringBuilder("<!DOCTYPE r [\n<!ENTITY lol0 \"lol\">\n");
+    for (int i = 1; i <= 9; i++) {
+      String prev = "&lol" + (i - 1) + ";";
+      doctype.append("<!ENTITY lol").append(i).append(" \"").append(prev.repeat(10)).append("\">\n");
+    }
+    doctype.append("]>\n");
+    Path file = Files.writeString(dir.resolve("lol." + format.extensions().get(0)), document(format, doctype.toString(), "&lol9;"));
+    assertTimeoutPreemptively(Duration.ofSeconds(10), () -> assertThrows(KnowledgeException.class, () -> load(file)));
+  }
+
+  private static KnowledgeBase load(Path file) {
+    return KnowledgeBase.builder().add(file).build(ErrorHandler.silent());
+  }
+
+  private static String document(KnowledgeFormat format, String doctype, String entity) {
+    if (format == KnowledgeFormat.RDF_XML) {
+      return "<?xml version=\"1.0\"?>\n" + doctype
+          + "<rdf:RDF xmlns:rdf=\"http://www.w3.org/1999/02/22-rdf-syntax-ns#\" xmlns:ex=\"http://example.org/kb#\">\n"
+          + "  <rdf:Description rdf:about=\"http://example.org/kb#a\"><ex:label>" + entity + "</ex:label></rdf:Description>\n"
+          + "</rdf:RDF>\n";
+    }
+    return "<?xml version=\"1.0\"?>\n" + doctype
+        + "<Ontology xmlns=\"http://www.w3.org/2002/07/owl#\" ontologyIRI=\"http://example.org/kb\">\n"
+        + "  <AnnotationAssertion><AnnotationProperty IRI=\"http://www.w3.org/2000/01/rdf-schema#label\"/>"
+        + "<IRI>http://example.org/kb#a</IRI><Literal>" + entity + "</Literal></AnnotationAssertion>\n"
+        + "</Ontology>\n";
+  }
+}

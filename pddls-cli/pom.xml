@@ -22,6 +22,11 @@
       <artifactId>pddls-jena</artifactId>
     </dependency>
     <dependency>
+      <!-- pddls ask: knowledge bases, HermiT and conditional predicates. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-reasoning</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

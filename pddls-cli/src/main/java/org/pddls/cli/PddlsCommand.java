@@ -30,7 +30,7 @@ import picocli.CommandLine.Spec;
       "Exit status of every command: 0 success, 2 bad input or usage, 3 no plan exists or found,"
           + " 1 internal error."
     },
-    subcommands = {CheckCommand.class, ConvertCommand.class, HelpCommand.class},
+    subcommands = {CheckCommand.class, ConvertCommand.class, AskCommand.class, HelpCommand.class},
     footerHeading = "%nExample:%n",
     footer = {
       "  pddls check domain.pddls problem.pddls",

@@ -4,6 +4,7 @@ import java.time.Duration;
 import java.util.Collection;
 import java.util.Map;
 import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Triple;
 
 /**
  * A knowledge base classified and realized by HermiT, kept warm for repeated questions (a control loop that
@@ -24,14 +25,25 @@ public interface OwlInferences {
   /**
    * What the knowledge base plus {@code extraAssertions} (a problem's facts: ABox triples in the knowledge
    * base's vocabulary) entails about the named {@code individualIris}: their types and sameAs, object
-   * property assertions between two of them, and the hierarchies. Not N² queries over the whole ABox: one
-   * HermiT question per (individual, object property). The extra triples do not stay: the next call starts
-   * from the knowledge base again (only the difference to the previous call is sent to HermiT).
+   * property assertions between two of them, and the hierarchies. The property assertions are decided pair by
+   * pair, never by enumerating a property over the whole ABox, unless the individuals are (nearly) all of the
+   * knowledge or too many (see the package documentation and {@link ReasonerSettings#maxPairQuestions()}).
+   * The extra triples do not stay: the next call starts from the knowledge base again (only the difference to
+   * the previous call is sent to HermiT).
    *
    * @throws InconsistentKnowledgeException if the extra facts contradict the knowledge
    * @throws ReasoningTimeoutException if it takes longer than the timeout
    */
-  Graph infer(Graph extraAssertions, Collection<String> individualIris);
+  default Graph infer(Graph extraAssertions, Collection<String> individualIris) {
+    return infer(extraAssertions, individualIris, null);
+  }
+
+  /**
+   * Like {@link #infer(Graph, Collection)}, with object property assertions only for {@code propertyIris}
+   * (e.g. the IRIs of a domain's binary predicates); null: every object property of the ontology. Types,
+   * sameAs and the hierarchies are not restricted.
+   */
+  Graph infer(Graph extraAssertions, Collection<String> individualIris, Collection<String> propertyIris);
 
   /**
    * The function the OWL → CP → OWL pipeline plugs in: {@code data} is the knowledge as the pipeline sees it
@@ -39,6 +51,26 @@ public interface OwlInferences {
    * for every named individual of the knowledge base and of {@code data}.
    */
   Graph materialize(Graph data);
+
+  /**
+   * {@link #materialize(Graph)} restricted like {@link #infer(Graph, Collection, Collection)}: inferences
+   * about {@code individualIris} only (null: every named individual) and object property assertions of
+   * {@code propertyIris} only (null: every object property).
+   */
+  Graph materialize(Graph data, Collection<String> individualIris, Collection<String> propertyIris);
+
+  /**
+   * Whether the knowledge base plus {@code extraAssertions} entails {@code fact}, its negation, or neither.
+   * {@code fact} is {@code a rdf:type C} (negation: {@code ClassAssertion(ObjectComplementOf(C), a)}) or
+   * {@code a p b} for an object property {@code p} (negation: {@code NegativeObjectPropertyAssertion(p, a,
+   * b)}); a {@code p} the ontology declares as something else than an object property is never entailed.
+   * Like {@link #infer}, the extra triples do not stay.
+   *
+   * @throws InconsistentKnowledgeException if the extra facts contradict the knowledge
+   * @throws ReasoningTimeoutException if it takes longer than the timeout
+   * @throws IllegalArgumentException if a node of {@code fact} is not an IRI
+   */
+  Entailment entailment(Graph extraAssertions, Triple fact);
 
   /** How long the steps of {@code prepare} took: bridge, profile, load, consistency, classify, realize. */
   Map<String, Duration> timings();

@@ -17,6 +17,10 @@ import java.util.Objects;
  * @param propertyHierarchy materialize {@code rdfs:subPropertyOf} between named object properties and
  *     {@code owl:equivalentProperty}
  * @param propertyAssertions materialize object property assertions among the individuals asked for
+ * @param maxPairQuestions the most candidate pairs (|S|² for S individuals asked for) decided one by one per
+ *     object property; beyond it HermiT enumerates the property's instances over the whole ABox instead
+ * @param enumerationShare when S holds at least this share (0..1] of the knowledge's named individuals,
+ *     the property is enumerated even below {@code maxPairQuestions} (the whole ABox is asked for anyway)
  */
 public record ReasonerSettings(
     Duration timeout,
@@ -25,7 +29,9 @@ public record ReasonerSettings(
     int maxProfileWarnings,
     boolean classHierarchy,
     boolean propertyHierarchy,
-    boolean propertyAssertions) {
+    boolean propertyAssertions,
+    long maxPairQuestions,
+    double enumerationShare) {
 
   public static final ReasonerSettings DEFAULT = builder().build();
 
@@ -34,6 +40,12 @@ public record ReasonerSettings(
     Objects.requireNonNull(explanationTimeout, "explanationTimeout");
     if (timeout.isNegative() || timeout.isZero()) {
       throw new IllegalArgumentException("timeout must be positive: " + timeout);
+    }
+    if (maxPairQuestions < 0) {
+      throw new IllegalArgumentException("maxPairQuestions must not be negative: " + maxPairQuestions);
+    }
+    if (!(enumerationShare > 0 && enumerationShare <= 1)) {
+      throw new IllegalArgumentException("enumerationShare must be in (0, 1]: " + enumerationShare);
     }
   }
 
@@ -50,6 +62,8 @@ public record ReasonerSettings(
     private boolean classHierarchy = true;
     private boolean propertyHierarchy = true;
     private boolean propertyAssertions = true;
+    private long maxPairQuestions = 10_000;
+    private double enumerationShare = 0.9;
 
     private Builder() {}
 
@@ -88,10 +102,21 @@ public record ReasonerSettings(
       return this;
     }
 
+    /** 0 always enumerates (HermiT's {@code getObjectPropertyValues} over the whole ABox). */
+    public Builder maxPairQuestions(long value) {
+      this.maxPairQuestions = value;
+      return this;
+    }
+
+    public Builder enumerationShare(double value) {
+      this.enumerationShare = value;
+      return this;
+    }
+
     public ReasonerSettings build() {
       return new ReasonerSettings(
           timeout, explanationTimeout, checkProfile, maxProfileWarnings, classHierarchy,
-          propertyHierarchy, propertyAssertions);
+          propertyHierarchy, propertyAssertions, maxPairQuestions, enumerationShare);
     }
   }
 }

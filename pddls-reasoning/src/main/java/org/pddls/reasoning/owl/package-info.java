@@ -17,6 +17,29 @@
  * between named classes, {@code rdfs:subPropertyOf}/{@code owl:equivalentProperty} between named object
  * properties. Data property values are not materialized.
  *
+ * <p><b>Object property assertions among a few individuals.</b> For the individuals S asked for (and the
+ * properties asked for: {@code infer(extra, individuals, propertyIris)}, null meaning all), each object
+ * property is materialized by one of two strategies:
+ * <ul>
+ *   <li><i>pairwise</i>, when |S|² ≤ {@link org.pddls.reasoning.owl.ReasonerSettings#maxPairQuestions()}
+ *       (default 10,000) and S is less than {@link org.pddls.reasoning.owl.ReasonerSettings#enumerationShare()}
+ *       (default 90 %) of the knowledge's named individuals: every candidate pair (a, b) ∈ S × S is one
+ *       question {@code isEntailed(ClassAssertion(ObjectSomeValuesFrom(p, ObjectOneOf(b)), a))}, one
+ *       HermiT tableau test over the ABox. Cost: |S|² × |properties| tests, each about one consistency check,
+ *       independent of how many instances p has elsewhere. (Asked as {@code ObjectPropertyAssertion(p, a, b)}
+ *       HermiT goes through its property instance manager, whose first use computes the known and possible
+ *       instances of every property over the whole ABox: measured, no cheaper than enumeration.) The OWL API
+ *       batches only "all of these axioms" ({@code isEntailed(Set)}), which cannot decide pairs one by one.
+ *       Candidates are pruned by necessary conditions only: a property no logical axiom mentions is skipped;
+ *       pairs already asserted are not asked; a named class asserted as domain (range) of p or of a
+ *       super-property must be among a's (b's) inferred types.
+ *   <li><i>enumeration</i> otherwise (and for {@code inferred()} and {@code materialize(data)}, which ask for
+ *       every individual): {@code getObjectPropertyValues(a, p)} per a ∈ S, for which HermiT computes every
+ *       instance of p in the ABox once — n² for a property like the stacking example's top chain — and then
+ *       answers from that cache. Cheaper per pair when S is most of the ABox, ruinous for a few individuals.
+ * </ul>
+ * Both give the same triples (tested). Figures: pddls-reasoning/README.md.
+ *
  * <p>{@code materialize(data)} is the pipeline's {@code Graph -> inferred Graph}: give it everything the
  * pipeline knows (asserted + established, with or without the knowledge base's own triples); it returns what
  * OWL adds, for every named individual. Errors: {@link

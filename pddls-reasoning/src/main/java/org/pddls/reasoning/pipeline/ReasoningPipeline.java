@@ -1,10 +1,12 @@
 package org.pddls.reasoning.pipeline;
 
+import java.util.ArrayList;
 import java.util.Collection;
 import java.util.List;
 import java.util.Objects;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.PredicateSignature;
+import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.pipeline.internal.PipelineRun;
 
 /**
@@ -49,5 +51,18 @@ public final class ReasoningPipeline {
   public PipelineResult run(
       List<KnowledgeSource> sources, Collection<PredicateSignature> signatures, ErrorHandler handler) {
     return new PipelineRun(materializer, settings, handler).run(sources, signatures);
+  }
+
+  /**
+   * Runs the pipeline over a knowledge base and more asserted graphs (a problem's facts): the knowledge
+   * base's documents are sources of their own ({@link KnowledgeSource#of(KnowledgeBase)}), so the
+   * provenance of an asserted triple names the files that assert it, as {@link KnowledgeBase#sourcesOf}.
+   * With {@link Materializers#hermit}, pass the knowledge base HermiT was prepared with.
+   */
+  public PipelineResult run(KnowledgeBase kb, List<KnowledgeSource> more,
+      Collection<PredicateSignature> signatures, ErrorHandler handler) {
+    List<KnowledgeSource> all = new ArrayList<>(KnowledgeSource.of(kb));
+    all.addAll(more);
+    return run(all, signatures, handler);
   }
 }

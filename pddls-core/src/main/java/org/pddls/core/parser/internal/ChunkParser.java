@@ -3,10 +3,9 @@ package org.pddls.core.parser.internal;
 import java.util.List;
 import java.util.function.Function;
 import org.antlr.v4.runtime.BailErrorStrategy;
-import org.antlr.v4.runtime.CommonTokenStream;
-import org.antlr.v4.runtime.ListTokenSource;
 import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
+import org.antlr.v4.runtime.TokenSource;
 import org.antlr.v4.runtime.atn.PredictionMode;
 import org.antlr.v4.runtime.misc.ParseCancellationException;
 import org.pddls.core.parser.antlr.PddlsGrammar;
@@ -19,14 +18,16 @@ import org.pddls.core.parser.antlr.PddlsGrammar;
 final class ChunkParser {
 
   private final PddlsGrammar parser = new PddlsGrammar(null);
+  private final TokenSource source;
 
-  ChunkParser() {
+  ChunkParser(TokenSource source) {
+    this.source = source;
     parser.removeErrorListeners();
     parser.setErrorHandler(new BailErrorStrategy());
   }
 
   <T extends ParserRuleContext> T parse(List<Token> tokens, Function<PddlsGrammar, T> rule) {
-    CommonTokenStream stream = new CommonTokenStream(new ListTokenSource(tokens));
+    TokenListStream stream = new TokenListStream(tokens, source);
     try {
       return attempt(stream, rule, PredictionMode.SLL);
     } catch (ParseCancellationException e) {
@@ -40,7 +41,7 @@ final class ChunkParser {
   }
 
   private <T extends ParserRuleContext> T attempt(
-      CommonTokenStream stream, Function<PddlsGrammar, T> rule, PredictionMode mode) {
+      TokenListStream stream, Function<PddlsGrammar, T> rule, PredictionMode mode) {
     parser.setTokenStream(stream);
     parser.getInterpreter().setPredictionMode(mode);
     T ctx = rule.apply(parser);

@@ -5,6 +5,8 @@ import java.util.List;
 import org.antlr.v4.runtime.Token;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.FluentAssignment;
+import org.pddls.core.model.FunctionTerm;
+import org.pddls.core.model.NumberLiteral;
 import org.pddls.core.model.InitElement;
 import org.pddls.core.model.Not;
 import org.pddls.core.model.ObjectName;
@@ -83,6 +85,45 @@ final class InitBuilder extends PddlsGrammarBaseVisitor<InitElement> {
       }
     }
     return new Atom(b.name(tokens.get(1)), args, b.spans.between(tokens.get(0), tokens.get(n - 1)));
+  }
+
+  /**
+   * The second most common init element, a numeric fluent's value {@code (= (headName name*) NUMBER)}:
+   * exactly the grammar's {@code initAssignment} with the {@code functionHead} alternative
+   * {@code LP headName term* RP} (names only: {@code nameTerm}) and a {@code numberExpression}, built as
+   * the visitors below build it. Null for anything else.
+   */
+  FluentAssignment plainAssignment(List<Token> tokens) {
+    int n = tokens.size();
+    if (n < 6
+        || tokens.get(0).getType() != PddlsLexer.LP
+        || tokens.get(1).getType() != PddlsLexer.EQ
+        || tokens.get(2).getType() != PddlsLexer.LP
+        || !TokenSets.isHeadName(tokens.get(3).getType())
+        || tokens.get(n - 3).getType() != PddlsLexer.RP
+        || tokens.get(n - 2).getType() != PddlsLexer.NUMBER
+        || tokens.get(n - 1).getType() != PddlsLexer.RP) {
+      return null;
+    }
+    for (int i = 4; i < n - 3; i++) {
+      if (!TokenSets.isName(tokens.get(i).getType())) {
+        return null;
+      }
+    }
+    List<Term> args;
+    if (n == 6) {
+      args = List.of();
+    } else {
+      args = new ArrayList<>(n - 7);
+      for (int i = 4; i < n - 3; i++) {
+        Token t = tokens.get(i);
+        args.add(new ObjectName(b.name(t), b.span(t)));
+      }
+    }
+    FunctionTerm head = new FunctionTerm(b.name(tokens.get(3)), args, b.spans.between(tokens.get(2), tokens.get(n - 3)));
+    Token number = tokens.get(n - 2);
+    return new FluentAssignment(
+        head, new NumberLiteral(b.number(number), b.span(number)), b.spans.between(tokens.get(0), tokens.get(n - 1)));
   }
 
   private Atom atom(PddlsGrammar.InitAtomContext ctx) {

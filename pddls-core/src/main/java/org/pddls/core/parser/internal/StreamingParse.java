@@ -6,7 +6,6 @@ import org.antlr.v4.runtime.CharStream;
 import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import org.pddls.core.diag.ErrorHandler;
-import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.InitElement;
 import org.pddls.core.model.PddlDocument;
@@ -22,7 +21,8 @@ import org.pddls.core.parser.antlr.PddlsLexer;
  * at a time (never a token list of the whole file), the document is cut into its top-level sections, each
  * parsed on its own and turned into its piece of the model before the next is read, and {@code :init} is
  * cut further into its elements, so no parse tree larger than one section (or one init element) ever
- * exists. Plain init atoms and plain typed lists are built straight from their tokens.
+ * exists. Plain init atoms and values ({@code (= (f a) 3)}) and plain typed lists are built straight from
+ * their tokens.
  *
  * <p>It handles the well-formed case only. At the first sign of trouble — a lexical-error token, nesting
  * deeper than the limit, unbalanced parentheses, a chunk that does not parse — it gives up and returns
@@ -48,7 +48,7 @@ final class StreamingParse {
   private final DiagnosticBuffer diagnostics = new DiagnosticBuffer();
   private final Builders b;
   private final DocumentBuilder documents;
-  private final ChunkParser chunks = new ChunkParser();
+  private final ChunkParser chunks;
   /** Parentheses open, counted as the pre-scan ({@link TokenScan}) counts them. */
   private int depth;
 
@@ -62,6 +62,7 @@ final class StreamingParse {
     this.maxDepth = settings.maxNestingDepth();
     this.b = new Builders(spans, diagnostics, settings, source);
     this.documents = new DocumentBuilder(b);
+    this.chunks = new ChunkParser(lexer);
   }
 
   /** The document, or null when the classic parse must run; then nothing has been reported. */
@@ -177,8 +178,11 @@ final class StreamingParse {
       element.clear();
       element.add(t);
       rest(element, depth - 1);
-      Atom atom = b.init.plainAtom(element);
-      elements.add(atom != null ? atom : chunks.parse(element, PddlsGrammar::initElement).accept(b.init));
+      InitElement plain = b.init.plainAtom(element);
+      if (plain == null) {
+        plain = b.init.plainAssignment(element);
+      }
+      elements.add(plain != null ? plain : chunks.parse(element, PddlsGrammar::initElement).accept(b.init));
     }
     depth--;
     int before = diagnostics.size();

@@ -94,6 +94,7 @@ class StreamingParseEquivalenceTest {
         "(define (domain d) (:action a :effect (and (p) :precondition (q))))",
         "(define (problem p) (:domain d) (:context (ex - <http://example.org/>) \"ctx.jsonld\") (:init (p a)))",
         "(define (problem p) (:domain d) (:init (p a)) (:init (q b) (= (f) 1)) (:goal (p a)))",
+        "(define (problem p) (:domain d) (:init (= (f) 3) (= (at a b) -1.5) (= (f a) b) (= (f ?x) 1) (= (f (g)) 2)))",
       })
   void inlineInputsReportTheSameDiagnostics(String text) {
     assertSameOutcome(text, "inline.pddl", LENIENT);

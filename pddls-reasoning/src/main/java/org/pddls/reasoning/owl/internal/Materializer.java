@@ -1,6 +1,8 @@
 package org.pddls.reasoning.owl.internal;
 
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
@@ -22,9 +24,9 @@ import org.semanticweb.owlapi.model.parameters.Imports;
 
 /**
  * Reads HermiT's answers into triples, keeping only those not asserted. Per individual: its types (all,
- * not only direct ones, without {@code owl:Thing}), its same individuals, and for each named object
- * property its values among the individuals asked for — |individuals| × |properties| questions, never the
- * N² pairs. Then the class and property hierarchies between named entities.
+ * not only direct ones, without {@code owl:Thing}), its same individuals; then the object property
+ * assertions among the individuals asked for (pair by pair or by enumeration: {@link PropertyAssertions});
+ * then the class and property hierarchies between named entities.
  */
 final class Materializer {
 
@@ -43,30 +45,43 @@ final class Materializer {
     this.extra = extra;
   }
 
-  Graph run(Set<OWLNamedIndividual> individuals) {
+  /**
+   * @param propertyIris the object properties whose assertions are materialized; null: all
+   * @param ontologyIndividuals how many named individuals the ontology (with the extra facts) has
+   */
+  Graph run(Set<OWLNamedIndividual> individuals, Set<String> propertyIris, long ontologyIndividuals) {
     List<OWLObjectProperty> properties =
         ontology.objectPropertiesInSignature(Imports.INCLUDED)
             .filter(p -> !p.isOWLTopObjectProperty() && !p.isOWLBottomObjectProperty())
             .collect(Collectors.toList());
-    // HermiT answers the first getObjectPropertyValues (or isEntailed) of a property by computing all its
-    // instances in the ABox, then from that cache: measured, one question per pair is no cheaper.
+    Map<OWLNamedIndividual, Set<OWLClass>> types = new HashMap<>();
     for (OWLNamedIndividual i : individuals) {
       checkInterrupted();
       Node s = node(i);
-      reasoner.getTypes(i, false).entities()
+      Set<OWLClass> ts = reasoner.getTypes(i, false).entities()
           .filter(c -> !c.isOWLThing())
-          .forEach(c -> add(s, RDF.type.asNode(), node(c)));
+          .collect(Collectors.toSet());
+      types.put(i, ts);
+      ts.forEach(c -> add(s, RDF.type.asNode(), node(c)));
       reasoner.getSameIndividuals(i).entities()
           .filter(j -> !j.equals(i))
           .forEach(j -> add(s, OWL.sameAs.asNode(), node(j)));
-      if (settings.propertyAssertions()) {
-        for (OWLObjectProperty p : properties) {
-          Node pn = node(p);
-          reasoner.getObjectPropertyValues(i, p).entities()
-              .filter(individuals::contains)
-              .forEach(j -> add(s, pn, node(j)));
-        }
-      }
+    }
+    if (settings.propertyAssertions()) {
+      List<OWLObjectProperty> wanted = propertyIris == null ? properties
+          : properties.stream().filter(p -> propertyIris.contains(p.getIRI().toString())).toList();
+      new PropertyAssertions(reasoner, ontology, settings, types,
+          (a, p, b) -> add(node(a), node(p), node(b)))
+          .run(wanted, individuals, ontologyIndividuals,
+              (a, p) -> {
+                checkInterrupted();
+                Node s = node(a);
+                Node pn = node(p);
+                reasoner.getObjectPropertyValues(a, p).entities()
+                    .filter(individuals::contains)
+                    .forEach(j -> add(s, pn, node(j)));
+              },
+              (a, p, b) -> isAsserted(Triple.create(node(a), node(p), node(b))));
     }
     if (settings.classHierarchy()) {
       classes();
@@ -106,9 +121,13 @@ final class Materializer {
 
   private void add(Node s, Node p, Node o) {
     Triple t = Triple.create(s, p, o);
-    if (!asserted.contains(t) && (extra == null || !extra.contains(t))) {
+    if (!isAsserted(t)) {
       out.add(t);
     }
+  }
+
+  private boolean isAsserted(Triple t) {
+    return asserted.contains(t) || (extra != null && extra.contains(t));
   }
 
   private static Node node(OWLEntity e) {

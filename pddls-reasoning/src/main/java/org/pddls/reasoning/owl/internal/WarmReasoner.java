@@ -11,11 +11,13 @@ import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Triple;
 import org.apache.jena.sparql.graph.GraphReadOnly;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.kb.internal.OfflineOwlApi;
+import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.OwlInferences;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.semanticweb.HermiT.Configuration;
@@ -107,18 +109,25 @@ public final class WarmReasoner implements OwlInferences {
   @Override
   public synchronized Graph inferred() {
     if (baseInferred == null) {
-      baseInferred = new GraphReadOnly(inferFor(null, null));
+      baseInferred = new GraphReadOnly(inferFor(null, null, null));
     }
     return baseInferred;
   }
 
   @Override
-  public synchronized Graph infer(Graph extraAssertions, Collection<String> individualIris) {
-    return inferFor(extraAssertions, individualIris);
+  public synchronized Graph infer(Graph extraAssertions, Collection<String> individualIris,
+      Collection<String> propertyIris) {
+    return inferFor(extraAssertions, individualIris, propertyIris);
   }
 
   @Override
   public synchronized Graph materialize(Graph data) {
+    return materialize(data, null, null);
+  }
+
+  @Override
+  public synchronized Graph materialize(Graph data, Collection<String> individualIris,
+      Collection<String> propertyIris) {
     Graph extra = Graphs.newGraph();
     Graph asserted = kb.graph();
     data.find().forEachRemaining(t -> {
@@ -126,7 +135,7 @@ public final class WarmReasoner implements OwlInferences {
         extra.add(t);
       }
     });
-    return inferFor(extra, null);
+    return inferFor(extra, individualIris, propertyIris);
   }
 
   @Override
@@ -134,8 +143,37 @@ public final class WarmReasoner implements OwlInferences {
     return timings;
   }
 
-  /** Null individuals: every named individual of the ontology with the extra facts. */
-  private Graph inferFor(Graph extra, Collection<String> individualIris) {
+  @Override
+  public synchronized Entailment entailment(Graph extraAssertions, Triple fact) {
+    OWLAxiom[] question = FactAxioms.of(manager.getOWLDataFactory(), ontology, fact);
+    useExtra(extraAssertions);
+    if (question == null) {
+      return Entailment.NOT_ENTAILED;
+    }
+    return Watchdog.run("entailment check", settings.timeout(), reasoner::interrupt, () -> {
+      if (reasoner.isEntailed(question[0])) {
+        return Entailment.ENTAILED;
+      }
+      return reasoner.isEntailed(question[1]) ? Entailment.CONTRADICTED : Entailment.NOT_ENTAILED;
+    });
+  }
+
+  /**
+   * Null individuals: every named individual of the ontology with the extra facts; null properties: every
+   * object property.
+   */
+  private Graph inferFor(Graph extra, Collection<String> individualIris, Collection<String> propertyIris) {
+    useExtra(extra);
+    Set<OWLNamedIndividual> individuals = individuals(individualIris);
+    Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
+    long all = individualIris == null ? individuals.size() : ontology.individualsInSignature(Imports.INCLUDED).count();
+    Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), extra);
+    return Watchdog.run("materialization", settings.timeout(), reasoner::interrupt,
+        () -> m.run(individuals, properties, all));
+  }
+
+  /** Makes the ontology the base plus {@code extra}, and checks that it is still consistent. */
+  private void useExtra(Graph extra) {
     Set<OWLAxiom> wanted = extra == null || extra.isEmpty()
         ? Set.of()
         : OntologyBridge.axiomsOf(manager, ontology, extra).stream()
@@ -146,9 +184,6 @@ public final class WarmReasoner implements OwlInferences {
     if (!consistent) {
       throw Explainer.inconsistent(ontology, kb, extra, settings.explanationTimeout());
     }
-    Set<OWLNamedIndividual> individuals = individuals(individualIris);
-    Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), extra);
-    return Watchdog.run("materialization", settings.timeout(), reasoner::interrupt, () -> m.run(individuals));
   }
 
   private void applyExtra(Set<OWLAxiom> wanted) {

@@ -9,7 +9,7 @@ import net.jqwik.api.Provide;
 import org.pddls.core.diag.SyntaxException;
 
 /** Whatever the input, the parser returns a model or throws a SyntaxException: nothing else escapes. */
-class ParserFuzzProperties {
+class ParserFuzzPropertiesTest {
 
   private static final List<String> TOKENS =
       List.of(

@@ -33,6 +33,7 @@ import org.pddls.core.parser.PddlParser;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.SymbolKind;
 import org.pddls.reasoning.cp.CpSettings;
+import org.pddls.reasoning.cp.CpVocabulary;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeSettings;
@@ -42,6 +43,7 @@ import org.pddls.reasoning.owl.OwlReasoner;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
 import org.pddls.reasoning.pipeline.KnowledgeSource;
+import org.pddls.reasoning.pipeline.Materializer;
 import org.pddls.reasoning.pipeline.Materializers;
 import org.pddls.reasoning.pipeline.PddlKnowledge;
 import org.pddls.reasoning.pipeline.PipelineResult;
@@ -180,9 +182,15 @@ final class AskCommand extends CliCommand {
     PipelineSettings settings = PipelineSettings.builder()
         .cp(CpSettings.builder().timeout(timeout).build())
         .build();
-    PipelineResult result = ReasoningPipeline.create(
-            Materializers.hermit(owl, individualsAsked(questions, problem, domain, names), propertiesAsked(questions)),
-            settings)
+    // A conditional predicate's rule may need any inferred fact, about any individual (the pegs' section
+    // shapes come from owl:hasValue): with rules, the first OWL step materializes everything. Without
+    // them, only the individuals and predicates asked matter, decided pair by pair.
+    boolean hasRules = kb.graph().contains(
+        Node.ANY, NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH), Node.ANY);
+    Materializer hermit = hasRules
+        ? Materializers.hermit(owl)
+        : Materializers.hermit(owl, individualsAsked(questions, problem, domain, names), propertiesAsked(questions));
+    PipelineResult result = ReasoningPipeline.create(hermit, settings)
         .run(kb, more, pddl == null ? List.of() : pddl.signatures(), reporter);
 
     Graph beyondKb = GraphMemFactory.createGraphMem2Basic();

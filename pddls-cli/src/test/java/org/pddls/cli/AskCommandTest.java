@@ -64,6 +64,22 @@ class AskCommandTest {
     assertEquals("entailed (on-table book): asserted in " + stacking("problem.pddls"), lines.get(2));
   }
 
+  /** The rule needs facts OWL infers about individuals nobody asked about (the section shapes). */
+  @Test
+  void paperPegsAndHolesEstablishesInsertableOverOwlInferences() {
+    String examples = Fixtures.root().resolve("../../../ontologies/examples/").normalize().toString();
+    CliRun r = CliRun.run("ask",
+        "--kb", examples + "/pegs-and-holes.ttl", "--kb", examples + "/pegs-and-holes-objects.ttl",
+        "--domain", Fixtures.path("pegs-and-holes", "domain.pddls"),
+        "--problem", Fixtures.path("pegs-and-holes", "problem.pddls"),
+        "(insertable CylindricalPillar_1 CylindricalHole_4)", "(insertable TriangularPillar_2 CylindricalHole_4)");
+    assertEquals(0, r.exitCode(), r::toString);
+    List<String> lines = r.out().lines().toList();
+    assertTrue(lines.get(0).startsWith("entailed (insertable CylindricalPillar_1 CylindricalHole_4):"
+        + " established by rule uri:cril/action/insertable"), r::toString);
+    assertTrue(lines.get(1).startsWith("not-entailed (insertable TriangularPillar_2 CylindricalHole_4)"), r::toString);
+  }
+
   @Test
   void seedDemo2EstablishesInsertableByItsSparqlRule() {
     Assumptions.assumeTrue(Files.isDirectory(SEED), "seed demo2 not found at " + SEED);

@@ -30,11 +30,14 @@ import picocli.CommandLine.Spec;
       "Exit status of every command: 0 success, 2 bad input or usage, 3 no plan exists or found,"
           + " 1 internal error."
     },
-    subcommands = {CheckCommand.class, ConvertCommand.class, AskCommand.class, HelpCommand.class},
+    subcommands = {
+      CheckCommand.class, ConvertCommand.class, AskCommand.class, ResolveCommand.class, HelpCommand.class
+    },
     footerHeading = "%nExample:%n",
     footer = {
       "  pddls check domain.pddls problem.pddls",
       "  pddls convert domain.pddls --to pddl -o domain.pddl",
+      "  pddls resolve --domain domain.pddls --problem problem.pddls --kb knowledge.ttl --out resolved/",
       "  pddls help convert"
     })
 public final class PddlsCommand implements Callable<Integer> {

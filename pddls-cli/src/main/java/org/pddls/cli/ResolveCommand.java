@@ -1,0 +1,238 @@
+package org.pddls.cli;
+
+import java.io.IOException;
+import java.io.OutputStreamWriter;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import org.pddls.core.diag.InputException;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.PddlDocument;
+import org.pddls.core.model.Problem;
+import org.pddls.core.parser.ParserSettings;
+import org.pddls.core.write.PddlWriter;
+import org.pddls.core.write.WriterSettings;
+import org.pddls.reasoning.cp.CpSettings;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.KnowledgeSettings;
+import org.pddls.reasoning.owl.ReasonerSettings;
+import org.pddls.reasoning.owl.ReasoningTimeoutException;
+import org.pddls.reasoning.pipeline.PipelineSettings;
+import org.pddls.resolver.Resolution;
+import org.pddls.resolver.ResolutionReport;
+import org.pddls.resolver.ResolvedProblemWriter;
+import org.pddls.resolver.Resolver;
+import org.pddls.resolver.ResolverSettings;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code pddls resolve --domain FILE... --problem FILE [--kb FILE]... [--out DIR]}: PDDLS domain(s) + problem
+ * + knowledge to one plain PDDL domain and problem that any planner reads, and {@code resolution.jsonld}.
+ */
+@Command(
+    name = "resolve",
+    mixinStandardHelpOptions = true,
+    description = {
+      "Resolve a PDDLS problem against knowledge into plain PDDL any planner reads.",
+      "The problem's objects and init facts are asserted into the knowledge; OWL (HermiT) -> conditional"
+          + " predicates (SPARQL, SHACL) -> OWL (HermiT) runs; every entailed fact of a predicate bound to"
+          + " an IRI is added to :init, grouped under a comment naming its origin; untyped objects get the"
+          + " most specific bound type the knowledge entails.",
+      "Names bound to one IRI, or to IRIs the knowledge proves equivalent, get one name; several domains"
+          + " merge into one, named after the domain the problem's (:domain ...) names.",
+      "PDDL is closed-world: a fact the knowledge does not entail is false for the planner; a fact whose"
+          + " negation the knowledge entails is an error.",
+      "With --out DIR: DIR/domain.pddl, DIR/problem.pddl, DIR/resolution.jsonld, all written or none;"
+          + " without: the problem on stdout. A summary goes to stderr (not with --quiet).",
+      "Exit status: 0 resolved, 2 bad input (unreadable or invalid file, conflicting domains, knowledge"
+          + " contradicting the problem, inconsistent knowledge, reasoning timeout), 1 internal error."
+    },
+    footerHeading = "%nExample:%n",
+    footer = {
+      "  pddls resolve --domain domain.pddls --problem problem.pddls \\",
+      "      --kb pegs-and-holes.ttl --kb pegs-and-holes-objects.ttl --out resolved/",
+      "  pddls resolve --domain vendor-a-domain.pddls --domain vendor-b-domain.pddls \\",
+      "      --problem problem.pddls --kb two-vendors-alignment.ttl"
+    })
+final class ResolveCommand extends CliCommand {
+
+  @Option(names = "--domain", paramLabel = "FILE", required = true,
+      description = "A PDDLS (or PDDL) domain (repeatable: several vendors' domains merge into one).")
+  List<Path> domainFiles = new ArrayList<>();
+
+  @Option(names = "--problem", paramLabel = "FILE", required = true, description = "The PDDLS problem.")
+  Path problemFile;
+
+  @Option(names = "--kb", paramLabel = "FILE", split = ",",
+      description = "Knowledge: Turtle, N-Triples, RDF/XML, JSON-LD, OWL functional, Manchester or OWL/XML"
+          + " (repeatable, or comma-separated). Imports come from --catalog.")
+  List<Path> kbFiles = new ArrayList<>();
+
+  @Option(names = "--out", paramLabel = "DIR",
+      description = "Write domain.pddl, problem.pddl and resolution.jsonld into DIR (created if needed).")
+  Path outDir;
+
+  @Option(names = "--import-objects",
+      description = "Also add the objects the knowledge knows (of a bound type) that the problem lacks.")
+  boolean importObjects;
+
+  @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
+  boolean quiet;
+
+  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
+      description = "Bound of each reasoning task and each rule (default: ${DEFAULT-VALUE}).")
+  long timeoutSeconds;
+
+  @Mixin ContextOptions contextOptions = new ContextOptions();
+
+  @Override
+  protected int run(Reporter reporter) {
+    if (timeoutSeconds <= 0) {
+      reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
+      return ExitCodes.BAD_INPUT;
+    }
+    if (outDir != null && Files.exists(outDir) && !Files.isDirectory(outDir)) {
+      reporter.error(outDir.toString(), "out-not-a-folder", "exists and is not a folder", "give a folder for --out");
+      return ExitCodes.BAD_INPUT;
+    }
+    Progress progress = new Progress(!quiet && System.console() != null);
+    progress.step("reading " + (domainFiles.size() + 1) + " files");
+    InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
+    List<Domain> domains = new ArrayList<>();
+    for (Path file : domainFiles) {
+      Domain d = read(input, file, Domain.class, reporter);
+      if (d != null) {
+        domains.add(d);
+      }
+    }
+    Problem problem = read(input, problemFile, Problem.class, reporter);
+    if (reporter.hasErrors()) {
+      return ExitCodes.BAD_INPUT;
+    }
+
+    Resolution resolution;
+    try {
+      progress.step("loading knowledge (" + kbFiles.size() + " file" + (kbFiles.size() == 1 ? "" : "s") + ")");
+      KnowledgeBase kb = knowledge(reporter);
+      progress.step("classifying and resolving");
+      Resolver resolver = Resolver.builder().knowledge(kb).settings(settings()).build(reporter);
+      resolution = resolver.resolve(domains, problem, reporter);
+    } catch (ReasoningTimeoutException e) {
+      e.diagnostics().forEach(d -> reporter.error("--timeout", d.code(), d.message(),
+          "raise --timeout (now " + timeoutSeconds + " s) or simplify the knowledge"));
+      return ExitCodes.BAD_INPUT;
+    }
+    if (reporter.hasErrors()) {
+      return ExitCodes.BAD_INPUT;
+    }
+    progress.step("writing");
+    ResolutionReport report = ResolutionReport.of(resolution);
+    if (outDir == null) {
+      ResolvedProblemWriter.create().write(resolution, out());
+    } else if (!writeAll(resolution, report, reporter)) {
+      return ExitCodes.BAD_INPUT;
+    }
+    progress.done();
+    if (!quiet) {
+      // Counts on lines of their own, prefixed like every other line of the tool; details indented below.
+      report.summary().forEach(line -> err().println(line.startsWith(" ") ? line : "pddls resolve: " + line));
+    }
+    return ExitCodes.OK;
+  }
+
+  private KnowledgeBase knowledge(Reporter reporter) {
+    if (kbFiles.isEmpty()) {
+      return KnowledgeBase.empty();
+    }
+    KnowledgeSettings.Builder ks = KnowledgeSettings.builder();
+    if (contextOptions.catalog != null) {
+      ks.catalog(contextOptions.catalog);
+    }
+    return KnowledgeBase.builder().settings(ks.build()).addAll(kbFiles).build(reporter);
+  }
+
+  private ResolverSettings settings() {
+    Duration timeout = Duration.ofSeconds(timeoutSeconds);
+    return ResolverSettings.builder()
+        .importObjects(importObjects)
+        .reasoner(ReasonerSettings.builder().timeout(timeout).build())
+        .pipeline(PipelineSettings.builder().cp(CpSettings.builder().timeout(timeout).build()).build())
+        .contexts(contextOptions.settings())
+        .build();
+  }
+
+  /** All three files or none: a failure to write is the user's to fix (a full disk, a read-only folder). */
+  private boolean writeAll(Resolution resolution, ResolutionReport report, Reporter reporter) {
+    try {
+      new AtomicDirectory(outDir)
+          .file("domain.pddl", out -> text(out, w -> PddlWriter.create(WriterSettings.PLAIN_PDDL)
+              .write(resolution.domain(), w)))
+          .file("problem.pddl", out -> text(out, w -> ResolvedProblemWriter.create().write(resolution, w)))
+          .file("resolution.jsonld", out -> text(out, report::writeJsonLd))
+          .commit();
+      return true;
+    } catch (IOException | java.io.UncheckedIOException e) {
+      reporter.error(outDir.toString(), "cannot-write", "cannot write: " + e.getMessage(), "check the folder");
+      return false;
+    }
+  }
+
+  @FunctionalInterface
+  private interface TextContent {
+    void writeTo(Writer out) throws IOException;
+  }
+
+  private static void text(java.io.OutputStream out, TextContent content) throws IOException {
+    Writer w = new OutputStreamWriter(out, StandardCharsets.UTF_8);
+    content.writeTo(w);
+    w.flush();
+  }
+
+  private static <T extends PddlDocument> T read(InputFiles input, Path file, Class<T> kind, Reporter reporter) {
+    try {
+      PddlDocument d = input.read(file, reporter);
+      if (kind.isInstance(d)) {
+        return kind.cast(d);
+      }
+      reporter.error(file.toString(), "wrong-kind",
+          "is a " + (d instanceof Domain ? "domain" : "problem") + ", not a " + kind.getSimpleName().toLowerCase(),
+          kind == Domain.class ? "give it with --problem" : "give it with --domain");
+    } catch (InputException e) {
+      reporter.report(e);
+    }
+    return null;
+  }
+
+  /** Stage lines on a terminal's stderr, with their time; nothing at all otherwise. */
+  private final class Progress {
+    private final boolean shown;
+    private final long start = System.nanoTime();
+
+    Progress(boolean shown) {
+      this.shown = shown;
+    }
+
+    void step(String what) {
+      if (shown) {
+        err().printf(java.util.Locale.ROOT, "pddls resolve: [%5.1f s] %s...%n", seconds(), what);
+        err().flush();
+      }
+    }
+
+    void done() {
+      if (shown) {
+        err().printf(java.util.Locale.ROOT, "pddls resolve: [%5.1f s] done%n", seconds());
+      }
+    }
+
+    private double seconds() {
+      return (System.nanoTime() - start) / 1e9;
+    }
+  }
+}

@@ -1,0 +1,35 @@
+package org.pddls.resolver;
+
+import java.util.List;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.Problem;
+
+/**
+ * What one resolution gives: a plain PDDL domain and problem (no {@code :context}, no {@code :semantics},
+ * requirements adjusted to what is used) and the report of every added fact, filled type and unification.
+ * Added facts are also in {@code problem().init()}, after the problem's own facts, in a stable order.
+ */
+public record Resolution(
+    Domain domain,
+    Problem problem,
+    List<AddedFact> addedFacts,
+    List<FilledType> filledTypes,
+    List<Unification> unifications,
+    List<String> importedObjects) {
+  public Resolution {
+    addedFacts = List.copyOf(addedFacts);
+    filledTypes = List.copyOf(filledTypes);
+    unifications = List.copyOf(unifications);
+    importedObjects = List.copyOf(importedObjects);
+  }
+
+  /** The added facts of predicates no action changes (true throughout any plan). */
+  public List<AddedFact> staticFacts() {
+    return addedFacts.stream().filter(f -> !f.dynamic()).toList();
+  }
+
+  /** The added facts of predicates some action adds or deletes (true in the initial state only). */
+  public List<AddedFact> dynamicFacts() {
+    return addedFacts.stream().filter(AddedFact::dynamic).toList();
+  }
+}

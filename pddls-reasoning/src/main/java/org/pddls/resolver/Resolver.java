@@ -1,0 +1,129 @@
+package org.pddls.resolver;
+
+import java.util.List;
+import java.util.Objects;
+import org.apache.jena.graph.GraphMemFactory;
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.NodeFactory;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.Problem;
+import org.pddls.jena.context.ContextResolver;
+import org.pddls.reasoning.cp.CpVocabulary;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.owl.OwlInferences;
+import org.pddls.reasoning.owl.OwlReasoner;
+import org.pddls.resolver.internal.Equivalences;
+import org.pddls.resolver.internal.ResolutionRun;
+
+/**
+ * The PDDLS resolver: PDDLS domain(s) + problem + knowledge → plain PDDL and a {@link Resolution}.
+ *
+ * <p>Built once: the knowledge base is bridged to OWL, classified and realized by HermiT, and its
+ * equivalences ({@code owl:equivalentClass}, {@code owl:equivalentProperty}, {@code owl:sameAs}, asserted or
+ * inferred) are computed; then {@link #resolve} runs per problem, each call starting from the knowledge
+ * alone (a problem's facts never stay), so that a control loop re-resolves a changing scene without reloading
+ * or reclassifying anything.
+ *
+ * <p>What {@link #resolve} does, in order:
+ * <ol>
+ *   <li>names to IRIs through the contexts (the problem sees {@code [domain, problem]});
+ *   <li>domains merged: the one the problem's {@code :domain} names first (it gives the output's name),
+ *       then the others in the order given; types, constants, predicates, functions and actions bound to the
+ *       same or equivalent IRIs get one name — the first met in that order (so the primary domain's name
+ *       wins); the same name with other IRIs or another arity is an error at both positions;
+ *   <li>the problem's objects ({@code rdf:type} of their bound types) and positive unary and binary init
+ *       facts ({@code rdf:type}, property assertion) asserted, then OWL (HermiT) → conditional predicates →
+ *       OWL (HermiT);
+ *   <li>added to {@code :init}: every fact the result holds for a predicate bound to an IRI, among the
+ *       problem's objects and the domain's constants that have IRIs, not already there; after the problem's
+ *       own init, sorted by predicate then arguments. Facts of predicates some action adds or deletes are
+ *       {@link AddedFact#dynamic()};
+ *   <li>objects without a type, or typed {@code object}, get the most specific bound type the knowledge
+ *       entails; objects bound to one IRI or proven {@code owl:sameAs} get the first one's name;
+ *   <li>with {@link ResolverSettings#importObjects()}, individuals of a bound type that the knowledge knows
+ *       and the problem lacks become objects (named after their IRI's local name).
+ * </ol>
+ *
+ * <p>Open world vs closed world: OWL's answers are open-world, the planner's initial state closed-world. A
+ * fact the knowledge does not entail is simply not added, and the planner takes it as false; only when the
+ * knowledge entails the <em>negation</em> of an init fact (or of an object's type) does the resolver stop,
+ * with an error at that fact's position ({@code resolve-contradicted-init}, {@code
+ * resolve-contradicted-type}), since no reading makes the problem's state true.
+ *
+ * <p>Not thread-safe: confine a resolver to one thread (the warm HermiT reasoner is one mutable ABox). It is
+ * reusable for any number of problems; results of successive calls are independent.
+ */
+public final class Resolver {
+
+  private final ResolutionRun.Warm warm;
+
+  private Resolver(ResolutionRun.Warm warm) {
+    this.warm = warm;
+  }
+
+  public static Builder builder() {
+    return new Builder();
+  }
+
+  public ResolverSettings settings() {
+    return warm.settings();
+  }
+
+  /** The warm HermiT reasoner (for questions beyond resolution, e.g. the CLI's summary). */
+  public OwlInferences inferences() {
+    return warm.owl();
+  }
+
+  public KnowledgeBase knowledge() {
+    return warm.kb();
+  }
+
+  /**
+   * Resolves {@code problem} against {@code domains} (one of which the problem's {@code :domain} names) and
+   * the knowledge. Warnings (e.g. a rule naming a missing shape) go to {@code handler}.
+   *
+   * @throws ResolverException for conflicting definitions, an unknown {@code :domain}, contradicted facts
+   * @throws org.pddls.core.diag.InputException for bad contexts, inconsistent knowledge, reasoning timeouts
+   */
+  public Resolution resolve(List<Domain> domains, Problem problem, ErrorHandler handler) {
+    Objects.requireNonNull(domains, "domains");
+    Objects.requireNonNull(problem, "problem");
+    return new ResolutionRun(warm, handler).run(List.copyOf(domains), problem);
+  }
+
+  /** Builds a {@link Resolver}; not thread-safe. */
+  public static final class Builder {
+    private KnowledgeBase knowledge = KnowledgeBase.empty();
+    private ResolverSettings settings = ResolverSettings.DEFAULT;
+
+    private Builder() {}
+
+    public Builder knowledge(KnowledgeBase value) {
+      this.knowledge = Objects.requireNonNull(value, "knowledge");
+      return this;
+    }
+
+    public Builder settings(ResolverSettings value) {
+      this.settings = Objects.requireNonNull(value, "settings");
+      return this;
+    }
+
+    /**
+     * Prepares HermiT over the knowledge (classified, realized, kept warm).
+     *
+     * @throws org.pddls.core.diag.InputException if the knowledge is inconsistent or reasoning times out
+     */
+    public Resolver build(ErrorHandler handler) {
+      OwlInferences owl = OwlReasoner.create(settings.reasoner()).prepare(knowledge, handler);
+      // The hierarchies only (no individuals asked): the equivalences the merge aligns names by.
+      Equivalences tbox = new Equivalences()
+          .addAll(knowledge.graph())
+          .addAll(owl.infer(GraphMemFactory.createGraphMem2Basic(), List.of(), List.of()));
+      boolean hasRules = knowledge.graph().contains(
+          Node.ANY, NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH), Node.ANY);
+      return new Resolver(new ResolutionRun.Warm(knowledge, owl, tbox, hasRules, settings,
+          ContextResolver.create(settings.contexts())));
+    }
+  }
+}

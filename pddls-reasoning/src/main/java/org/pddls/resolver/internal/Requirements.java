@@ -1,0 +1,29 @@
+package org.pddls.resolver.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.pddls.core.model.Domain;
+
+/**
+ * The output domain's requirements: the union of the merged domains' (lower case, first-seen order) without
+ * {@code :semantics}, plus {@code :typing} when types are declared and no requirement implies it, so that a
+ * merge of a typed and an untyped vendor domain stays valid.
+ */
+final class Requirements {
+  private Requirements() {}
+
+  static Domain adjust(Domain d) {
+    List<String> r = new ArrayList<>();
+    for (String q : d.requirements()) {
+      String k = q.toLowerCase(Locale.ROOT);
+      if (!k.equals(":semantics") && !r.contains(k)) {
+        r.add(k);
+      }
+    }
+    if (!d.types().isEmpty() && !r.contains(":typing") && !r.contains(":adl")) {
+      r.add(":typing");
+    }
+    return d.toBuilder().context(null).requirements(r).build();
+  }
+}

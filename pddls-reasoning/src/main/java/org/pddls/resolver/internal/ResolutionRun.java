@@ -1,0 +1,460 @@
+package org.pddls.resolver.internal;
+
+import java.util.ArrayList;
+
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.GraphMemFactory;
+
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.NodeFactory;
+import org.apache.jena.graph.Triple;
+import org.apache.jena.vocabulary.OWL;
+import org.apache.jena.vocabulary.RDF;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.DiagnosticCollector;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.model.Atom;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.InitElement;
+import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.PredicateDeclaration;
+import org.pddls.core.model.Problem;
+import org.pddls.core.model.SourceSpan;
+import org.pddls.core.model.Term;
+import org.pddls.core.model.Type;
+import org.pddls.core.model.TypedName;
+import org.pddls.jena.context.ContextResolver;
+import org.pddls.jena.context.LinkedNames;
+import org.pddls.jena.context.NameKey;
+import org.pddls.jena.context.SymbolKind;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.owl.Entailment;
+import org.pddls.reasoning.owl.InconsistentKnowledgeException;
+import org.pddls.reasoning.owl.OwlInferences;
+import org.pddls.reasoning.pipeline.KnowledgeSource;
+import org.pddls.reasoning.pipeline.Materializer;
+import org.pddls.reasoning.pipeline.Materializers;
+import org.pddls.reasoning.pipeline.PddlKnowledge;
+import org.pddls.reasoning.pipeline.PipelineResult;
+import org.pddls.reasoning.pipeline.Provenance;
+import org.pddls.reasoning.pipeline.ReasoningPipeline;
+import org.pddls.resolver.AddedFact;
+import org.pddls.resolver.FilledType;
+import org.pddls.resolver.Resolution;
+import org.pddls.resolver.ResolverException;
+import org.pddls.resolver.ResolverSettings;
+import org.pddls.resolver.Unification;
+
+/**
+ * One resolution: names → merged, unified domain → the problem's facts asserted → OWL → CP → OWL → facts
+ * added, types filled, objects unified → plain PDDL. Holds the state of one call only.
+ */
+public final class ResolutionRun {
+
+  /** What a {@code Resolver} keeps warm between calls. */
+  public record Warm(KnowledgeBase kb, OwlInferences owl, Equivalences tbox, boolean hasRules,
+      ResolverSettings settings, ContextResolver contexts) {}
+
+  private final Warm warm;
+  private final DiagnosticCollector diags;
+
+  public ResolutionRun(Warm warm, ErrorHandler handler) {
+    this.warm = warm;
+    this.diags = new DiagnosticCollector(handler, 100, ResolverException::new);
+  }
+
+  public Resolution run(List<Domain> domains, Problem problem) {
+    if (domains.isEmpty()) {
+      diags.report(Diagnostic.error(problem.span(), "resolve-no-domain", "no domain given", "give the problem's domain"));
+      diags.throwIfErrors();
+    }
+    List<Domain> ordered = primaryFirst(domains, problem);
+    diags.throwIfErrors();
+    LinkedNames problemNames = warm.contexts().resolve(problem, ordered.get(0), diags);
+    List<LinkedNames> domainNames = new ArrayList<>();
+    for (int i = 0; i < ordered.size(); i++) {
+      domainNames.add(i == 0 ? problemNames : warm.contexts().resolve(ordered.get(i), diags));
+    }
+    DomainMerger.Merged merged = new DomainMerger(warm.tbox().copy(), diags).merge(ordered, domainNames);
+    diags.throwIfErrors();
+    Domain domain = merged.domain();
+    Renaming primary = merged.renamings().get(0);
+
+    // The problem in the merged vocabulary; its objects keep their names (unified after reasoning).
+    Map<NameKey, String> bindings = new LinkedHashMap<>(merged.bindings());
+    List<TypedName> objects = new ArrayList<>();
+    for (TypedName o : problem.objects()) {
+      objects.add(primary.object(o));
+      PddlKnowledge.objectIri(problemNames, o.name()).ifPresent(i -> bindings.put(new NameKey(SymbolKind.OBJECT, o.name()), i));
+    }
+    List<String> imported = warm.settings().importObjects()
+        ? importObjects(domain, objects, bindings) : List.of();
+    List<InitElement> init = problem.init().stream().map(primary::init).toList();
+    Problem renamed = problem.toBuilder().context(null).objects(objects).init(init)
+        .goal(primary.formula(problem.goal())).constraints(primary.formula(problem.constraints()))
+        .metric(primary.metric(problem.metric())).build();
+    LinkedNames names = LinkedNames.of(bindings, null);
+
+    PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
+    String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
+    long t0 = System.nanoTime();
+    PipelineResult result = reason(domain, renamed, names, pddl, source);
+    System.err.println("TIMING pipeline " + (System.nanoTime() - t0) / 1_000_000);
+
+    ObjectTable table = ObjectTable.of(domain, renamed, names);
+    List<Unification> unifications = new ArrayList<>(merged.unifications());
+    Renaming objectRenaming = table.unify(result.graph(), unifications);
+    List<FilledType> filled = new ArrayList<>();
+    List<TypedName> typed = fillTypes(domain, renamed.objects(), names, result, filled, objectRenaming);
+    diags.throwIfErrors();
+
+    List<InitElement> ownInit = renamed.init().stream().map(objectRenaming::init).toList();
+    List<AddedFact> added = addedFacts(domain, ownInit, table, result, objectRenaming);
+    List<InitElement> allInit = new ArrayList<>(ownInit);
+    added.forEach(f -> allInit.add(f.atom()));
+    Problem out = renamed.toBuilder()
+        .requirements(withoutSemantics(renamed.requirements()))
+        .objects(typed)
+        .init(allInit)
+        .goal(objectRenaming.formula(renamed.goal()))
+        .constraints(objectRenaming.formula(renamed.constraints()))
+        .metric(objectRenaming.metric(renamed.metric()))
+        .build();
+    System.err.println("TIMING all " + (System.nanoTime() - t0) / 1_000_000);
+    Domain outDomain = Requirements.adjust(domain);
+    return new Resolution(outDomain, out, added, filled, unifications, imported);
+  }
+
+  private List<Domain> primaryFirst(List<Domain> domains, Problem problem) {
+    List<Domain> ordered = new ArrayList<>();
+    for (Domain d : domains) {
+      if (d.name().equalsIgnoreCase(problem.domain())) {
+        ordered.add(d);
+        break;
+      }
+    }
+    if (ordered.isEmpty()) {
+      if (domains.size() == 1) {
+        diags.report(Diagnostic.warning(problem.span(), "resolve-domain-name",
+            "the problem names domain " + problem.domain() + ", the domain is " + domains.get(0).name(),
+            "correct (:domain ...)"));
+        return List.copyOf(domains);
+      }
+      diags.report(Diagnostic.error(problem.span(), "resolve-unknown-domain",
+          "the problem's domain " + problem.domain() + " is none of the domains given "
+              + domains.stream().map(Domain::name).toList(), "give the domain the problem names"));
+      return ordered;
+    }
+    domains.stream().filter(d -> d != ordered.get(0)).forEach(ordered::add);
+    return ordered;
+  }
+
+  // --- reasoning ------------------------------------------------------------------------------------
+
+  private PipelineResult reason(Domain domain, Problem problem, LinkedNames names, PddlKnowledge pddl, String source) {
+    // A conditional predicate may need any inferred fact about any individual (the pegs' section shapes come
+    // from owl:hasValue, about shape individuals the problem does not list): with rules, the first OWL step
+    // materializes everything. Without them, only the problem's individuals and bound binary predicates
+    // matter, decided pair by pair (never every pair of the ABox). After the rules, only those in any case.
+    Materializer hermit = warm.hasRules()
+        ? new StagedHermit(warm.owl(), pddl.individuals(), boundProperties(domain, names))
+        : Materializers.hermit(warm.owl(), pddl.individuals(), boundProperties(domain, names));
+    try {
+      return ReasoningPipeline.create(hermit, warm.settings().pipeline())
+          .run(warm.kb(), List.of(new KnowledgeSource(source, pddl.facts())), pddl.signatures(), diags);
+    } catch (InconsistentKnowledgeException e) {
+      explainContradiction(domain, problem, names, e);
+      throw e;
+    }
+  }
+
+  private static Set<String> boundProperties(Domain domain, LinkedNames names) {
+    Set<String> iris = new LinkedHashSet<>();
+    for (PredicateDeclaration p : domain.predicates()) {
+      if (p.arity() == 2) {
+        names.iriOf(SymbolKind.PREDICATE, p.name()).ifPresent(iris::add);
+      }
+    }
+    return iris;
+  }
+
+  /**
+   * The problem's facts made the knowledge inconsistent: finds which init facts and object types the
+   * knowledge (with the objects' other types) contradicts, and reports each at its position. Only on this
+   * path are facts asked one by one.
+   */
+  private void explainContradiction(Domain domain, Problem problem, LinkedNames names, InconsistentKnowledgeException e) {
+    Graph none = GraphMemFactory.createGraphMem2Basic();
+    int found = 0;
+    for (InitElement el : problem.init()) {
+      if (el instanceof Atom a) {
+        Optional<Triple> t = PddlKnowledge.tripleOf(a, names);
+        if (t.isPresent() && ask(none, t.get()) == Entailment.CONTRADICTED) {
+          diags.report(Diagnostic.error(a.span(), "resolve-contradicted-init",
+              "the knowledge entails the negation of init fact " + text(a),
+              "remove the fact from :init, or correct the knowledge"));
+          found++;
+        }
+      }
+    }
+    for (TypedName o : problem.objects()) {
+      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      if (iri.isEmpty() || !o.hasType()) {
+        continue;
+      }
+      for (String type : o.type().names()) {
+        Optional<String> c = names.iriOf(SymbolKind.TYPE, type);
+        if (c.isPresent() && ask(none, Triple.create(uri(iri.get()), RDF.type.asNode(), uri(c.get())))
+            == Entailment.CONTRADICTED) {
+          diags.report(Diagnostic.error(o.span(), "resolve-contradicted-type",
+              "the knowledge says " + o.name() + " is not a " + type + " <" + c.get() + ">",
+              "correct the object's type, or leave it untyped to have it filled"));
+          found++;
+        }
+      }
+    }
+    if (found > 0) {
+      throw new ResolverException(diags.diagnostics());
+    }
+  }
+
+  private Entailment ask(Graph extra, Triple t) {
+    try {
+      return warm.owl().entailment(extra, t);
+    } catch (IllegalArgumentException notIri) {
+      return Entailment.NOT_ENTAILED;
+    }
+  }
+
+  // --- objects --------------------------------------------------------------------------------------
+
+  private List<String> importObjects(Domain domain, List<TypedName> objects, Map<NameKey, String> bindings) {
+    Map<String, String> boundTypes = boundTypes(domain, bindings);
+    Set<String> known = new HashSet<>(bindings.values());
+    Set<String> taken = new HashSet<>();
+    objects.forEach(o -> taken.add(o.name().toLowerCase(Locale.ROOT)));
+    domain.constants().forEach(o -> taken.add(o.name().toLowerCase(Locale.ROOT)));
+    Graph kb = warm.kb().graph();
+    Set<String> candidates = new LinkedHashSet<>();
+    kb.find(Node.ANY, RDF.type.asNode(), OWL.NamedIndividual.asNode()).forEachRemaining(t -> {
+      if (t.getSubject().isURI() && !known.contains(t.getSubject().getURI())) {
+        candidates.add(t.getSubject().getURI());
+      }
+    });
+    for (String c : boundTypes.keySet()) {
+      kb.find(Node.ANY, RDF.type.asNode(), uri(c)).forEachRemaining(t -> {
+        if (t.getSubject().isURI() && !known.contains(t.getSubject().getURI())) {
+          candidates.add(t.getSubject().getURI());
+        }
+      });
+    }
+    if (candidates.isEmpty()) {
+      return List.of();
+    }
+    Graph types = warm.owl().infer(GraphMemFactory.createGraphMem2Basic(), candidates, List.of());
+    List<String> imported = new ArrayList<>();
+    for (String iri : candidates.stream().sorted().toList()) {
+      List<String> fitting = new ArrayList<>();
+      boundTypes.forEach((c, name) -> {
+        Triple t = Triple.create(uri(iri), RDF.type.asNode(), uri(c));
+        if (kb.contains(t) || types.contains(t)) {
+          fitting.add(name);
+        }
+      });
+      if (fitting.isEmpty()) {
+        continue;
+      }
+      String name = freshName(iri, taken);
+      objects.add(TypedName.of(name, mostSpecific(fitting, domain, types, bindings)));
+      bindings.put(new NameKey(SymbolKind.OBJECT, name), iri);
+      imported.add(name);
+    }
+    return imported;
+  }
+
+  private static String freshName(String iri, Set<String> taken) {
+    String local = iri.replaceAll("^.*[/#:]", "").replaceAll("[^A-Za-z0-9_-]", "_");
+    if (local.isEmpty() || !Character.isLetter(local.charAt(0))) {
+      local = "o_" + local;
+    }
+    String name = local;
+    for (int i = 2; !taken.add(name.toLowerCase(Locale.ROOT)); i++) {
+      name = local + "_" + i;
+    }
+    return name;
+  }
+
+  /** Bound type IRI → output type name, in the domain's order. */
+  private static Map<String, String> boundTypes(Domain domain, Map<NameKey, String> bindings) {
+    Map<String, String> out = new LinkedHashMap<>();
+    for (TypedName t : domain.types()) {
+      String iri = bindings.get(new NameKey(SymbolKind.TYPE, t.name()));
+      if (iri != null) {
+        out.putIfAbsent(iri, t.name());
+      }
+    }
+    return out;
+  }
+
+  private List<TypedName> fillTypes(Domain domain, List<TypedName> objects, LinkedNames names, PipelineResult result,
+      List<FilledType> filled, Renaming objectRenaming) {
+    Map<String, String> boundTypes = boundTypes(domain, names.bindings());
+    Map<String, TypedName> out = new LinkedHashMap<>();
+    for (TypedName o : objects) {
+      TypedName r = objectRenaming.object(o);
+      boolean untyped = !o.hasType() || o.type().names().stream().allMatch(n -> n.equalsIgnoreCase("object"));
+      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      if (untyped && iri.isPresent() && !boundTypes.isEmpty()) {
+        List<String> fitting = new ArrayList<>();
+        Map<String, Triple> why = new HashMap<>();
+        boundTypes.forEach((c, name) -> {
+          Triple t = Triple.create(uri(iri.get()), RDF.type.asNode(), uri(c));
+          if (result.graph().contains(t)) {
+            fitting.add(name);
+            why.put(name, t);
+          }
+        });
+        if (!fitting.isEmpty()) {
+          String type = mostSpecific(fitting, domain, result.graph(), names.bindings());
+          Triple t = why.get(type);
+          filled.add(new FilledType(r.name(), iri.get(), type, t.getObject().getURI(),
+              result.provenanceOf(t).orElse(new Provenance.Asserted(List.of()))));
+          r = new TypedName(r.name(), Type.of(type), r.span());
+        }
+      }
+      out.putIfAbsent(r.name().toLowerCase(Locale.ROOT), r);
+    }
+    return List.copyOf(out.values());
+  }
+
+  /**
+   * Among bound type names that an object has, the most specific: one no other fitting type is a subtype of
+   * (in the domain's hierarchy or the knowledge's rdfs:subClassOf); ties go to the first in domain order.
+   */
+  private static String mostSpecific(List<String> fitting, Domain domain, Graph graph, Map<NameKey, String> bindings) {
+    Map<String, String> parentOf = new HashMap<>();
+    domain.types().forEach(t -> {
+      if (t.hasType()) {
+        parentOf.put(t.name().toLowerCase(Locale.ROOT), t.type().names().get(0).toLowerCase(Locale.ROOT));
+      }
+    });
+    for (String candidate : fitting) {
+      boolean hasSub = false;
+      for (String other : fitting) {
+        if (!other.equals(candidate) && isSubtype(other, candidate, parentOf, graph, bindings)
+            && !isSubtype(candidate, other, parentOf, graph, bindings)) {
+          hasSub = true;
+          break;
+        }
+      }
+      if (!hasSub) {
+        return candidate;
+      }
+    }
+    return fitting.get(0);
+  }
+
+  private static boolean isSubtype(String sub, String sup, Map<String, String> parentOf, Graph graph,
+      Map<NameKey, String> bindings) {
+    Set<String> seen = new HashSet<>();
+    for (String t = sub.toLowerCase(Locale.ROOT); t != null && seen.add(t); t = parentOf.get(t)) {
+      if (t.equalsIgnoreCase(sup)) {
+        return true;
+      }
+    }
+    String a = bindings.get(new NameKey(SymbolKind.TYPE, sub));
+    String b = bindings.get(new NameKey(SymbolKind.TYPE, sup));
+    return a != null && b != null && graph.contains(uri(a), org.apache.jena.vocabulary.RDFS.subClassOf.asNode(), uri(b));
+  }
+
+  // --- facts ----------------------------------------------------------------------------------------
+
+  /**
+   * Every fact the result holds for a bound unary or binary predicate among the objects and constants with
+   * IRIs, not already in {@code init}: found by looking the predicate's IRI up in the graph (never by trying
+   * pairs), sorted by predicate and arguments.
+   */
+  private List<AddedFact> addedFacts(Domain domain, List<InitElement> init, ObjectTable table, PipelineResult result,
+      Renaming objectRenaming) {
+    Set<String> present = new HashSet<>();
+    for (InitElement e : init) {
+      if (e instanceof Atom a) {
+        present.add(key(a));
+      }
+    }
+    Set<String> changed = Effects.changedPredicates(domain);
+    Graph g = result.graph();
+    List<AddedFact> out = new ArrayList<>();
+    for (PredicateDeclaration p : domain.predicates()) {
+      Optional<String> iri = table.predicateIri(p.name());
+      if (iri.isEmpty() || p.arity() < 1 || p.arity() > 2) {
+        continue;
+      }
+      boolean dynamic = changed.contains(p.name().toLowerCase(Locale.ROOT));
+      Node pn = uri(iri.get());
+      var it = p.arity() == 1 ? g.find(Node.ANY, RDF.type.asNode(), pn) : g.find(Node.ANY, pn, Node.ANY);
+      Set<String> seen = new HashSet<>();
+      while (it.hasNext()) {
+        Triple t = it.next();
+        List<Node> args = p.arity() == 1 ? List.of(t.getSubject()) : List.of(t.getSubject(), t.getObject());
+        List<String> argNames = new ArrayList<>();
+        for (Node n : args) {
+          String name = n.isURI() ? table.nameOf(n.getURI()) : null;
+          if (name == null) {
+            break;
+          }
+          argNames.add(objectRenaming.name(SymbolKind.OBJECT, name));
+        }
+        if (argNames.size() != args.size()) {
+          continue;
+        }
+        Atom atom = new Atom(p.name(), argNames.stream().map(n -> (Term) ObjectName.of(n)).toList(), SourceSpan.NONE);
+        String k = key(atom);
+        if (present.contains(k) || !seen.add(k)) {
+          continue;
+        }
+        Provenance why = result.provenanceOf(t)
+            .orElseGet(() -> new Provenance.Asserted(warm.kb().sourcesOf(t).stream().map(s -> s.name()).toList()));
+        out.add(new AddedFact(atom, iri.get(), args.stream().map(Node::getURI).toList(), why, dynamic));
+      }
+    }
+    out.sort(Comparator.comparing((AddedFact f) -> f.atom().predicate().toLowerCase(Locale.ROOT))
+        .thenComparing(f -> argumentText(f.atom())));
+    return out;
+  }
+
+  static String key(Atom a) {
+    return (a.predicate() + " " + argumentText(a)).toLowerCase(Locale.ROOT);
+  }
+
+  private static String argumentText(Atom a) {
+    StringBuilder sb = new StringBuilder();
+    for (Term t : a.arguments()) {
+      sb.append(t instanceof ObjectName o ? o.name() : t.toString()).append(' ');
+    }
+    return sb.toString();
+  }
+
+  private static String text(Atom a) {
+    return "(" + (a.predicate() + " " + argumentText(a)).strip() + ")";
+  }
+
+  private static List<String> withoutSemantics(List<String> requirements) {
+    return requirements.stream().filter(r -> !r.equalsIgnoreCase(":semantics")).toList();
+  }
+
+  static Node uri(String iri) {
+    return NodeFactory.createURI(iri);
+  }
+
+}

@@ -1,0 +1,42 @@
+package org.pddls.resolver.internal;
+
+import java.util.List;
+import org.apache.jena.graph.Graph;
+import org.pddls.reasoning.owl.OwlInferences;
+import org.pddls.reasoning.pipeline.Materializer;
+import org.pddls.reasoning.pipeline.Materializers;
+
+/**
+ * HermiT for the resolver's OWL → CP → OWL: the first step materializes every individual and property (a
+ * conditional predicate may need any inferred fact, e.g. section shapes from {@code owl:hasValue}); the later
+ * steps, after the rules, only what the output can hold — inferences about the problem's individuals for the
+ * bound binary predicates. At the scaled pegs and holes (N = 1000, 177,665 established facts) this spares
+ * asking every individual about every object property again. A rule of a later fixpoint round sees the
+ * restricted inferences only. One per resolution (it counts its calls).
+ */
+final class StagedHermit implements Materializer {
+
+  private final OwlInferences owl;
+  private final List<String> individuals;
+  private final List<String> properties;
+  private int calls;
+
+  StagedHermit(OwlInferences owl, java.util.Collection<String> individuals, java.util.Collection<String> properties) {
+    this.owl = owl;
+    this.individuals = List.copyOf(individuals);
+    this.properties = List.copyOf(properties);
+  }
+
+  @Override
+  public Graph infer(Graph data) {
+    long t = System.nanoTime();
+    Graph g = calls++ == 0 ? owl.materialize(data) : owl.materialize(data, individuals, properties);
+    System.err.println("TIMING hermit call " + calls + " " + (System.nanoTime() - t) / 1_000_000 + " ms, data " + data.size());
+    return g;
+  }
+
+  @Override
+  public String name() {
+    return Materializers.HERMIT;
+  }
+}

@@ -145,10 +145,6 @@ class ResolveCommandTest {
     Path out = dir.resolve(name);
     CliRun check = CliRun.run("check", "--strict", out.resolve("domain.pddl").toString(),
         out.resolve("problem.pddl").toString());
-    // Known gap of the resolver (Requirements.adjust): the seed's domain uses numeric fluents without
-    // declaring :numeric-fluents, and the output does not add it yet. Skipped, not hidden: see the message.
-    Assumptions.assumeFalse(name.equals("demo2") && check.err().contains("[missing-requirement]"),
-        () -> "resolver does not yet add :numeric-fluents to the seed's numeric domain:\n" + check.err());
     assertEquals(0, check.exitCode(), check::toString);
     assertTrue(check.err().contains(" 0 errors"), check::toString);
     Model m = ModelFactory.createDefaultModel();

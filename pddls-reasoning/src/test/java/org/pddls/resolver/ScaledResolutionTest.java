@@ -30,7 +30,7 @@ class ScaledResolutionTest {
 
   @Tag("slow")
   @ParameterizedTest(name = "N = {0}")
-  @ValueSource(ints = {1000})
+  @ValueSource(ints = {300, 1000})
   void addsEveryInsertablePairAtScale(int n) {
     run(n);
   }

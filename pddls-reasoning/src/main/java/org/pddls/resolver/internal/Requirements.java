@@ -8,7 +8,9 @@ import org.pddls.core.model.Domain;
 /**
  * The output domain's requirements: the union of the merged domains' (lower case, first-seen order) without
  * {@code :semantics}, plus {@code :typing} when types are declared and no requirement implies it, so that a
- * merge of a typed and an untyped vendor domain stays valid.
+ * merge of a typed and an untyped vendor domain stays valid, and {@code :numeric-fluents} /
+ * {@code :object-fluents} when functions are declared without them (the seed's demo2 uses numeric fluents
+ * under {@code :strips :adl :typing}; strict checkers and planners want them declared).
  */
 final class Requirements {
   private Requirements() {}
@@ -23,6 +25,16 @@ final class Requirements {
     }
     if (!d.types().isEmpty() && !r.contains(":typing") && !r.contains(":adl")) {
       r.add(":typing");
+    }
+    boolean fluents = r.contains(":fluents");
+    boolean numeric = d.functions().stream()
+        .anyMatch(f -> f.isNumeric() && !(r.contains(":action-costs") && f.name().equalsIgnoreCase("total-cost")));
+    if (numeric && !fluents && !r.contains(":numeric-fluents")) {
+      r.add(":numeric-fluents");
+    }
+    boolean objectFluents = d.functions().stream().anyMatch(f -> !f.isNumeric());
+    if (objectFluents && !fluents && !r.contains(":object-fluents")) {
+      r.add(":object-fluents");
     }
     return d.toBuilder().context(null).requirements(r).build();
   }

@@ -107,9 +107,7 @@ public final class ResolutionRun {
 
     PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
     String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
-    long t0 = System.nanoTime();
     PipelineResult result = reason(domain, renamed, names, pddl, source);
-    System.err.println("TIMING pipeline " + (System.nanoTime() - t0) / 1_000_000);
 
     ObjectTable table = ObjectTable.of(domain, renamed, names);
     List<Unification> unifications = new ArrayList<>(merged.unifications());
@@ -130,7 +128,6 @@ public final class ResolutionRun {
         .constraints(objectRenaming.formula(renamed.constraints()))
         .metric(objectRenaming.metric(renamed.metric()))
         .build();
-    System.err.println("TIMING all " + (System.nanoTime() - t0) / 1_000_000);
     Domain outDomain = Requirements.adjust(domain);
     return new Resolution(outDomain, out, added, filled, unifications, imported);
   }

@@ -29,10 +29,7 @@ final class StagedHermit implements Materializer {
 
   @Override
   public Graph infer(Graph data) {
-    long t = System.nanoTime();
-    Graph g = calls++ == 0 ? owl.materialize(data) : owl.materialize(data, individuals, properties);
-    System.err.println("TIMING hermit call " + calls + " " + (System.nanoTime() - t) / 1_000_000 + " ms, data " + data.size());
-    return g;
+    return calls++ == 0 ? owl.materialize(data) : owl.materialize(data, individuals, properties);
   }
 
   @Override

@@ -54,12 +54,16 @@ import org.pddls.resolver.Resolution;
 import org.pddls.resolver.ResolverException;
 import org.pddls.resolver.ResolverSettings;
 import org.pddls.resolver.Unification;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
 
 /**
  * One resolution: names → merged, unified domain → the problem's facts asserted → OWL → CP → OWL → facts
  * added, types filled, objects unified → plain PDDL. Holds the state of one call only.
  */
 public final class ResolutionRun {
+
+  private static final Logger LOG = LoggerFactory.getLogger(ResolutionRun.class);
 
   /** What a {@code Resolver} keeps warm between calls. */
   public record Warm(KnowledgeBase kb, OwlInferences owl, Equivalences tbox, boolean hasRules,
@@ -74,6 +78,7 @@ public final class ResolutionRun {
   }
 
   public Resolution run(List<Domain> domains, Problem problem) {
+    long start = System.nanoTime();
     if (domains.isEmpty()) {
       diags.report(Diagnostic.error(problem.span(), "resolve-no-domain", "no domain given", "give the problem's domain"));
       diags.throwIfErrors();
@@ -107,7 +112,9 @@ public final class ResolutionRun {
 
     PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
     String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
+    long reasoning = System.nanoTime();
     PipelineResult result = reason(domain, renamed, names, pddl, source);
+    long reasoned = System.nanoTime();
 
     ObjectTable table = ObjectTable.of(domain, renamed, names);
     List<Unification> unifications = new ArrayList<>(merged.unifications());
@@ -129,6 +136,8 @@ public final class ResolutionRun {
         .metric(objectRenaming.metric(renamed.metric()))
         .build();
     Domain outDomain = Requirements.adjust(domain);
+    LOG.debug("resolution: names and merge {} ms, pipeline {} ms, facts/types/renaming {} ms",
+        (reasoning - start) / 1_000_000, (reasoned - reasoning) / 1_000_000, (System.nanoTime() - reasoned) / 1_000_000);
     return new Resolution(outDomain, out, added, filled, unifications, imported);
   }
 
@@ -425,9 +434,14 @@ public final class ResolutionRun {
         out.add(new AddedFact(atom, iri.get(), args.stream().map(Node::getURI).toList(), why, dynamic));
       }
     }
-    out.sort(Comparator.comparing((AddedFact f) -> f.atom().predicate().toLowerCase(Locale.ROOT))
-        .thenComparing(f -> argumentText(f.atom())));
-    return out;
+    // The sort keys are built once per fact, not once per comparison (177,665 facts at the scaled pegs and
+    // holes made the comparator's string building the resolver's biggest cost).
+    record Keyed(String predicate, String arguments, AddedFact fact) {}
+    return out.stream()
+        .map(f -> new Keyed(f.atom().predicate().toLowerCase(Locale.ROOT), argumentText(f.atom()), f))
+        .sorted(Comparator.comparing(Keyed::predicate).thenComparing(Keyed::arguments))
+        .map(Keyed::fact)
+        .toList();
   }
 
   static String key(Atom a) {

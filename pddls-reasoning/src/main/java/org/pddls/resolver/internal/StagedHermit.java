@@ -12,7 +12,10 @@ import org.pddls.reasoning.pipeline.Materializers;
  * steps, after the rules, only what the output can hold — inferences about the problem's individuals for the
  * bound binary predicates. At the scaled pegs and holes (N = 1000, 177,665 established facts) this spares
  * asking every individual about every object property again. A rule of a later fixpoint round sees the
- * restricted inferences only. One per resolution (it counts its calls).
+ * restricted inferences only. The established facts themselves reach HermiT only when the ontology says
+ * something about their property (super-properties, inverses, domains, ranges, chains, ...): otherwise they
+ * cannot entail anything, and the second step skips them (the 177,665 {@code insertable} facts at N = 1000;
+ * see {@code owl.internal.InertFacts}). One per resolution (it counts its calls).
  */
 final class StagedHermit implements Materializer {
 

@@ -4,12 +4,14 @@ import java.util.List;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.Triple;
+import org.apache.jena.graph.compose.MultiUnion;
 import org.apache.jena.rdf.model.Model;
 import org.apache.jena.rdf.model.ModelFactory;
 import org.apache.jena.sparql.graph.GraphReadOnly;
 import org.pddls.reasoning.cp.ConditionalRule;
 import org.pddls.reasoning.cp.CpSettings;
 import org.pddls.reasoning.cp.EstablishedFact;
+import org.pddls.reasoning.kb.internal.Graphs;
 import org.topbraid.shacl.rules.RuleUtil;
 
 /**
@@ -17,9 +19,12 @@ import org.topbraid.shacl.rules.RuleUtil;
  * {@code sh:order}, with {@code sh:condition}s) with TopBraid; the inferred triples whose predicate is the
  * rule's predicate are the facts.
  *
- * <p>No inferences model is passed to {@code RuleUtil.executeRules}: TopBraid then makes its own and runs
- * the rules over the union of data and inferences, so a later rule sees what an earlier one inferred (passing
- * our own model would break that chaining). The data graph is wrapped read-only: nothing is written to it.
+ * <p>The rules run over the union of data and inferences, so a later rule sees what an earlier one inferred.
+ * TopBraid builds that union itself when given no inferences model, but then stores the inferences in Jena's
+ * default graph (GraphMem2Fast), whose triple sets collapse on the poorly spread hash codes of triples
+ * between sequentially numbered IRIs (the scaled pegs and holes at N = 1000: 24.5 s). So the union is built
+ * here, the way TopBraid builds it, around an inferences graph of our own ({@code Graphs}). The data graph is
+ * wrapped read-only: nothing is written to it.
  */
 final class ShaclRuleRunner {
 
@@ -27,12 +32,17 @@ final class ShaclRuleRunner {
 
   static List<EstablishedFact> run(
       ConditionalRule rule, Node shape, Graph closure, Graph data, CpSettings settings, Reporter reporter) {
-    Model dataModel = ModelFactory.createModelForGraph(new GraphReadOnly(data));
     Model shapesModel = ModelFactory.createModelForGraph(closure);
+    Graph readOnly = new GraphReadOnly(data);
+    Model inferencesModel = ModelFactory.createModelForGraph(Graphs.newGraph());
+    inferencesModel.setNsPrefixes(readOnly.getPrefixMapping());
+    inferencesModel.withDefaultMappings(shapesModel);
+    Model dataModel = ModelFactory.createModelForGraph(new MultiUnion(new Graph[] {readOnly, inferencesModel.getGraph()}));
     DeadlineMonitor monitor = new DeadlineMonitor(settings.timeout());
     Model inferred;
     try {
-      inferred = RuleUtil.executeRules(dataModel, shapesModel, null, monitor);
+      RuleUtil.executeRules(dataModel, shapesModel, inferencesModel, monitor);
+      inferred = inferencesModel;
     } catch (RuntimeException e) {
       if (monitor.expired()) {
         timeout(rule, settings, reporter);

@@ -35,8 +35,16 @@ final class SparqlRuleRunner {
       return List.of();
     }
     FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
+    // DISTINCT without LIMIT/OFFSET is applied to the rows as they stream in (see DistinctRows); with them
+    // ARQ must apply it before cutting.
+    boolean ownDistinct = query.isSelectType() && query.isDistinct() && !query.hasLimit() && !query.hasOffset();
+    Query executed = query;
+    if (ownDistinct) {
+      executed = query.cloneQuery();
+      executed.setDistinct(false);
+    }
     try (QueryExec exec = QueryExec.graph(data)
-        .query(query)
+        .query(executed)
         .timeout(settings.timeout().toMillis(), TimeUnit.MILLISECONDS)
         .set(ARQ.httpServiceAllowed, false)
         .build()) {
@@ -45,7 +53,7 @@ final class SparqlRuleRunner {
           sink.add(List.of());
         }
       } else if (query.isSelectType()) {
-        collectRows(exec.select(), query.getProjectVars(), sink);
+        collectRows(exec.select(), query.getProjectVars(), sink, ownDistinct ? new DistinctRows() : null);
       } else {
         collectTriples(rule, exec.constructTriples(), sink, reporter);
       }
@@ -86,11 +94,16 @@ final class SparqlRuleRunner {
     return true;
   }
 
-  private static void collectRows(RowSet rows, List<Var> vars, FactSink sink) {
+  /** {@code distinct}: null when ARQ already made the rows distinct (or the query did not ask). */
+  private static void collectRows(RowSet rows, List<Var> vars, FactSink sink, DistinctRows distinct) {
     while (rows.hasNext()) {
       Binding b = rows.next();
+      List<Node> row = vars.stream().map(b::get).toList();
+      if (distinct != null && !distinct.firstTime(row)) {
+        continue;
+      }
       sink.count();
-      sink.add(vars.stream().map(b::get).toList());
+      sink.add(row);
     }
   }
 

@@ -3,6 +3,7 @@ package org.pddls.reasoning.owl.internal;
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.util.Iterator;
+import java.util.List;
 import java.util.Set;
 import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
@@ -82,9 +83,14 @@ final class OntologyBridge {
         }
       }
     });
+    // One pass over the base signature: entitiesInSignature(iri) scans the whole signature per call, which
+    // for a few thousand used IRIs was quadratic.
+    java.util.Map<String, List<OWLEntity>> byIri = base.signature(Imports.INCLUDED)
+        .filter(e -> used.contains(e.getIRI().toString()))
+        .collect(Collectors.groupingBy(e -> e.getIRI().toString()));
     Set<OWLDeclarationAxiom> declarations =
         used.stream()
-            .flatMap(iri -> base.entitiesInSignature(IRI.create(iri), Imports.INCLUDED))
+            .flatMap(iri -> byIri.getOrDefault(iri, List.of()).stream())
             .filter(e -> !e.isBuiltIn())
             .map(e -> manager.getOWLDataFactory().getOWLDeclarationAxiom(e))
             .collect(Collectors.toSet());

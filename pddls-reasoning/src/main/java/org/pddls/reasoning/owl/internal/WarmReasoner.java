@@ -15,7 +15,6 @@ import org.apache.jena.graph.Triple;
 import org.apache.jena.sparql.graph.GraphReadOnly;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
-import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.kb.internal.OfflineOwlApi;
 import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.OwlInferences;
@@ -47,6 +46,7 @@ public final class WarmReasoner implements OwlInferences {
   private final OWLOntologyManager manager;
   private final OWLOntology ontology;
   private final Set<OWLAxiom> baseAxioms;
+  private final InertFacts inert;
   private final Reasoner reasoner;
   private final Map<String, Duration> timings;
   private Set<OWLAxiom> currentExtra = Set.of();
@@ -59,6 +59,7 @@ public final class WarmReasoner implements OwlInferences {
     this.manager = manager;
     this.ontology = ontology;
     this.baseAxioms = ontology.axioms().collect(Collectors.toUnmodifiableSet());
+    this.inert = new InertFacts(baseAxioms);
     this.reasoner = reasoner;
     this.timings = Collections.unmodifiableMap(timings);
   }
@@ -109,7 +110,7 @@ public final class WarmReasoner implements OwlInferences {
   @Override
   public synchronized Graph inferred() {
     if (baseInferred == null) {
-      baseInferred = new GraphReadOnly(inferFor(null, null, null));
+      baseInferred = new GraphReadOnly(inferFor(null, null, null, null));
     }
     return baseInferred;
   }
@@ -117,7 +118,7 @@ public final class WarmReasoner implements OwlInferences {
   @Override
   public synchronized Graph infer(Graph extraAssertions, Collection<String> individualIris,
       Collection<String> propertyIris) {
-    return inferFor(extraAssertions, individualIris, propertyIris);
+    return inferFor(extraAssertions, extraAssertions, individualIris, propertyIris);
   }
 
   @Override
@@ -128,14 +129,12 @@ public final class WarmReasoner implements OwlInferences {
   @Override
   public synchronized Graph materialize(Graph data, Collection<String> individualIris,
       Collection<String> propertyIris) {
-    Graph extra = Graphs.newGraph();
-    Graph asserted = kb.graph();
-    data.find().forEachRemaining(t -> {
-      if (!asserted.contains(t)) {
-        extra.add(t);
-      }
-    });
-    return inferFor(extra, individualIris, propertyIris);
+    long start = System.nanoTime();
+    Graph pushed = inert.extraOf(data, kb.graph());
+    LOG.debug("materialize: {} triples, {} pushed to HermiT, in {} ms", data.size(), pushed.size(),
+        (System.nanoTime() - start) / 1_000_000);
+    // data as what the caller asserts: with the knowledge base's triples, it is the asserted + extra triples.
+    return inferFor(pushed, data, individualIris, propertyIris);
   }
 
   @Override
@@ -160,16 +159,23 @@ public final class WarmReasoner implements OwlInferences {
 
   /**
    * Null individuals: every named individual of the ontology with the extra facts; null properties: every
-   * object property.
+   * object property. {@code extra} goes to HermiT; {@code known} (a superset) is what the caller asserts, left
+   * out of the result.
    */
-  private Graph inferFor(Graph extra, Collection<String> individualIris, Collection<String> propertyIris) {
+  private Graph inferFor(Graph extra, Graph known, Collection<String> individualIris,
+      Collection<String> propertyIris) {
+    long start = System.nanoTime();
     useExtra(extra);
+    long used = System.nanoTime();
     Set<OWLNamedIndividual> individuals = individuals(individualIris);
     Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
     long all = individualIris == null ? individuals.size() : ontology.individualsInSignature(Imports.INCLUDED).count();
-    Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), extra);
-    return Watchdog.run("materialization", settings.timeout(), reasoner::interrupt,
+    Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), known);
+    Graph out = Watchdog.run("materialization", settings.timeout(), reasoner::interrupt,
         () -> m.run(individuals, properties, all));
+    LOG.debug("HermiT: bridge + update + consistency {} ms, materialization {} ms ({} individuals)",
+        (used - start) / 1_000_000, (System.nanoTime() - used) / 1_000_000, individuals.size());
+    return out;
   }
 
   /** Makes the ontology the base plus {@code extra}, and checks that it is still consistent. */

@@ -2,10 +2,10 @@ package org.pddls.reasoning.pipeline.internal;
 
 import java.util.Set;
 import org.apache.jena.graph.Graph;
-import org.apache.jena.graph.GraphMemFactory;
 import org.apache.jena.graph.Node;
 import org.apache.jena.reasoner.InfGraph;
 import org.apache.jena.reasoner.Reasoner;
+import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.pipeline.Materializer;
 
 /**
@@ -30,7 +30,7 @@ public final class JenaRuleMaterializer implements Materializer {
   @Override
   public Graph infer(Graph data) {
     InfGraph inf = reasoner.bind(data);
-    Graph out = GraphMemFactory.createDefaultGraph();
+    Graph out = Graphs.newGraph(); // not GraphMem2Fast: see PipelineRun
     inf.find().forEach(t -> {
       if (!isVocabulary(t.getSubject()) && !data.contains(t)) {
         out.add(t);

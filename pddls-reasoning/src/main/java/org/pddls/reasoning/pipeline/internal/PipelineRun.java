@@ -9,7 +9,6 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
 import org.apache.jena.graph.Graph;
-import org.apache.jena.graph.GraphMemFactory;
 import org.apache.jena.graph.Triple;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.ConditionalPredicates;
@@ -17,6 +16,7 @@ import org.pddls.reasoning.cp.CpResult;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.cp.PredicateSignature;
 import org.pddls.reasoning.cp.internal.Reporter;
+import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.pipeline.KnowledgeSource;
 import org.pddls.reasoning.pipeline.Materializer;
 import org.pddls.reasoning.pipeline.PipelineResult;
@@ -33,7 +33,12 @@ public final class PipelineRun {
   private final Materializer materializer;
   private final PipelineSettings settings;
   private final Reporter reporter;
-  private final Graph graph = GraphMemFactory.createDefaultGraph();
+  // Not Jena 5's default GraphMem2Fast: its linear-probing triple sets take the raw Triple.hashCode
+  // (s>>1 ^ p ^ o<<1), which for sequentially numbered IRIs gives few distinct values (166,667
+  // Pillar_i insertable Hole_j triples: 34,370 hashes), and adding the 177,665 established facts of the
+  // scaled pegs and holes (N = 1000) took 16 s there against 0.3 s in GraphMem2Basic. See Graphs.
+  private final Graph graph = Graphs.newGraph();
+  // Holds every triple of the graph, so it answers "already there?" without asking the graph.
   private final Map<Triple, Provenance> provenance = new LinkedHashMap<>();
   private final Set<Triple> added = new LinkedHashSet<>();
 
@@ -53,7 +58,9 @@ public final class PipelineRun {
     boolean fixpoint = false;
     while (round < maxRounds) {
       round++;
+      long start = System.nanoTime();
       CpResult result = cp.evaluate(graph, signatures, reporter);
+      long evaluated = System.nanoTime();
       int newFacts = 0;
       int newTriples = 0;
       for (EstablishedFact fact : result.facts()) {
@@ -66,7 +73,8 @@ public final class PipelineRun {
           newTriples++;
         }
       }
-      LOG.debug("CP round {}: {} new facts, {} new triples", round, newFacts, newTriples);
+      LOG.debug("CP round {}: {} new facts, {} new triples (rules {} ms, adding {} ms)", round, newFacts,
+          newTriples, millis(start, evaluated), millis(evaluated, System.nanoTime()));
       if (newFacts == 0 && newTriples == 0) {
         fixpoint = true;
         break;
@@ -100,7 +108,9 @@ public final class PipelineRun {
   }
 
   private void materialize(int round) {
+    long start = System.nanoTime();
     Graph inferred = materializer.infer(graph);
+    long inferredAt = System.nanoTime();
     // Copy first: the inferred graph may be a view over the working graph.
     List<Triple> triples = inferred.find().toList();
     Provenance p = new Provenance.Inferred(materializer.name(), round);
@@ -110,16 +120,20 @@ public final class PipelineRun {
         n++;
       }
     }
-    LOG.debug("{} round {}: {} new triples", materializer.name(), round, n);
+    LOG.debug("{} round {}: {} new triples (inference {} ms, adding {} ms)", materializer.name(), round, n,
+        millis(start, inferredAt), millis(inferredAt, System.nanoTime()));
+  }
+
+  private static long millis(long from, long to) {
+    return (to - from) / 1_000_000;
   }
 
   private boolean add(Triple t, Provenance p) {
-    if (graph.contains(t)) {
+    if (provenance.putIfAbsent(t, p) != null) {
       return false;
     }
     graph.add(t);
     added.add(t);
-    provenance.put(t, p);
     return true;
   }
 }

@@ -1,0 +1,120 @@
+package org.pddls.reasoning.owl.internal;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.stream.Collectors;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.Triple;
+import org.apache.jena.vocabulary.OWL2;
+import org.apache.jena.vocabulary.RDF;
+import org.apache.jena.vocabulary.RDFS;
+import org.apache.jena.vocabulary.XSD;
+import org.pddls.reasoning.kb.internal.Graphs;
+import org.semanticweb.owlapi.model.OWLAxiom;
+import org.semanticweb.owlapi.model.OWLEntity;
+
+/**
+ * Drops, before the OWL bridge, the extra facts that cannot change what HermiT infers: {@code a p b} between
+ * known individuals for a property {@code p} that no logical axiom of the knowledge base mentions (no
+ * super-property, inverse, domain, range, chain, characteristic, key, disjointness or assertion) and no
+ * other extra triple mentions either. In a consistent ontology such an assertion entails only itself (and
+ * {@code owl:topObjectProperty(a, b)}, true anyway); it cannot make the ontology inconsistent; and the
+ * materialization never reports it, since it is asserted. At the scaled pegs and holes (N = 1000) these are
+ * the 177,665 {@code insertable} facts the SPARQL rule established: the second HermiT pass no longer writes
+ * them to N-Triples, parses them with the OWL API and loads them into HermiT. As soon as the ontology says
+ * anything about {@code p}, its facts are pushed as before.
+ *
+ * <p>Not for entailment questions: there the fact asked about may be one of the extra facts.
+ */
+final class InertFacts {
+
+  /** Types that only declare (a characteristic such as {@code owl:TransitiveProperty} is a logical axiom). */
+  private static final Set<Node> DECLARATIONS = Set.of(OWL2.ObjectProperty.asNode(), OWL2.DatatypeProperty.asNode(),
+      OWL2.AnnotationProperty.asNode(), OWL2.Class.asNode(), OWL2.NamedIndividual.asNode(), RDFS.Class.asNode(),
+      RDFS.Datatype.asNode(), RDF.Property.asNode());
+  private static final List<String> BUILT_IN = List.of(RDF.getURI(), RDFS.getURI(), OWL2.getURI(), XSD.getURI());
+
+  /** IRIs of the entities that some logical base axiom mentions. */
+  private final Set<String> mentioned;
+  /** IRIs of the base's named individuals (those facts between them need not declare anything new). */
+  private final Set<String> individuals;
+
+  InertFacts(Set<OWLAxiom> baseAxioms) {
+    this.mentioned = baseAxioms.stream().filter(OWLAxiom::isLogicalAxiom)
+        .flatMap(OWLAxiom::signature).map(e -> e.getIRI().toString()).collect(Collectors.toSet());
+    this.individuals = baseAxioms.stream().flatMap(OWLAxiom::individualsInSignature)
+        .map(OWLEntity::getIRI).map(Object::toString).collect(Collectors.toSet());
+  }
+
+  /**
+   * The triples of {@code data} that {@code asserted} (the knowledge base) lacks, without the inert ones: what
+   * HermiT needs to see of {@code data}.
+   */
+  Graph extraOf(Graph data, Graph asserted) {
+    Graph out = Graphs.newGraph();
+    List<Triple> candidates = new ArrayList<>();
+    // The nodes the other triples use: a predicate one of them mentions is not inert, and an individual
+    // typed by one of them is known. Keeping a candidate adds its nodes, hence the fixpoint.
+    Set<Node> used = new HashSet<>();
+    Set<Node> typed = new HashSet<>();
+    data.find().forEachRemaining(t -> {
+      if (asserted.contains(t)) {
+        return;
+      }
+      if (candidate(t)) {
+        candidates.add(t);
+      } else {
+        out.add(t);
+        use(t, used, typed);
+      }
+    });
+    boolean[] kept = new boolean[candidates.size()];
+    boolean changed = true;
+    while (changed) {
+      changed = false;
+      for (int i = 0; i < kept.length; i++) {
+        Triple t = candidates.get(i);
+        if (!kept[i] && (used.contains(t.getPredicate()) || !known(t.getSubject(), typed)
+            || !known(t.getObject(), typed))) {
+          kept[i] = true;
+          out.add(t);
+          use(t, used, typed);
+          changed = true;
+        }
+      }
+    }
+    return out;
+  }
+
+  /** {@code a p b} between IRIs, {@code p} outside the built-in vocabularies and unmentioned by the base. */
+  private boolean candidate(Triple t) {
+    Node p = t.getPredicate();
+    return t.getSubject().isURI() && t.getObject().isURI() && p.isURI() && !builtIn(p.getURI())
+        && !mentioned.contains(p.getURI());
+  }
+
+  private boolean known(Node individual, Set<Node> typed) {
+    return individuals.contains(individual.getURI()) || typed.contains(individual);
+  }
+
+  /** A declaration ({@code x rdf:type owl:ObjectProperty}) does not mention {@code x} in the OWL sense. */
+  private static void use(Triple t, Set<Node> used, Set<Node> typed) {
+    boolean type = t.getPredicate().equals(RDF.type.asNode()) && t.getObject().isURI();
+    boolean declaration = type && DECLARATIONS.contains(t.getObject());
+    if (!declaration) {
+      used.add(t.getSubject());
+    }
+    used.add(t.getPredicate());
+    used.add(t.getObject());
+    if (type && (!builtIn(t.getObject().getURI()) || t.getObject().equals(OWL2.NamedIndividual.asNode()))) {
+      typed.add(t.getSubject());
+    }
+  }
+
+  private static boolean builtIn(String iri) {
+    return BUILT_IN.stream().anyMatch(iri::startsWith);
+  }
+}

@@ -57,23 +57,30 @@ final class TypedListBuilder {
         result.add(new TypedName(t.getText(), null, b.span(t.getSymbol())));
       } else if (child instanceof TerminalNode t && t.getSymbol().getType() == PddlsLexer.MINUS) {
         PddlsGrammar.TypeContext typeCtx = (PddlsGrammar.TypeContext) ctx.getChild(++i);
-        Type type = type(typeCtx);
-        if (pendingFrom == result.size()) {
-          // Published benchmarks have this (woodworking's "- board" with no object): harmless, so a quirk.
-          b.quirk(
-              b.span(t.getSymbol()),
-              "typed-list",
-              "'- " + typeCtx.getText() + "' has no names before it",
-              "write the names of this type before the '-'");
-        }
-        for (int k = pendingFrom; k < result.size(); k++) {
-          TypedName n = result.get(k);
-          result.set(k, new TypedName(n.name(), type, n.span()));
-        }
-        pendingFrom = result.size();
+        pendingFrom = typePending(result, pendingFrom, type(typeCtx), t.getSymbol(), typeCtx.getText());
       }
     }
     return result;
+  }
+
+  /**
+   * Gives the names since the last {@code - type} their type; returns where the next group starts. A
+   * {@code - type} with no names before it is a quirk: published benchmarks have it (woodworking's
+   * {@code - board}) and it is harmless.
+   */
+  private int typePending(List<TypedName> result, int pendingFrom, Type type, Token dash, String typeText) {
+    if (pendingFrom == result.size()) {
+      b.quirk(
+          b.span(dash),
+          "typed-list",
+          "'- " + typeText + "' has no names before it",
+          "write the names of this type before the '-'");
+    }
+    for (int k = pendingFrom; k < result.size(); k++) {
+      TypedName n = result.get(k);
+      result.set(k, new TypedName(n.name(), type, n.span()));
+    }
+    return result.size();
   }
 
   /**
@@ -105,19 +112,7 @@ final class TypedListBuilder {
         continue;
       }
       Token typeName = tokens.get(++i);
-      Type type = new Type.Primitive(b.name(typeName));
-      if (pendingFrom == result.size()) {
-        b.quirk(
-            b.span(t),
-            "typed-list",
-            "'- " + typeName.getText() + "' has no names before it",
-            "write the names of this type before the '-'");
-      }
-      for (int k = pendingFrom; k < result.size(); k++) {
-        TypedName n = result.get(k);
-        result.set(k, new TypedName(n.name(), type, n.span()));
-      }
-      pendingFrom = result.size();
+      pendingFrom = typePending(result, pendingFrom, new Type.Primitive(b.name(typeName)), t, typeName.getText());
     }
     return result;
   }

@@ -12,7 +12,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 import org.antlr.v4.runtime.CharStreams;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -21,6 +20,7 @@ import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.PddlsException;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.parser.ParserSettings;
+import org.pddls.core.testing.Corpus;
 
 /**
  * The streaming parse must be invisible: for every input, the parser (streaming first) gives the same model
@@ -34,18 +34,12 @@ class StreamingParseEquivalenceTest {
 
   @TestFactory
   Stream<DynamicTest> corpusFilesStreamAndMatchTheClassicParse() throws IOException {
-    String corpus = System.getProperty("pddls.corpus");
-    Assumptions.assumeTrue(
-        corpus != null && Files.isDirectory(Path.of(corpus)), "IPC corpus absent (pddls.corpus=" + corpus + ")");
-    List<Path> files;
-    try (Stream<Path> walk = Files.walk(Path.of(corpus))) {
-      files = walk.filter(p -> p.toString().endsWith(".pddl")).sorted().toList();
-    }
+    List<Path> files = Corpus.pddlFiles();
     return files.stream()
         .map(
             file ->
                 DynamicTest.dynamicTest(
-                    Path.of(corpus).relativize(file).toString(),
+                    Corpus.name(file),
                     () -> {
                       String text = Files.readString(file, StandardCharsets.UTF_8);
                       assertNotNull(streamed(text, file.toString()), "the streaming parse gave up");

@@ -1,9 +1,12 @@
 package org.pddls.reasoning.owl.internal;
 
 import java.util.List;
+import java.util.stream.Collectors;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.KnowledgeSource;
 import org.semanticweb.owlapi.model.OWLOntology;
 import org.semanticweb.owlapi.profiles.OWL2DLProfile;
 import org.semanticweb.owlapi.profiles.OWLProfileViolation;
@@ -15,14 +18,21 @@ import org.semanticweb.owlapi.profiles.OWLProfileViolation;
 final class ProfileCheck {
   private ProfileCheck() {}
 
-  static void warn(OWLOntology ontology, int max, ErrorHandler handler) {
+  /** The files the merged knowledge came from: the profile is checked on their union, not file by file. */
+  static String label(KnowledgeBase kb) {
+    String files = kb.sources().stream().map(KnowledgeSource::name).collect(Collectors.joining(", "));
+    return files.isEmpty() ? "knowledge" : files;
+  }
+
+  static void warn(OWLOntology ontology, String where, int max, ErrorHandler handler) {
+    SourceSpan span = new SourceSpan(where, 0, 0, 0, 0);
     List<OWLProfileViolation> violations = new OWL2DLProfile().checkOntology(ontology).getViolations();
     if (violations.isEmpty()) {
       return;
     }
     handler.report(
         Diagnostic.warning(
-            SourceSpan.NONE,
+            span,
             "owl2-dl-profile",
             "the knowledge is outside OWL 2 DL (" + violations.size() + " violation"
                 + (violations.size() == 1 ? "" : "s") + "); reasoning may be incomplete",
@@ -30,7 +40,7 @@ final class ProfileCheck {
     for (OWLProfileViolation v : violations.subList(0, Math.min(max, violations.size()))) {
       handler.report(
           Diagnostic.warning(
-              SourceSpan.NONE, "owl2-dl-violation",
+              span, "owl2-dl-violation",
               "  " + v.getClass().getSimpleName() + ": " + String.valueOf(v).replaceAll("\\s+", " ").strip(), ""));
     }
   }

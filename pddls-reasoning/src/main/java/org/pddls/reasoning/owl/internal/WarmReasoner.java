@@ -71,7 +71,7 @@ public final class WarmReasoner implements OwlInferences {
         timed(timings, "bridge", () -> OntologyBridge.toOntology(manager, kb.graph(), Collections.emptyIterator()));
     if (settings.checkProfile()) {
       timed(timings, "profile", () -> {
-        ProfileCheck.warn(ontology, settings.maxProfileWarnings(), handler);
+        ProfileCheck.warn(ontology, ProfileCheck.label(kb), settings.maxProfileWarnings(), handler);
         return null;
       });
     }

@@ -38,17 +38,9 @@ public final class Examples {
       return List.of();
     }
     Set<Path> files = new LinkedHashSet<>();
-    try {
-      List<String> lines = Files.readAllLines(corpus().resolve("MANIFEST.tsv"));
-      for (String line : lines.subList(1, lines.size())) {
-        String[] cols = line.split("\t");
-        if (cols.length >= 4) {
-          files.add(corpus().resolve(cols[2]));
-          files.add(corpus().resolve(cols[3]));
-        }
-      }
-    } catch (IOException e) {
-      throw new UncheckedIOException(e);
+    for (String[] cols : manifestRows()) {
+      files.add(corpus().resolve(cols[2]));
+      files.add(corpus().resolve(cols[3]));
     }
     return new ArrayList<>(files);
   }
@@ -63,19 +55,11 @@ public final class Examples {
     }
     Set<Path> files = new LinkedHashSet<>();
     Set<String> categories = new LinkedHashSet<>();
-    try {
-      List<String> lines = Files.readAllLines(corpus().resolve("MANIFEST.tsv"));
-      for (String line : lines.subList(1, lines.size())) {
-        String[] cols = line.split("\t");
-        if (cols.length >= 4) {
-          files.add(corpus().resolve(cols[2]));
-          if (categories.add(cols[1])) {
-            files.add(corpus().resolve(cols[3]));
-          }
-        }
+    for (String[] cols : manifestRows()) {
+      files.add(corpus().resolve(cols[2]));
+      if (categories.add(cols[1])) {
+        files.add(corpus().resolve(cols[3]));
       }
-    } catch (IOException e) {
-      throw new UncheckedIOException(e);
     }
     return new ArrayList<>(files);
   }
@@ -109,6 +93,19 @@ public final class Examples {
     }
     try (Stream<Path> s = Files.walk(dir)) {
       return s.filter(p -> p.toString().endsWith(".pddl") || p.toString().endsWith(".pddls")).sorted().toList();
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
+    }
+  }
+
+  /** The manifest's rows (id, category, domain, problem, ...), header skipped, short rows dropped. */
+  private static List<String[]> manifestRows() {
+    try {
+      List<String> lines = Files.readAllLines(corpus().resolve("MANIFEST.tsv"));
+      return lines.subList(1, lines.size()).stream()
+          .map(line -> line.split("\t"))
+          .filter(cols -> cols.length >= 4)
+          .toList();
     } catch (IOException e) {
       throw new UncheckedIOException(e);
     }

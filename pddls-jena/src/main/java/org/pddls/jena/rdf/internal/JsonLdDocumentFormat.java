@@ -1,6 +1,5 @@
 package org.pddls.jena.rdf.internal;
 
-import org.pddls.jena.json.internal.Jsons;
 import java.io.OutputStream;
 import java.nio.file.Path;
 import java.util.List;

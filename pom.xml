@@ -16,6 +16,7 @@
     <module>pddls-core</module>
     <module>pddls-jena</module>
     <module>pddls-reasoning</module>
+    <module>pddls-planner</module>
     <module>pddls-cli</module>
     <module>pddls-bench</module>
   </modules>
@@ -70,6 +71,14 @@
         <version>${project.version}</version>
       </dependency>
       <dependency>
+        <!-- The core's shared test tooling (Corpus, ExternalTools locators) for other modules' tests. -->
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-core</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+        <scope>test</scope>
+      </dependency>
+      <dependency>
         <groupId>org.pddls</groupId>
         <artifactId>pddls-jena</artifactId>
         <version>${project.version}</version>
@@ -77,6 +86,11 @@
       <dependency>
         <groupId>org.pddls</groupId>
         <artifactId>pddls-reasoning</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-planner</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

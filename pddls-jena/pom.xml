@@ -18,6 +18,11 @@
       <artifactId>pddls-core</artifactId>
     </dependency>
     <dependency>
+      <!-- Plans with IRIs (org.pddls.jena.plan); the planner module itself needs only pddls-core. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-planner</artifactId>
+    </dependency>
+    <dependency>
       <groupId>org.apache.jena</groupId>
       <artifactId>jena-arq</artifactId>
     </dependency>

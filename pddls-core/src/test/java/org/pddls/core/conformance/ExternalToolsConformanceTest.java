@@ -26,6 +26,8 @@ import org.junit.jupiter.api.function.Executable;
 import org.opentest4j.TestAbortedException;
 import org.pddls.core.conformance.CorpusManifest.Pair;
 import org.pddls.core.conformance.ExternalToolsFastDownward.Counts;
+import org.pddls.core.testing.ExternalTools;
+import org.pddls.core.testing.ExternalToolsRun;
 
 /**
  * The canonical writer's output means to other tools what the original meant: for every corpus pair,

@@ -13,6 +13,8 @@ import java.util.Optional;
 import java.util.Set;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.pddls.core.testing.ExternalTools;
+import org.pddls.core.testing.ExternalToolsRun;
 
 /**
  * Fast Downward's translator ({@code fast-downward.py --translate DOMAIN PROBLEM}) and the size of the

@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.regex.MatchResult;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.pddls.core.testing.ExternalToolsRun;
 
 /**
  * VAL's {@code Parser DOMAIN PROBLEM} and what it concluded. Its exit code is 0 whether or not the input is

@@ -1,4 +1,4 @@
-package org.pddls.core.conformance;
+package org.pddls.core.testing;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -17,10 +17,10 @@ import java.util.stream.Stream;
  *
  * @param exitCode the process's exit code, or -1 when it was killed on timeout
  */
-record ExternalToolsRun(List<String> command, int exitCode, boolean timedOut, Path stdout, Path stderr,
+public record ExternalToolsRun(List<String> command, int exitCode, boolean timedOut, Path stdout, Path stderr,
     Duration elapsed) {
 
-  boolean succeeded() {
+  public boolean succeeded() {
     return !timedOut && exitCode == 0;
   }
 
@@ -29,7 +29,7 @@ record ExternalToolsRun(List<String> command, int exitCode, boolean timedOut, Pa
    * every descendant is killed (Fast Downward's driver runs the translator as a child process, which
    * would otherwise outlive the test).
    */
-  static ExternalToolsRun run(List<String> command, Path workDir, Duration timeout) throws IOException {
+  public static ExternalToolsRun run(List<String> command, Path workDir, Duration timeout) throws IOException {
     Path out = workDir.resolve("tool.stdout");
     Path err = workDir.resolve("tool.stderr");
     long start = System.nanoTime();
@@ -71,7 +71,7 @@ record ExternalToolsRun(List<String> command, int exitCode, boolean timedOut, Pa
   }
 
   /** Both output files as text, for parsing a tool's verdict (stdout first). */
-  String output() {
+  public String output() {
     try {
       return text(stdout) + "\n" + text(stderr);
     } catch (IOException e) {
@@ -80,7 +80,7 @@ record ExternalToolsRun(List<String> command, int exitCode, boolean timedOut, Pa
   }
 
   /** The last lines of stderr, or of stdout when stderr is empty: what to show when a run failed. */
-  String tail(int maxLines) {
+  public String tail(int maxLines) {
     try {
       List<String> lines = text(stderr).lines().toList();
       if (lines.stream().allMatch(String::isBlank)) {
@@ -98,7 +98,7 @@ record ExternalToolsRun(List<String> command, int exitCode, boolean timedOut, Pa
   }
 
   /** Deletes a folder and everything in it; null or absent is fine. */
-  static void deleteTree(Path dir) {
+  public static void deleteTree(Path dir) {
     if (dir == null || !Files.exists(dir)) {
       return;
     }

@@ -1,0 +1,111 @@
+package org.pddls.planner;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.Problem;
+import org.pddls.planner.internal.ground.Grounder;
+import org.pddls.planner.internal.ground.Grounding;
+import org.pddls.planner.internal.search.Search;
+import org.pddls.planner.internal.search.SearchResult;
+import org.pddls.planner.internal.task.GroundAction;
+import org.pddls.planner.internal.task.GroundTask;
+import org.pddls.planner.validate.PlanValidator;
+import org.pddls.planner.validate.ValidationReport;
+
+/**
+ * The planner that needs nothing installed: grounds the problem (ADL normalized, relaxed reachability),
+ * searches (greedy best-first with h_FF by default, see {@link PlannerSettings}), and validates every
+ * plan it found against the lifted domain with {@link PlanValidator} before returning it — so a plan it
+ * returns is valid, or it throws.
+ *
+ * <p>Thread-safe and stateless between calls: one instance can serve many requests.
+ */
+public final class EmbeddedPlanner implements Planner {
+
+  private final PlannerSettings settings;
+  private final PlanValidator validator = PlanValidator.create();
+
+  private EmbeddedPlanner(PlannerSettings settings) {
+    this.settings = Objects.requireNonNull(settings, "settings");
+  }
+
+  public static EmbeddedPlanner create() {
+    return new EmbeddedPlanner(PlannerSettings.DEFAULT);
+  }
+
+  public static EmbeddedPlanner create(PlannerSettings settings) {
+    return new EmbeddedPlanner(settings);
+  }
+
+  public PlannerSettings settings() {
+    return settings;
+  }
+
+  @Override
+  public String name() {
+    return "embedded";
+  }
+
+  /**
+   * @throws UnsupportedFeatureException for derived predicates, durative actions, preferences and the
+   *     like, which the embedded planner does not plan (give them to an external planner)
+   */
+  @Override
+  public PlanningResult plan(Domain domain, Problem problem) {
+    long start = System.nanoTime();
+    Grounding grounding = Grounder.ground(domain, problem);
+    GroundTask task = grounding.task();
+    Duration grounded = Duration.ofNanos(System.nanoTime() - start);
+    if (!grounding.unreachableGoals().isEmpty()) {
+      return new PlanningResult.NoPlan(PlanningResult.NoPlanReason.UNSOLVABLE,
+          "no sequence of actions reaches the goal: " + String.join(", ", grounding.unreachableGoals())
+              + (grounding.unreachableGoals().size() == 1 ? " is" : " are")
+              + " not reachable even ignoring deletes and numeric conditions",
+          grounding.unreachableGoals(), statistics(grounded, Duration.ZERO, task, 0, 0, 0));
+    }
+    PlannerSettings remaining = settings.toBuilder()
+        .timeout(positive(settings.timeout().minus(grounded))).build();
+    long searchStart = System.nanoTime();
+    SearchResult result = Search.run(task, remaining);
+    Duration searched = Duration.ofNanos(System.nanoTime() - searchStart);
+    if (result instanceof SearchResult.Failed failed) {
+      return new PlanningResult.NoPlan(failed.reason(), failed.explanation(), List.of(),
+          statistics(grounded, searched, task, failed.expanded(), failed.evaluated(), failed.generated()));
+    }
+    SearchResult.Found found = (SearchResult.Found) result;
+    Plan plan = planOf(task, found);
+    ValidationReport report = validator.validate(domain, problem, plan);
+    if (!report.valid()) {
+      // A bug of ours, never the user's input: refuse to hand an invalid plan to a robot.
+      throw new PlanningException("internal error: the plan found does not validate (" + report.describe()
+          + "); please report this with the domain and problem");
+    }
+    plan = plan.withCost(report.cost());
+    return new PlanningResult.Solved(plan,
+        statistics(grounded, searched, task, found.expanded(), found.evaluated(), found.generated()));
+  }
+
+  private static Plan planOf(GroundTask task, SearchResult.Found found) {
+    List<PlanStep> steps = new ArrayList<>();
+    for (int index : found.actions()) {
+      GroundAction action = task.actions().get(index);
+      if (!action.auxiliary()) {
+        steps.add(new PlanStep(action.name(), action.arguments()));
+      }
+    }
+    return Plan.of(steps);
+  }
+
+  private static Duration positive(Duration d) {
+    return d.isNegative() || d.isZero() ? Duration.ofMillis(1) : d;
+  }
+
+  private static PlanningStatistics statistics(Duration grounding, Duration search, GroundTask task,
+      long expanded, long evaluated, long generated) {
+    return new PlanningStatistics(grounding, search, task.facts().size(), task.actions().size(),
+        expanded, evaluated, generated);
+  }
+}

@@ -1,0 +1,268 @@
+package org.pddls.planner.internal.ground;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.BitSet;
+import java.util.List;
+import org.pddls.planner.PlanningException;
+import org.pddls.planner.internal.task.Condition;
+import org.pddls.planner.internal.task.ConditionalEffect;
+import org.pddls.planner.internal.task.GroundAction;
+import org.pddls.planner.internal.task.GroundTask;
+import org.pddls.planner.internal.task.NumericCondition;
+import org.pddls.planner.internal.task.NumericEffect;
+import org.pddls.planner.internal.task.NumericExpr;
+
+/**
+ * Builds the {@link GroundTask} from what the exploration found reachable: facts renumbered in a fixed
+ * order (predicate, then arguments), numeric variables nothing changes folded to their initial values,
+ * unreachable actions and effects dropped, literals on unreachable facts simplified away, and a goal
+ * that is not one conjunction compiled into auxiliary actions that reach a fresh goal fact.
+ */
+final class TaskAssembler {
+
+  static final String GOAL_FACT = "(pddls-goal-reached)";
+  static final String GOAL_ACTION = "pddls-reach-goal";
+
+  private final Universe universe;
+  private final AtomTable atoms;
+  private final NumericTable numbers;
+  private final double[] initialValues;
+  private final GroundExploration exploration;
+  private final BitSet initialFacts;
+  private final int auxPredicate;
+  private final int[] factIndex;
+  private final int[] variableIndex;
+  private final List<String> facts = new ArrayList<>();
+  private final List<String> variables = new ArrayList<>();
+
+  TaskAssembler(Universe universe, AtomTable atoms, boolean[] staticPredicate, int actionBase,
+      NumericTable numbers, double[] initialValues, GroundExploration exploration, BitSet initialFacts,
+      GroundFormula goal, int auxPredicate) {
+    this.auxPredicate = auxPredicate;
+    this.initialFacts = initialFacts;
+    this.universe = universe;
+    this.atoms = atoms;
+    this.numbers = numbers;
+    this.initialValues = initialValues;
+    this.exploration = exploration;
+    BitSet kept = (BitSet) exploration.reachedFacts.clone();
+    goalAtoms(goal, kept);
+    List<Integer> order = new ArrayList<>();
+    for (int id = kept.nextSetBit(0); id >= 0; id = kept.nextSetBit(id + 1)) {
+      int p = atoms.atom(id)[0];
+      if ((p < actionBase && !staticPredicate[p]) || p == auxPredicate) {
+        order.add(id);
+      }
+    }
+    order.sort((a, b) -> Arrays.compare(atoms.atom(a), atoms.atom(b)));
+    factIndex = new int[atoms.size()];
+    Arrays.fill(factIndex, -1);
+    for (int id : order) {
+      factIndex[id] = facts.size();
+      facts.add(text(atoms.atom(id), true));
+    }
+    List<Integer> vars = new ArrayList<>();
+    for (int v = exploration.modifiedVariables.nextSetBit(0); v >= 0; v = exploration.modifiedVariables.nextSetBit(v + 1)) {
+      vars.add(v);
+    }
+    vars.sort((a, b) -> Arrays.compare(numbers.term(a), numbers.term(b)));
+    variableIndex = new int[numbers.size()];
+    Arrays.fill(variableIndex, -1);
+    for (int v : vars) {
+      variableIndex[v] = variables.size();
+      variables.add(text(numbers.term(v), false));
+    }
+  }
+
+  private static void goalAtoms(GroundFormula f, BitSet out) {
+    if (f instanceof GroundFormula.Lit l && l.positive()) {
+      out.set(l.atom());
+    } else if (f instanceof GroundFormula.Junction j) {
+      j.parts().forEach(p -> goalAtoms(p, out));
+    }
+  }
+
+  GroundTask assemble(List<ProtoAction> protos, GroundFormula goal, boolean unitCost) {
+    List<GroundAction> actions = new ArrayList<>();
+    for (int a = exploration.reachableActions.nextSetBit(0); a >= 0; a = exploration.reachableActions.nextSetBit(a + 1)) {
+      ProtoAction p = protos.get(a);
+      Condition pre = condition(p.precondition());
+      if (pre == null) {
+        continue;
+      }
+      List<ConditionalEffect> effects = new ArrayList<>();
+      BitSet firing = exploration.firingEffects.get(a);
+      for (int e = firing.nextSetBit(0); e >= 0; e = firing.nextSetBit(e + 1)) {
+        ConditionalEffect effect = effect(p.effects().get(e));
+        if (effect != null) {
+          effects.add(effect);
+        }
+      }
+      effects = withoutNoOps(pre, effects);
+      if (effects.isEmpty()) {
+        continue;
+      }
+      actions.add(new GroundAction(p.name(), p.arguments(), pre, effects, expr(p.cost()), p.auxiliary()));
+    }
+    List<Clause> clauses = Dnf.of(goal, ActionInstantiator.DNF_LIMIT);
+    if (clauses == null) {
+      throw new PlanningException("the goal has more than " + ActionInstantiator.DNF_LIMIT
+          + " disjuncts in disjunctive normal form; try --planner fast-downward");
+    }
+    List<Condition> goals = new ArrayList<>();
+    for (Clause c : clauses) {
+      Condition condition = condition(c);
+      if (condition != null) {
+        goals.add(condition);
+      }
+    }
+    Condition goalCondition;
+    if (goals.size() == 1) {
+      goalCondition = goals.get(0);
+    } else {
+      // No clause (the goal is false) or several: a fresh fact that only auxiliary actions add.
+      int goalFact = facts.size();
+      facts.add(GOAL_FACT);
+      NumericExpr cost = new NumericExpr.Constant(unitCost ? 1 : 0);
+      ConditionalEffect reach = new ConditionalEffect(Condition.TRUE, new int[] {goalFact}, new int[0], List.of());
+      for (Condition g : goals) {
+        actions.add(new GroundAction(GOAL_ACTION, List.of(), g, List.of(reach), cost, true));
+      }
+      goalCondition = new Condition(new int[] {goalFact}, new int[0], List.of());
+    }
+    BitSet initial = new BitSet();
+    for (int id = exploration.reachedFacts.nextSetBit(0); id >= 0; id = exploration.reachedFacts.nextSetBit(id + 1)) {
+      if (id < factIndex.length && factIndex[id] >= 0 && initialFact(id)) {
+        initial.set(factIndex[id]);
+      }
+    }
+    double[] values = new double[variables.size()];
+    for (int v = 0; v < variableIndex.length; v++) {
+      if (variableIndex[v] >= 0) {
+        values[variableIndex[v]] = initialValues[v];
+      }
+    }
+    return new GroundTask(facts, variables, initial, values, actions, goalCondition, unitCost);
+  }
+
+  private boolean initialFact(int id) {
+    return initialFacts.get(id);
+  }
+
+  /**
+   * Drops what cannot change the state (as Fast Downward's translator does): a delete of a fact the
+   * action adds unconditionally (adds win), an add of a fact the precondition requires and no effect
+   * deletes. An action left with no effect is a self-loop and is dropped by the caller.
+   */
+  private static List<ConditionalEffect> withoutNoOps(Condition pre, List<ConditionalEffect> effects) {
+    BitSet addedAlways = new BitSet();
+    BitSet deletedSometimes = new BitSet();
+    for (ConditionalEffect e : effects) {
+      if (e.condition().isTrue()) {
+        for (int f : e.add()) {
+          addedAlways.set(f);
+        }
+      }
+    }
+    for (ConditionalEffect e : effects) {
+      for (int f : e.delete()) {
+        if (!addedAlways.get(f)) {
+          deletedSometimes.set(f);
+        }
+      }
+    }
+    BitSet required = new BitSet();
+    for (int f : pre.positive()) {
+      required.set(f);
+    }
+    List<ConditionalEffect> out = new ArrayList<>(effects.size());
+    for (ConditionalEffect e : effects) {
+      int[] add = java.util.Arrays.stream(e.add())
+          .filter(f -> !(required.get(f) && !deletedSometimes.get(f))).toArray();
+      int[] delete = java.util.Arrays.stream(e.delete()).filter(f -> !addedAlways.get(f)).toArray();
+      if (add.length > 0 || delete.length > 0 || !e.numeric().isEmpty()) {
+        out.add(add.length == e.add().length && delete.length == e.delete().length
+            ? e : new ConditionalEffect(e.condition(), add, delete, e.numeric()));
+      }
+    }
+    return out;
+  }
+
+  /** The remapped condition, or null when it can never hold. */
+  private Condition condition(Clause c) {
+    IntList pos = new IntList();
+    for (int f : c.positive()) {
+      if (factIndex[f] < 0) {
+        return null;
+      }
+      pos.add(factIndex[f]);
+    }
+    IntList neg = new IntList();
+    for (int f : c.negative()) {
+      if (f < factIndex.length && factIndex[f] >= 0) {
+        neg.add(factIndex[f]);
+      }
+    }
+    List<NumericCondition> numeric = new ArrayList<>();
+    for (NumericCondition n : c.numeric()) {
+      NumericCondition r = new NumericCondition(n.comparator(), expr(n.left()), expr(n.right()));
+      if (r.left() instanceof NumericExpr.Constant && r.right() instanceof NumericExpr.Constant) {
+        if (!r.holds(new double[0])) {
+          return null;
+        }
+      } else {
+        numeric.add(r);
+      }
+    }
+    return new Condition(pos.toSortedSet(), neg.toSortedSet(), numeric);
+  }
+
+  private ConditionalEffect effect(ProtoAction.Effect e) {
+    Condition condition = condition(e.condition());
+    if (condition == null) {
+      return null;
+    }
+    IntList add = new IntList();
+    for (int f : e.add()) {
+      add.add(factIndex[f]);
+    }
+    IntList delete = new IntList();
+    for (int f : e.delete()) {
+      if (factIndex[f] >= 0) {
+        delete.add(factIndex[f]);
+      }
+    }
+    List<NumericEffect> numeric = new ArrayList<>();
+    for (NumericEffect n : e.numeric()) {
+      numeric.add(new NumericEffect(n.kind(), variableIndex[n.variable()], expr(n.value())));
+    }
+    if (add.size() == 0 && delete.size() == 0 && numeric.isEmpty()) {
+      return null;
+    }
+    return new ConditionalEffect(condition, add.toSortedSet(), delete.toSortedSet(), numeric);
+  }
+
+  private NumericExpr expr(NumericExpr e) {
+    if (e instanceof NumericExpr.Variable v) {
+      return variableIndex[v.id()] >= 0
+          ? new NumericExpr.Variable(variableIndex[v.id()])
+          : new NumericExpr.Constant(initialValues[v.id()]);
+    } else if (e instanceof NumericExpr.Binary b) {
+      return FormulaInstantiator.fold(new NumericExpr.Binary(b.operator(), expr(b.left()), expr(b.right())));
+    }
+    return e;
+  }
+
+  private String text(int[] tuple, boolean predicate) {
+    if (predicate && tuple[0] == auxPredicate) {
+      return "(pddls-holds-" + tuple[1] + ")";
+    }
+    StringBuilder b = new StringBuilder("(");
+    b.append(predicate ? universe.predicateName(tuple[0]) : universe.functionName(tuple[0]));
+    for (int i = 1; i < tuple.length; i++) {
+      b.append(' ').append(universe.objectName(tuple[i]));
+    }
+    return b.append(')').toString();
+  }
+}

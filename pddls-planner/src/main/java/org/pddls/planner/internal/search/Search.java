@@ -1,0 +1,39 @@
+package org.pddls.planner.internal.search;
+
+import org.pddls.planner.PlannerSettings;
+import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.internal.task.GroundTask;
+
+/**
+ * The embedded planner's heuristic search over a ground task: {@code GREEDY} is lazy greedy
+ * best-first search with h_FF and helpful actions, {@code WEIGHTED_ASTAR} eager weighted A* with h_FF,
+ * {@code ASTAR} eager A* with the admissible h_max (optimal cost). Every search is complete: when it
+ * runs out of states it has proved that no plan exists.
+ */
+public final class Search {
+
+  private Search() {}
+
+  public static SearchResult run(GroundTask task, PlannerSettings settings) {
+    CompiledTask compiled = new CompiledTask(task);
+    SearchSpace space = new SearchSpace(compiled, settings.timeout().toNanos(), settings.maxStates());
+    try {
+      return switch (settings.search()) {
+        // Greedy search counts actions, not their costs, as lama-first does: cost-sensitive h_FF
+        // (cost + 1) lost barman-1 (timeout after 60 s, solved in 2 s counting actions), the well-known
+        // LAMA 2011 finding. Plans still report their real cost; weighted A* and A* use the costs.
+        case GREEDY -> new LazyGreedySearch(space, new RelaxedHeuristic(compiled, RelaxedHeuristic.Kind.FF,
+            RelaxedHeuristic.CostType.ONE)).run();
+        case WEIGHTED_ASTAR -> new EagerSearch(space, new RelaxedHeuristic(compiled, RelaxedHeuristic.Kind.FF,
+            RelaxedHeuristic.CostType.NORMAL), settings.weight()).run();
+        case ASTAR -> new EagerSearch(space, new RelaxedHeuristic(compiled, RelaxedHeuristic.Kind.MAX,
+            RelaxedHeuristic.CostType.NORMAL), 1.0).run();
+      };
+    } catch (OutOfMemoryError e) {
+      // The arenas grow by doubling; when the JVM cannot give the next block, the memory limit is
+      // reached in fact even if maxStates is not. The arenas are garbage once we return.
+      return space.failed(NoPlanReason.MEMORY_LIMIT,
+          "the JVM ran out of memory after storing " + space.registry.size() + " states");
+    }
+  }
+}

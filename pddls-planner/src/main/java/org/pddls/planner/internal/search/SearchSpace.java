@@ -1,0 +1,82 @@
+package org.pddls.planner.internal.search;
+
+import org.pddls.planner.PlanningResult.NoPlanReason;
+
+/**
+ * What every search algorithm shares: the compiled task, the state registry, successor generation,
+ * the limits and the counters reported with the result.
+ */
+final class SearchSpace {
+
+  /** How many expansions pass between two looks at the clock (System.nanoTime is not free). */
+  private static final int CLOCK_INTERVAL = 256;
+
+  final CompiledTask task;
+  final StateRegistry registry;
+  final SuccessorGenerator generator;
+  final Transition transition;
+  private final long deadline;
+  private final long maxStates;
+  private int untilClock = CLOCK_INTERVAL;
+
+  long expanded;
+  long evaluated;
+  long generated;
+
+  SearchSpace(CompiledTask task, long timeoutNanos, long maxStates) {
+    this.task = task;
+    this.registry = new StateRegistry(task.words, task.numericCount);
+    this.generator = new SuccessorGenerator(task);
+    this.transition = new Transition(task);
+    long now = System.nanoTime();
+    this.deadline = timeoutNanos > Long.MAX_VALUE - now ? Long.MAX_VALUE : now + timeoutNanos;
+    this.maxStates = maxStates;
+  }
+
+  long[] newState() {
+    return new long[task.words];
+  }
+
+  double[] newValues() {
+    return new double[task.numericCount];
+  }
+
+  /** The limit that is reached, or null; the clock is read only every few hundred calls. */
+  NoPlanReason limitReached() {
+    if (registry.size() > maxStates) {
+      return NoPlanReason.MEMORY_LIMIT;
+    }
+    if (--untilClock <= 0) {
+      untilClock = CLOCK_INTERVAL;
+      if (System.nanoTime() - deadline > 0) {
+        return NoPlanReason.TIME_LIMIT;
+      }
+    }
+    return null;
+  }
+
+  SearchResult.Found found(int goalState) {
+    return new SearchResult.Found(registry.path(goalState), registry.g(goalState), expanded, evaluated,
+        generated);
+  }
+
+  SearchResult.Failed failed(NoPlanReason reason, String explanation) {
+    return new SearchResult.Failed(reason, explanation, expanded, evaluated, generated);
+  }
+
+  SearchResult.Failed limit(NoPlanReason reason) {
+    return failed(reason, reason == NoPlanReason.MEMORY_LIMIT
+        ? "the search stored " + registry.size() + " states, more than the limit, without reaching the goal"
+        : "the time limit passed after " + expanded + " expansions without reaching the goal");
+  }
+
+  SearchResult.Failed initialDeadEnd() {
+    return failed(NoPlanReason.UNSOLVABLE,
+        "no sequence of actions reaches the goal, even ignoring delete effects, negative and numeric conditions");
+  }
+
+  SearchResult.Failed exhausted() {
+    return failed(NoPlanReason.UNSOLVABLE, "the search explored all " + registry.size()
+        + " reachable states (proved dead ends pruned) and none satisfies the goal");
+  }
+}

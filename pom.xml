@@ -43,6 +43,8 @@
     <!-- The shared scenarios in src/test (used by several modules) and the IPC corpus. -->
     <pddls.fixtures>${maven.multiModuleProjectDirectory}/src/test/resources</pddls.fixtures>
     <pddls.corpus>${maven.multiModuleProjectDirectory}/../shared/corpus</pddls.corpus>
+    <!-- The seed implementation's own inputs (demo2), compared against where present. -->
+    <pddls.seed>${maven.multiModuleProjectDirectory}/../shared/peer/ibm-pddls-demo2</pddls.seed>
     <!-- Slow suites (JUnit tag "slow") run only with -Pslow. -->
     <pddls.excludedGroups>slow</pddls.excludedGroups>
     <pddls.target>target</pddls.target>
@@ -197,6 +199,7 @@
             <systemPropertyVariables>
               <pddls.fixtures>${pddls.fixtures}</pddls.fixtures>
               <pddls.corpus>${pddls.corpus}</pddls.corpus>
+              <pddls.seed>${pddls.seed}</pddls.seed>
             </systemPropertyVariables>
             <excludedGroups>${pddls.excludedGroups}</excludedGroups>
             <trimStackTrace>true</trimStackTrace>
@@ -206,6 +209,11 @@
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-jar-plugin</artifactId>
           <version>3.4.2</version>
+        </plugin>
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-resources-plugin</artifactId>
+          <version>3.3.1</version>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>

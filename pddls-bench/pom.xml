@@ -18,12 +18,21 @@
     <!-- Overridable on the command line: -Dbench.args="..." -Dbench.jvm="...". -->
     <bench.args>${pddls.corpus}</bench.args>
     <bench.jvm>-Xms4g -Xmx4g -XX:+UseParallelGC</bench.jvm>
+    <!-- The resolve benchmark (-Pbench-resolve): -Drbench.args="..." -Drbench.jvm="...". Its cold runs use
+         the CLI jar of the same pddls.target, so build pddls-cli in the same command (see README.md). -->
+    <rbench.args></rbench.args>
+    <rbench.jvm>-Xmx8g</rbench.jvm>
   </properties>
 
   <dependencies>
     <dependency>
       <groupId>org.pddls</groupId>
       <artifactId>pddls-core</artifactId>
+    </dependency>
+    <dependency>
+      <!-- The resolve benchmark: the resolver warm in the library, and the scaled pegs-and-holes generator. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-reasoning</artifactId>
     </dependency>
     <dependency>
       <groupId>com.github.pellierd</groupId>
@@ -71,6 +80,30 @@
                 <configuration>
                   <executable>java</executable>
                   <commandlineArgs>${bench.jvm} -cp %classpath org.pddls.bench.ParserBenchmark ${bench.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <!-- mvn -B -q -Dpddls.target=target-bench -pl pddls-cli,pddls-bench -am -Pbench-resolve -DskipTests package
+         builds the CLI jar, then runs ResolveBenchmark (cold CLI runs and the warm library) in a forked JVM. -->
+    <profile>
+      <id>bench-resolve</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>resolve-benchmark</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <commandlineArgs>${rbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -cp %classpath org.pddls.bench.resolve.ResolveBenchmark --cli-jar ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls-cli.jar --launcher ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls ${rbench.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

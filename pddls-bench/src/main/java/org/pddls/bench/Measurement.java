@@ -1,35 +1,32 @@
 package org.pddls.bench;
 
-import java.util.Arrays;
-
 /**
  * The measured iterations of one contender on one case: time per parse of each iteration (an iteration may
  * batch several parses of a small input), and bytes allocated per parse.
  */
-public record Measurement(String contender, BenchCase input, double[] nanosPerParse, long parsesPerIteration,
+public record Measurement(String contender, BenchCase input, Samples samples, long parsesPerIteration,
     double allocatedBytesPerParse) {
 
-  public Measurement {
-    nanosPerParse = nanosPerParse.clone();
-    Arrays.sort(nanosPerParse);
+  public Measurement(String contender, BenchCase input, double[] nanosPerParse, long parsesPerIteration,
+      double allocatedBytesPerParse) {
+    this(contender, input, new Samples(nanosPerParse), parsesPerIteration, allocatedBytesPerParse);
   }
 
   public double medianNanos() {
-    int n = nanosPerParse.length;
-    return n % 2 == 1 ? nanosPerParse[n / 2] : (nanosPerParse[n / 2 - 1] + nanosPerParse[n / 2]) / 2;
+    return samples.median();
   }
 
   public double minNanos() {
-    return nanosPerParse[0];
+    return samples.min();
   }
 
   public double maxNanos() {
-    return nanosPerParse[nanosPerParse.length - 1];
+    return samples.max();
   }
 
   /** Half the range between the fastest and the slowest iteration, relative to the median. */
   public double spread() {
-    return (maxNanos() - minNanos()) / 2 / medianNanos();
+    return samples.spread();
   }
 
   /** Input megabytes (10^6 bytes, domain and problem) per second at the median. */

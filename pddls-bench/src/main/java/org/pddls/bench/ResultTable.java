@@ -40,7 +40,7 @@ public final class ResultTable {
       }
       Measurement m = o.measurement();
       out.printf(Locale.ROOT, ROW, o.input().name(), o.contender(), mb(o.input().totalBytes()),
-          String.format(Locale.ROOT, "%,d", o.input().initAtoms()), ms(m.medianNanos()), ms(m.minNanos()),
+          Cells.count(o.input().initAtoms()), ms(m.medianNanos()), ms(m.minNanos()),
           ms(m.maxNanos()), String.format(Locale.ROOT, "%.1f", 100 * m.spread()),
           String.format(Locale.ROOT, "%.2f", m.megabytesPerSecond()),
           String.format(Locale.ROOT, "%,.0f", m.atomsPerSecond()),
@@ -93,10 +93,10 @@ public final class ResultTable {
   }
 
   private static String mb(long bytes) {
-    return String.format(Locale.ROOT, "%.3f", bytes / 1e6);
+    return Cells.mb(bytes);
   }
 
   private static String ms(double nanos) {
-    return String.format(Locale.ROOT, nanos < 10e6 ? "%.3f" : "%.1f", nanos / 1e6);
+    return Cells.ms(nanos);
   }
 }

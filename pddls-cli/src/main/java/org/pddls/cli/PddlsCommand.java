@@ -31,7 +31,8 @@ import picocli.CommandLine.Spec;
           + " 1 internal error."
     },
     subcommands = {
-      CheckCommand.class, ConvertCommand.class, AskCommand.class, ResolveCommand.class, HelpCommand.class
+      CheckCommand.class, ConvertCommand.class, AskCommand.class, ResolveCommand.class, PlanCommand.class,
+      ValidateCommand.class, HelpCommand.class
     },
     footerHeading = "%nExample:%n",
     footer = {

@@ -7,26 +7,11 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.ArrayList;
-import java.util.List;
-import org.pddls.core.diag.InputException;
-import org.pddls.core.model.Domain;
-import org.pddls.core.model.PddlDocument;
-import org.pddls.core.model.Problem;
-import org.pddls.core.parser.ParserSettings;
 import org.pddls.core.write.PddlWriter;
 import org.pddls.core.write.WriterSettings;
-import org.pddls.reasoning.cp.CpSettings;
-import org.pddls.reasoning.kb.KnowledgeBase;
-import org.pddls.reasoning.kb.KnowledgeSettings;
-import org.pddls.reasoning.owl.ReasonerSettings;
-import org.pddls.reasoning.owl.ReasoningTimeoutException;
-import org.pddls.reasoning.pipeline.PipelineSettings;
 import org.pddls.resolver.Resolution;
 import org.pddls.resolver.ResolutionReport;
 import org.pddls.resolver.ResolvedProblemWriter;
-import org.pddls.resolver.Resolver;
-import org.pddls.resolver.ResolverSettings;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -62,25 +47,11 @@ import picocli.CommandLine.Option;
     })
 final class ResolveCommand extends CliCommand {
 
-  @Option(names = "--domain", paramLabel = "FILE", required = true,
-      description = "A PDDLS (or PDDL) domain (repeatable: several vendors' domains merge into one).")
-  List<Path> domainFiles = new ArrayList<>();
-
-  @Option(names = "--problem", paramLabel = "FILE", required = true, description = "The PDDLS problem.")
-  Path problemFile;
-
-  @Option(names = "--kb", paramLabel = "FILE", split = ",",
-      description = "Knowledge: Turtle, N-Triples, RDF/XML, JSON-LD, OWL functional, Manchester or OWL/XML"
-          + " (repeatable, or comma-separated). Imports come from --catalog.")
-  List<Path> kbFiles = new ArrayList<>();
+  @Mixin ResolutionInputs inputs = new ResolutionInputs();
 
   @Option(names = "--out", paramLabel = "DIR",
       description = "Write domain.pddl, problem.pddl and resolution.jsonld into DIR (created if needed).")
   Path outDir;
-
-  @Option(names = "--import-objects",
-      description = "Also add the objects the knowledge knows (of a bound type) that the problem lacks.")
-  boolean importObjects;
 
   @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
   boolean quiet;
@@ -88,8 +59,6 @@ final class ResolveCommand extends CliCommand {
   @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
       description = "Bound of each reasoning task and each rule (default: ${DEFAULT-VALUE}).")
   long timeoutSeconds;
-
-  @Mixin ContextOptions contextOptions = new ContextOptions();
 
   @Override
   protected int run(Reporter reporter) {
@@ -102,33 +71,15 @@ final class ResolveCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     Progress progress = new Progress(!quiet && System.console() != null);
-    progress.step("reading " + (domainFiles.size() + 1) + " files");
-    InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
-    List<Domain> domains = new ArrayList<>();
-    for (Path file : domainFiles) {
-      Domain d = read(input, file, Domain.class, reporter);
-      if (d != null) {
-        domains.add(d);
-      }
-    }
-    Problem problem = read(input, problemFile, Problem.class, reporter);
-    if (reporter.hasErrors()) {
+    progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
+    ResolutionInputs.Read read = inputs.read(reporter);
+    if (read == null) {
       return ExitCodes.BAD_INPUT;
     }
-
-    Resolution resolution;
-    try {
-      progress.step("loading knowledge (" + kbFiles.size() + " file" + (kbFiles.size() == 1 ? "" : "s") + ")");
-      KnowledgeBase kb = knowledge(reporter);
-      progress.step("classifying and resolving");
-      Resolver resolver = Resolver.builder().knowledge(kb).settings(settings()).build(reporter);
-      resolution = resolver.resolve(domains, problem, reporter);
-    } catch (ReasoningTimeoutException e) {
-      e.diagnostics().forEach(d -> reporter.error("--timeout", d.code(), d.message(),
-          "raise --timeout (now " + timeoutSeconds + " s) or simplify the knowledge"));
-      return ExitCodes.BAD_INPUT;
-    }
-    if (reporter.hasErrors()) {
+    int kbCount = inputs.kbFiles.size();
+    progress.step("loading knowledge (" + kbCount + " file" + (kbCount == 1 ? "" : "s") + "), classifying and resolving");
+    Resolution resolution = inputs.resolve(read, Duration.ofSeconds(timeoutSeconds), "--timeout", reporter);
+    if (resolution == null) {
       return ExitCodes.BAD_INPUT;
     }
     progress.step("writing");
@@ -144,27 +95,6 @@ final class ResolveCommand extends CliCommand {
       report.summary().forEach(line -> err().println(line.startsWith(" ") ? line : "pddls resolve: " + line));
     }
     return ExitCodes.OK;
-  }
-
-  private KnowledgeBase knowledge(Reporter reporter) {
-    if (kbFiles.isEmpty()) {
-      return KnowledgeBase.empty();
-    }
-    KnowledgeSettings.Builder ks = KnowledgeSettings.builder();
-    if (contextOptions.catalog != null) {
-      ks.catalog(contextOptions.catalog);
-    }
-    return KnowledgeBase.builder().settings(ks.build()).addAll(kbFiles).build(reporter);
-  }
-
-  private ResolverSettings settings() {
-    Duration timeout = Duration.ofSeconds(timeoutSeconds);
-    return ResolverSettings.builder()
-        .importObjects(importObjects)
-        .reasoner(ReasonerSettings.builder().timeout(timeout).build())
-        .pipeline(PipelineSettings.builder().cp(CpSettings.builder().timeout(timeout).build()).build())
-        .contexts(contextOptions.settings())
-        .build();
   }
 
   /** All three files or none: a failure to write is the user's to fix (a full disk, a read-only folder). */
@@ -192,21 +122,6 @@ final class ResolveCommand extends CliCommand {
     Writer w = new OutputStreamWriter(out, StandardCharsets.UTF_8);
     content.writeTo(w);
     w.flush();
-  }
-
-  private static <T extends PddlDocument> T read(InputFiles input, Path file, Class<T> kind, Reporter reporter) {
-    try {
-      PddlDocument d = input.read(file, reporter);
-      if (kind.isInstance(d)) {
-        return kind.cast(d);
-      }
-      reporter.error(file.toString(), "wrong-kind",
-          "is a " + (d instanceof Domain ? "domain" : "problem") + ", not a " + kind.getSimpleName().toLowerCase(),
-          kind == Domain.class ? "give it with --problem" : "give it with --domain");
-    } catch (InputException e) {
-      reporter.report(e);
-    }
-    return null;
   }
 
   /** Stage lines on a terminal's stderr, with their time; nothing at all otherwise. */

@@ -16,7 +16,6 @@ import org.junit.jupiter.params.provider.CsvSource;
 /** {@code pddls ask}: the three answers with their reasons, and bad input ending in exit 2. */
 class AskCommandTest {
 
-  private static final Path SEED = Path.of("/work/shared/peer/ibm-pddls-demo2");
 
   /** A small ontology of its own: disjoint classes and a negative property assertion. */
   private static final String ANIMALS = """
@@ -82,11 +81,11 @@ class AskCommandTest {
 
   @Test
   void seedDemo2EstablishesInsertableByItsSparqlRule() {
-    Assumptions.assumeTrue(Files.isDirectory(SEED), "seed demo2 not found at " + SEED);
-    CliRun r = CliRun.run("ask", "--kb", SEED.resolve("hole_onto.ttl").toString(),
-        "--kb", SEED.resolve("objects.ttl").toString(),
-        "--domain", SEED.resolve("demo2_domain.pddls").toString(),
-        "--problem", SEED.resolve("demo2_problem.pddls").toString(),
+    Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);
+    CliRun r = CliRun.run("ask", "--kb", Fixtures.SEED.resolve("hole_onto.ttl").toString(),
+        "--kb", Fixtures.SEED.resolve("objects.ttl").toString(),
+        "--domain", Fixtures.SEED.resolve("demo2_domain.pddls").toString(),
+        "--problem", Fixtures.SEED.resolve("demo2_problem.pddls").toString(),
         "(insertable CylindricalPillar_1 CylindricalHole_4)", "(insertable SquarePillar_3 SquareHole_6)");
     assertEquals(0, r.exitCode(), r::toString);
     List<String> lines = r.out().lines().toList();

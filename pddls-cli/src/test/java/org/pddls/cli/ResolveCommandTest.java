@@ -31,47 +31,17 @@ import org.pddls.jena.context.ContextResolver;
  */
 class ResolveCommandTest {
 
-  private static final Path SEED = Path.of("/work/shared/peer/ibm-pddls-demo2");
-
   @TempDir Path dir;
-
-  private static String ontology(String file) {
-    return Fixtures.root().resolve("../../../ontologies/examples").resolve(file).normalize().toString();
-  }
-
-  /** The README's commands, by example name. */
-  private static List<String> example(String name) {
-    return switch (name) {
-      case "pegs-and-holes" -> List.of(
-          "--domain", Fixtures.path("pegs-and-holes", "domain.pddls"),
-          "--problem", Fixtures.path("pegs-and-holes", "problem.pddls"),
-          "--kb", ontology("pegs-and-holes.ttl"), "--kb", ontology("pegs-and-holes-objects.ttl"));
-      case "stacking" -> List.of(
-          "--domain", Fixtures.path("stacking", "domain.pddls"),
-          "--problem", Fixtures.path("stacking", "problem.pddls"),
-          "--kb", ontology("stacking.ttl"));
-      case "two-vendors" -> List.of(
-          "--domain", Fixtures.path("two-vendors", "vendor-a-domain.pddls"),
-          "--domain", Fixtures.path("two-vendors", "vendor-b-domain.pddls"),
-          "--problem", Fixtures.path("two-vendors", "problem.pddls"),
-          "--kb", ontology("two-vendors-alignment.ttl"));
-      case "demo2" -> List.of(
-          "--domain", SEED.resolve("demo2_domain.pddls").toString(),
-          "--problem", SEED.resolve("demo2_problem.pddls").toString(),
-          "--kb", SEED.resolve("hole_onto.ttl").toString(), "--kb", SEED.resolve("objects.ttl").toString());
-      default -> throw new IllegalArgumentException(name);
-    };
-  }
 
   private record Resolved(CliRun run, String domain, String problem, String report) {}
 
   private Resolved resolve(String name) throws IOException {
     if (name.equals("demo2")) {
-      Assumptions.assumeTrue(Files.isDirectory(SEED), "seed demo2 not found at " + SEED);
+      Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);
     }
     Path out = dir.resolve(name);
     List<String> args = new ArrayList<>(List.of("resolve", "--out", out.toString()));
-    args.addAll(example(name));
+    args.addAll(Fixtures.example(name));
     CliRun r = CliRun.run(args.toArray(String[]::new));
     assertEquals(0, r.exitCode(), r::toString);
     return new Resolved(r, Files.readString(out.resolve("domain.pddl")), Files.readString(out.resolve("problem.pddl")),
@@ -191,7 +161,7 @@ class ResolveCommandTest {
         <uri:cril/demo2/CylindricalHole_8> a owl:NamedIndividual, shapes:CylindricalHole ; shapes:size 3.0 .
         """);
     List<String> args = new ArrayList<>(List.of("resolve"));
-    args.addAll(example("pegs-and-holes"));
+    args.addAll(Fixtures.example("pegs-and-holes"));
     args.addAll(List.of("--kb", more.toString()));
     CliRun without = CliRun.run(args.toArray(String[]::new));
     args.add("--import-objects");
@@ -207,7 +177,7 @@ class ResolveCommandTest {
   @Test
   void withoutOutTheProblemGoesToStdout() {
     List<String> args = new ArrayList<>(List.of("resolve", "--quiet"));
-    args.addAll(example("stacking"));
+    args.addAll(Fixtures.example("stacking"));
     CliRun r = CliRun.run(args.toArray(String[]::new));
     assertEquals(0, r.exitCode(), r::toString);
     assertTrue(r.out().startsWith("(define (problem stack-everything)"), r::toString);

@@ -72,7 +72,10 @@ public final class EmbeddedPlanner implements Planner {
     SearchResult result = Search.run(task, remaining);
     Duration searched = Duration.ofNanos(System.nanoTime() - searchStart);
     if (result instanceof SearchResult.Failed failed) {
-      return new PlanningResult.NoPlan(failed.reason(), failed.explanation(), List.of(),
+      String explanation = failed.reason() == PlanningResult.NoPlanReason.UNSOLVABLE
+          ? failed.explanation() + idleObjects(problem, task)
+          : failed.explanation();
+      return new PlanningResult.NoPlan(failed.reason(), explanation, List.of(),
           statistics(grounded, searched, task, failed.expanded(), failed.evaluated(), failed.generated()));
     }
     SearchResult.Found found = (SearchResult.Found) result;
@@ -86,6 +89,27 @@ public final class EmbeddedPlanner implements Planner {
     plan = plan.withCost(report.cost());
     return new PlanningResult.Solved(plan,
         statistics(grounded, searched, task, found.expanded(), found.evaluated(), found.generated()));
+  }
+
+  /**
+   * Objects no reachable action takes as an argument: when a goal is out of reach, these are usually why
+   * (the seed's demo2: no hole fits SquarePillar_3, so it can never be inserted).
+   */
+  private static String idleObjects(Problem problem, GroundTask task) {
+    java.util.Set<String> used = new java.util.TreeSet<>(String.CASE_INSENSITIVE_ORDER);
+    for (GroundAction action : task.actions()) {
+      if (!action.auxiliary()) {
+        used.addAll(action.arguments());
+      }
+    }
+    List<String> idle = new ArrayList<>();
+    for (var object : problem.objects()) {
+      if (!used.contains(object.name())) {
+        idle.add(object.name());
+      }
+    }
+    return idle.isEmpty() || task.actions().isEmpty() ? ""
+        : "; no reachable action involves " + String.join(", ", idle);
   }
 
   private static Plan planOf(GroundTask task, SearchResult.Found found) {

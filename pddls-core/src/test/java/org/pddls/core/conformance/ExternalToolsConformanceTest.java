@@ -24,7 +24,8 @@ import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.api.function.Executable;
 import org.opentest4j.TestAbortedException;
-import org.pddls.core.conformance.CorpusManifest.Pair;
+import org.pddls.core.testing.CorpusManifest;
+import org.pddls.core.testing.CorpusManifest.Pair;
 import org.pddls.core.conformance.ExternalToolsFastDownward.Counts;
 import org.pddls.core.testing.ExternalTools;
 import org.pddls.core.testing.ExternalToolsRun;
@@ -172,10 +173,7 @@ class ExternalToolsConformanceTest {
   }
 
   private static CorpusManifest corpus() {
-    Optional<CorpusManifest> corpus = CorpusManifest.locate();
-    assumeTrue(corpus.isPresent(), () -> "no IPC corpus: set -D" + CorpusManifest.PROPERTY
-        + "=DIR to a folder with MANIFEST.tsv (now " + System.getProperty(CorpusManifest.PROPERTY) + ")");
-    return corpus.get();
+    return CorpusManifest.require();
   }
 
   private static Path requireFastDownward() {

@@ -9,6 +9,7 @@ import org.pddls.core.model.Domain;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.core.testing.CorpusManifest;
 import org.pddls.core.write.PddlWriter;
 import org.pddls.core.write.WriterSettings;
 

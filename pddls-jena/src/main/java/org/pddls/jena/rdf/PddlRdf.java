@@ -119,8 +119,8 @@ public final class PddlRdf {
   }
 
   private Context jsonLdContext() {
-    JsonLdOptions options = new JsonLdOptions();
-    options.setDocumentLoader(new ClasspathContextLoader(settings.contextLoader()));
+    // Not new JsonLdOptions(): that initialises Titanium's default loader and its https client (~0.5 s).
+    JsonLdOptions options = new JsonLdOptions(new ClasspathContextLoader(settings.contextLoader()));
     Context context = new Context();
     context.set(LangJSONLD11.JSONLD_OPTIONS, options);
     return context;

@@ -30,7 +30,7 @@ class PlanDocumentsTest {
 
   private static LinkedPlan paperPlan() {
     PddlParser parser = PddlParser.create();
-    DiagnosticCollector diags = new DiagnosticCollector();
+    DiagnosticCollector diags = new DiagnosticCollector(null);
     Domain domain = parser.parseDomain(SCENARIO.resolve("domain.pddls"), diags);
     Problem problem = parser.parseProblem(SCENARIO.resolve("problem.pddls"), diags);
     LinkedNames names = ContextResolver.create().resolve(problem, domain, diags);

@@ -1,5 +1,6 @@
 package org.pddls.planner.external;
 
+import org.pddls.core.testing.CorpusManifest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -80,7 +81,7 @@ class EnhspIntegrationTest {
   @Test
   void solvesANumericCorpusProblemWhoseNamesDifferInCase() {
     // depots types its objects Depot and declares depot: ENHSP alone rejects it ("Depot not found").
-    Corpus.Entry depots = Corpus.entries(List.of("ipc-2002--depots-numeric-automatic/instance-1.pddl")).get(0);
+    CorpusManifest.Pair depots = CorpusManifest.require().pair("ipc-2002--depots-numeric-automatic/instance-1.pddl");
     PlanningResult result = planner().plan(Tasks.domain(depots.domain()), Tasks.problem(depots.problem()));
     Plan plan = assertInstanceOf(PlanningResult.Solved.class, result, result::toString).plan();
     assertTrue(plan.length() > 0);

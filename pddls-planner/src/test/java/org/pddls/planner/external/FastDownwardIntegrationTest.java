@@ -1,5 +1,6 @@
 package org.pddls.planner.external;
 
+import org.pddls.core.testing.CorpusManifest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
@@ -47,16 +48,17 @@ class FastDownwardIntegrationTest {
     assertEquals(List.of(), Scripts.leftoverProcesses(), "no planner process may survive its call");
   }
 
-  static Stream<Corpus.Entry> corpusProblems() {
-    return Corpus.entries(List.of(
+  static Stream<CorpusManifest.Pair> corpusProblems() {
+    CorpusManifest corpus = CorpusManifest.require();
+    return Stream.of(
         "ipc-2000--blocks-strips-typed/instance-6.pddl",
         "ipc-1998--gripper-round-1-strips/instance-1.pddl",
-        "ipc-2000--logistics-strips-typed/instance-1.pddl")).stream();
+        "ipc-2000--logistics-strips-typed/instance-1.pddl").map(corpus::pair);
   }
 
   @ParameterizedTest(name = "{0}")
   @MethodSource("corpusProblems")
-  void lamaFirstSolvesCorpusProblems(Corpus.Entry entry) {
+  void lamaFirstSolvesCorpusProblems(CorpusManifest.Pair entry) {
     PlanningResult result = planner().build().plan(Tasks.domain(entry.domain()), Tasks.problem(entry.problem()));
     Plan plan = assertInstanceOf(PlanningResult.Solved.class, result, () -> result.toString()).plan();
     assertFalse(plan.steps().isEmpty(), "a non-trivial problem needs steps");
@@ -85,7 +87,7 @@ class FastDownwardIntegrationTest {
 
   @Test
   void aTinyTimeoutIsATimeLimitAndKillsEverything() {
-    Corpus.Entry hard = Corpus.entries(List.of("agricola-sat18-strips/p11.pddl")).get(0);
+    CorpusManifest.Pair hard = CorpusManifest.require().pair("agricola-sat18-strips/p11.pddl");
     long start = System.nanoTime();
     PlanningResult result = planner().timeout(Duration.ofMillis(700)).build()
         .plan(Tasks.domain(hard.domain()), Tasks.problem(hard.problem()));

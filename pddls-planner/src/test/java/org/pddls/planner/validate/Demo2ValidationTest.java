@@ -30,7 +30,7 @@ import org.pddls.core.parser.PddlParser;
  * go in and the goal (three) is unmet; asked for two, the plan is valid.
  */
 class Demo2ValidationTest {
-  private static final Path DEMO2 = Path.of("/work/shared/peer/ibm-pddls-demo2");
+  private static final Path DEMO2 = Path.of(System.getProperty("pddls.seed", "../../shared/peer/ibm-pddls-demo2"));
   private static Domain domain;
   private static Problem asGiven;
   private static Problem resolved;

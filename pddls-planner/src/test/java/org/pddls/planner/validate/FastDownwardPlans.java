@@ -1,5 +1,6 @@
 package org.pddls.planner.validate;
 
+import org.pddls.core.testing.CorpusManifest;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -25,10 +26,10 @@ final class FastDownwardPlans {
   }
 
   /** The cached plan file, if Fast Downward found one; runs it when nothing is cached and it is installed. */
-  static Optional<Path> planFor(CorpusPairs.Pair pair) throws IOException {
+  static Optional<Path> planFor(CorpusManifest.Pair pair) throws IOException {
     Path dir = cache().resolve(pair.id());
-    Path plan = dir.resolve(pair.problemStem() + ".plan");
-    Path none = dir.resolve(pair.problemStem() + ".none");
+    Path plan = dir.resolve(problemStem(pair) + ".plan");
+    Path none = dir.resolve(problemStem(pair) + ".none");
     if (Files.isRegularFile(plan)) {
       return Optional.of(plan);
     }
@@ -55,5 +56,9 @@ final class FastDownwardPlans {
     } finally {
       ExternalToolsRun.deleteTree(work);
     }
+  }
+
+  private static String problemStem(CorpusManifest.Pair pair) {
+    return pair.problem().getFileName().toString().replaceFirst("\\.pddl$", "");
   }
 }

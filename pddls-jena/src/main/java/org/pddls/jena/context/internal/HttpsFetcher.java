@@ -9,22 +9,34 @@ import java.net.http.HttpResponse;
 import java.time.Duration;
 import javax.net.ssl.SSLContext;
 
-/** One https GET: no redirects, a timeout, a size cap. Anything else is for the caller to refuse first. */
+/**
+ * One https GET: no redirects, a timeout, a size cap. Anything else is for the caller to refuse first. The
+ * client is built on the first request: building one sets up TLS (about 0.5 s of a cold start), and most
+ * runs never fetch anything (remote contexts are denied by default).
+ */
 final class HttpsFetcher {
 
-  private final HttpClient client;
   private final Duration timeout;
   private final long maxBytes;
+  private final SSLContext ssl;
+  private HttpClient client;
 
   HttpsFetcher(Duration timeout, long maxBytes, SSLContext ssl) {
-    HttpClient.Builder b =
-        HttpClient.newBuilder().followRedirects(HttpClient.Redirect.NEVER).connectTimeout(timeout);
-    if (ssl != null) {
-      b.sslContext(ssl);
-    }
-    this.client = b.build();
     this.timeout = timeout;
     this.maxBytes = maxBytes;
+    this.ssl = ssl;
+  }
+
+  private synchronized HttpClient client() {
+    if (client == null) {
+      HttpClient.Builder b =
+          HttpClient.newBuilder().followRedirects(HttpClient.Redirect.NEVER).connectTimeout(timeout);
+      if (ssl != null) {
+        b.sslContext(ssl);
+      }
+      client = b.build();
+    }
+    return client;
   }
 
   /** The body of a 200 response. */
@@ -37,7 +49,7 @@ final class HttpsFetcher {
             .build();
     HttpResponse<InputStream> response;
     try {
-      response = client.send(request, HttpResponse.BodyHandlers.ofInputStream());
+      response = client().send(request, HttpResponse.BodyHandlers.ofInputStream());
     } catch (InterruptedException e) {
       Thread.currentThread().interrupt();
       throw new IOException("interrupted", e);

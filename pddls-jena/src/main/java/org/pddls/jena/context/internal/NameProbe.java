@@ -1,9 +1,9 @@
 package org.pddls.jena.context.internal;
 
-import com.apicatalog.jsonld.JsonLd;
 import com.apicatalog.jsonld.JsonLdError;
 import com.apicatalog.jsonld.JsonLdOptions;
 import com.apicatalog.jsonld.document.JsonDocument;
+import com.apicatalog.jsonld.processor.ExpansionProcessor;
 import static org.pddls.jena.context.internal.JsonValues.JSON;
 import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
@@ -59,7 +59,10 @@ final class NameProbe {
     JsonObject doc = JSON.createObjectBuilder().add("@context", context).add("@graph", graph).build();
     JsonArray result;
     try {
-      result = JsonLd.expand(JsonDocument.of(doc)).options(options).get();
+      // What JsonLd.expand(doc).options(options).get() does, minus its throw-away default options: those
+      // initialise Titanium's default loader, which builds an https client (about 0.5 s of TLS set-up) that
+      // is never used, since options carries our loader.
+      result = ExpansionProcessor.expand(JsonDocument.of(doc), options, false);
     } catch (JsonLdError e) {
       return new Outcome(Map.of(), e, null);
     } catch (RuntimeException e) {

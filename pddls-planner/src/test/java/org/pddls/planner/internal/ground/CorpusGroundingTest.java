@@ -1,17 +1,15 @@
 package org.pddls.planner.internal.ground;
 
+import org.pddls.core.testing.CorpusManifest;
+import org.pddls.core.testing.CorpusManifest.Pair;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Set;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.TestFactory;
@@ -34,20 +32,8 @@ class CorpusGroundingTest {
       Set.of("strips", "typing", "negative-preconditions", "adl", "action-costs", "numeric");
   static final Set<String> REFUSED = Set.of("derived-predicates", "durative", "preferences");
 
-  record Pair(String id, String category, Path domain, Path problem) {}
-
-  static List<Pair> pairs() throws IOException {
-    String corpus = System.getProperty("pddls.corpus");
-    Assumptions.assumeTrue(corpus != null && Files.isRegularFile(Path.of(corpus, "MANIFEST.tsv")),
-        "corpus not found (system property pddls.corpus); skipping the corpus sweep");
-    Path root = Path.of(corpus);
-    List<Pair> pairs = new ArrayList<>();
-    List<String> lines = Files.readAllLines(root.resolve("MANIFEST.tsv"));
-    for (String line : lines.subList(1, lines.size())) {
-      String[] f = line.split("\t");
-      pairs.add(new Pair(f[0], f[1], root.resolve(f[2]), root.resolve(f[3])));
-    }
-    return pairs;
+  static List<Pair> pairs() {
+    return CorpusManifest.require().pairs();
   }
 
   /** Domains whose corpus problems take seconds each (tens of thousands of ground actions). */

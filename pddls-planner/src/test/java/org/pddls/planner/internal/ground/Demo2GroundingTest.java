@@ -23,7 +23,7 @@ import org.pddls.planner.internal.task.GroundTask;
  */
 class Demo2GroundingTest {
 
-  static final Path DEMO2 = Path.of("/work/shared/peer/ibm-pddls-demo2");
+  static final Path DEMO2 = Path.of(System.getProperty("pddls.seed", "../../shared/peer/ibm-pddls-demo2"));
   static final String GOAL = "(= (number-of-pillars-inserted) (number-of-pillars-to-insert))";
 
   Domain domain;

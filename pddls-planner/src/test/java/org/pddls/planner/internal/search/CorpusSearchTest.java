@@ -1,15 +1,13 @@
 package org.pddls.planner.internal.search;
 
+import org.pddls.core.testing.CorpusManifest;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.List;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
@@ -73,9 +71,9 @@ class CorpusSearchTest {
   }
 
   private static void solve(String problem, SearchAlgorithm algorithm) throws IOException {
-    Path corpus = corpus();
-    Path problemFile = corpus.resolve(problem);
-    Path domainFile = domainOf(corpus, problem);
+    CorpusManifest.Pair pair = CorpusManifest.require().pair(problem);
+    Path problemFile = pair.problem();
+    Path domainFile = pair.domain();
     PddlParser parser = PddlParser.create();
     Domain domain = parser.parseDomain(domainFile, new DiagnosticCollector(ErrorHandler.silent()));
     Problem task = parser.parseProblem(problemFile, new DiagnosticCollector(ErrorHandler.silent()));
@@ -98,25 +96,5 @@ class CorpusSearchTest {
 
   private static Stream<Arguments> problems(String... specs) {
     return Stream.of(specs).map(s -> s.split(" ")).map(s -> Arguments.of(s[0], SearchAlgorithm.valueOf(s[1])));
-  }
-
-  private static Path corpus() {
-    String property = System.getProperty("pddls.corpus");
-    Assumptions.assumeTrue(property != null && Files.isRegularFile(Path.of(property, "MANIFEST.tsv")),
-        "the IPC corpus is absent (System property pddls.corpus with MANIFEST.tsv): skipped");
-    return Path.of(property);
-  }
-
-  /** MANIFEST.tsv columns: id, category, domain, problem, ... */
-  private static Path domainOf(Path corpus, String problem) throws IOException {
-    List<String> lines = Files.readAllLines(corpus.resolve("MANIFEST.tsv"));
-    for (String line : lines) {
-      String[] columns = line.split("\t");
-      if (columns.length > 3 && columns[3].equals(problem)) {
-        return corpus.resolve(columns[2]);
-      }
-    }
-    Assumptions.abort("not in the corpus manifest: " + problem);
-    throw new AssertionError();
   }
 }

@@ -1,4 +1,4 @@
-package org.pddls.core.conformance;
+package org.pddls.core.testing;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -9,22 +9,34 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Optional;
+import java.util.Set;
+import org.junit.jupiter.api.Assumptions;
 
 /**
  * The IPC corpus's MANIFEST.tsv: one row per domain/problem pair (tab-separated, header first, columns
  * {@code id category domain problem requirements ...}). The corpus lives outside the repository; its folder
- * comes from the System property {@code pddls.corpus} that surefire sets.
+ * comes from the System property {@code pddls.corpus} that surefire sets. The one reader of the manifest
+ * for every module's tests.
  */
-final class CorpusManifest {
+public final class CorpusManifest {
 
-  static final String PROPERTY = "pddls.corpus";
+  public static final String PROPERTY = "pddls.corpus";
+
+  /** The categories a classical planner handles: what the planners are compared on. */
+  public static final Set<String> CLASSICAL =
+      Set.of("strips", "typing", "negative-preconditions", "adl", "action-costs");
 
   /** One pair; {@code category} is the manifest's feature class (strips, typing, adl, numeric, ...). */
-  record Pair(String id, String category, Path domain, Path problem, List<String> requirements) {
+  public record Pair(String id, String category, Path domain, Path problem, List<String> requirements) {
 
     /** Display name for a dynamic test: id plus problem file, since an id has several problems. */
-    String displayName() {
+    public String displayName() {
       return id + "/" + problem.getFileName();
+    }
+
+    @Override
+    public String toString() {
+      return displayName();
     }
   }
 
@@ -37,7 +49,7 @@ final class CorpusManifest {
   }
 
   /** The manifest of the corpus named by {@code pddls.corpus}, or empty when it is unset or absent. */
-  static Optional<CorpusManifest> locate() {
+  public static Optional<CorpusManifest> locate() {
     String dir = System.getProperty(PROPERTY);
     if (dir == null || dir.isBlank()) {
       return Optional.empty();
@@ -46,7 +58,15 @@ final class CorpusManifest {
     return Files.isRegularFile(manifest) ? Optional.of(read(manifest)) : Optional.empty();
   }
 
-  static CorpusManifest read(Path manifest) {
+  /** The manifest; aborts the calling test (skipped, saying why) where the corpus is absent. */
+  public static CorpusManifest require() {
+    Optional<CorpusManifest> manifest = locate();
+    Assumptions.assumeTrue(manifest.isPresent(), () -> "the IPC corpus is absent: set -D" + PROPERTY
+        + "=DIR to a folder with MANIFEST.tsv (now " + System.getProperty(PROPERTY) + ")");
+    return manifest.get();
+  }
+
+  public static CorpusManifest read(Path manifest) {
     Path root = manifest.toAbsolutePath().getParent();
     List<String> lines;
     try {
@@ -70,11 +90,23 @@ final class CorpusManifest {
     return new CorpusManifest(root, pairs);
   }
 
-  Path root() {
+  public Path root() {
     return root;
   }
 
-  List<Pair> pairs() {
+  public List<Pair> pairs() {
     return pairs;
+  }
+
+  public List<Pair> inCategories(Set<String> categories) {
+    return pairs.stream().filter(p -> categories.contains(p.category())).toList();
+  }
+
+  /** The pair of a problem given by its path inside the corpus; aborts the calling test if it is not listed. */
+  public Pair pair(String problem) {
+    Path wanted = root.resolve(problem);
+    Optional<Pair> found = pairs.stream().filter(p -> p.problem().equals(wanted)).findFirst();
+    Assumptions.assumeTrue(found.isPresent(), () -> "not in the corpus manifest: " + problem);
+    return found.get();
   }
 }

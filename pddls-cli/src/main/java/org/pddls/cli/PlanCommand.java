@@ -1,0 +1,142 @@
+package org.pddls.cli;
+
+import java.io.IOException;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
+import java.util.Locale;
+import org.pddls.jena.plan.LinkedPlan;
+import org.pddls.jena.plan.PlanDocuments;
+import org.pddls.planner.Plan;
+import org.pddls.planner.Planner;
+import org.pddls.planner.PlanningException;
+import org.pddls.planner.PlanningResult;
+import org.pddls.planner.PlanText;
+import org.pddls.planner.UnsupportedFeatureException;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code pddls plan}: resolve (as {@code pddls resolve}) and plan in one command, and print the plan with
+ * the IRIs of its skills and objects. Plain PDDL with no knowledge is planned as it is.
+ */
+@Command(
+    name = "plan",
+    mixinStandardHelpOptions = true,
+    description = {
+      "Plan a PDDLS (or plain PDDL) problem: resolve it against knowledge as 'pddls resolve' does, then"
+          + " hand the plain PDDL to a planner and print the plan.",
+      "The embedded planner (default) needs nothing installed: greedy best-first search with h_FF and"
+          + " helpful actions (--optimal: A* with an admissible heuristic); every plan it prints has been"
+          + " validated against the domain. External planners: fast-downward, enhsp, or any command.",
+      "Formats: text (IPC plan, one action per line, '; cost = N'), json and jsonld (each step's action"
+          + " and arguments with their IRIs).",
+      "Exit status: 0 plan found, 3 no plan exists or none was found within the limits (the reason on"
+          + " stderr), 2 bad input, 1 internal error."
+    },
+    footerHeading = "%nExamples:%n",
+    footer = {
+      "  pddls plan --domain domain.pddls --problem problem.pddls --kb pegs-and-holes.ttl \\",
+      "      --kb pegs-and-holes-objects.ttl --format jsonld",
+      "  pddls plan --domain domain.pddl --problem p01.pddl --planner fast-downward --timeout 30",
+      "  pddls plan --domain d.pddl --problem p.pddl --planner command \\",
+      "      --planner-command 'my-planner {domain} {problem} {plan}'"
+    })
+final class PlanCommand extends CliCommand {
+
+  @Mixin ResolutionInputs inputs = new ResolutionInputs();
+
+  @Mixin PlannerOptions planner = new PlannerOptions();
+
+  @Option(names = "--format", paramLabel = "FORMAT", defaultValue = "text",
+      description = "text, json or jsonld (default: ${DEFAULT-VALUE}).")
+  String format;
+
+  @Option(names = "--out", paramLabel = "FILE",
+      description = "Write the plan into FILE (completely or not at all) instead of stdout.")
+  Path outFile;
+
+  @Option(names = "--reasoning-timeout", paramLabel = "SECONDS", defaultValue = "60",
+      description = "Bound of each reasoning task and rule of the resolution (default: ${DEFAULT-VALUE}).")
+  long reasoningTimeoutSeconds;
+
+  @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
+  boolean quiet;
+
+  @Override
+  protected int run(Reporter reporter) {
+    String chosenFormat = format.toLowerCase(Locale.ROOT);
+    if (!List.of("text", "json", "jsonld").contains(chosenFormat)) {
+      reporter.error("--format", "bad-format", "unknown format '" + format + "'", "use text, json or jsonld");
+      return ExitCodes.BAD_INPUT;
+    }
+    Planner chosen = planner.planner(reporter);
+    ResolutionInputs.Read read = inputs.read(reporter);
+    if (chosen == null || read == null || reporter.hasErrors()) {
+      return ExitCodes.BAD_INPUT;
+    }
+    ResolutionInputs.Planned task =
+        inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter);
+    if (task == null) {
+      return ExitCodes.BAD_INPUT;
+    }
+    long start = System.nanoTime();
+    PlanningResult result;
+    try {
+      result = chosen.plan(task.domain(), task.problem());
+    } catch (UnsupportedFeatureException e) {
+      reporter.error(inputs.problemFile.toString(), "plan-unsupported", e.getMessage(),
+          "use --planner fast-downward (derived predicates) or --planner enhsp (numeric, temporal)");
+      return ExitCodes.BAD_INPUT;
+    } catch (PlanningException e) {
+      reporter.error(inputs.problemFile.toString(), "planner-failed", e.getMessage(), "");
+      return ExitCodes.INTERNAL_ERROR;
+    }
+    double seconds = (System.nanoTime() - start) / 1e9;
+    if (result instanceof PlanningResult.NoPlan noPlan) {
+      err().println("pddls plan: no plan: " + noPlan.explanation());
+      noPlan.unreachableGoals().forEach(g -> err().println("  unreachable goal: " + g));
+      return ExitCodes.NO_PLAN;
+    }
+    Plan plan = ((PlanningResult.Solved) result).plan();
+    LinkedPlan linked = LinkedPlan.of(plan, task.names());
+    String text = render(linked, chosenFormat, task, chosen.name());
+    if (outFile == null) {
+      out().print(text);
+    } else {
+      try {
+        AtomicOutput.write(outFile, o -> o.write(text.getBytes(StandardCharsets.UTF_8)));
+      } catch (IOException e) {
+        reporter.error(outFile.toString(), "cannot-write", "cannot write: " + e.getMessage(), "check the path");
+        return ExitCodes.BAD_INPUT;
+      }
+    }
+    if (!quiet) {
+      err().printf(Locale.ROOT, "pddls plan: %d step%s, cost %s, by %s in %.2f s%n", plan.length(),
+          plan.length() == 1 ? "" : "s", number(plan.cost().orElse(plan.length())), chosen.name(), seconds);
+    }
+    return ExitCodes.OK;
+  }
+
+  private static String render(LinkedPlan plan, String format, ResolutionInputs.Planned task, String planner) {
+    if (format.equals("text")) {
+      return PlanText.write(plan.plan());
+    }
+    StringWriter w = new StringWriter();
+    PlanDocuments.Header header =
+        new PlanDocuments.Header(task.domain().name(), task.problem().name(), planner);
+    if (format.equals("json")) {
+      PlanDocuments.writeJson(plan, header, w);
+    } else {
+      PlanDocuments.writeJsonLd(plan, header, w);
+    }
+    return w.toString();
+  }
+
+  private static String number(double value) {
+    return value == Math.rint(value) ? Long.toString((long) value) : Double.toString(value);
+  }
+}

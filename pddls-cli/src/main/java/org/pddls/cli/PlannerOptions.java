@@ -1,0 +1,106 @@
+package org.pddls.cli;
+
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.Locale;
+import org.pddls.planner.EmbeddedPlanner;
+import org.pddls.planner.Planner;
+import org.pddls.planner.PlannerSettings;
+import org.pddls.planner.SearchAlgorithm;
+import org.pddls.planner.external.CommandPlanner;
+import org.pddls.planner.external.EnhspPlanner;
+import org.pddls.planner.external.FastDownwardPlanner;
+import picocli.CommandLine.Option;
+
+/** Which planner {@code pddls plan} runs, and its limits. */
+final class PlannerOptions {
+
+  @Option(names = "--planner", paramLabel = "NAME", defaultValue = "embedded",
+      description = "embedded (default; nothing to install), fast-downward, enhsp or command.")
+  String planner;
+
+  @Option(names = "--planner-path", paramLabel = "PATH",
+      description = "Fast Downward's fast-downward.py or ENHSP's jar (default: $PDDLS_FAST_DOWNWARD /"
+          + " $PDDLS_ENHSP, then what 'pip install up-fast-downward' / 'up-enhsp' installed).")
+  Path plannerPath;
+
+  @Option(names = "--planner-command", paramLabel = "TEMPLATE",
+      description = "With --planner command: the command line, with {domain}, {problem} and {plan}"
+          + " (the plan file it writes; without {plan} the plan is read from its stdout).")
+  String command;
+
+  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
+      description = "Time limit of the planner (default: ${DEFAULT-VALUE}).")
+  double timeoutSeconds;
+
+  @Option(names = "--optimal",
+      description = "Optimal plans (cost): A* with an admissible heuristic (embedded), seq-opt-lmcut"
+          + " (fast-downward), an admissible search (enhsp).")
+  boolean optimal;
+
+  @Option(names = "--max-states", paramLabel = "N", defaultValue = "5000000",
+      description = "Embedded planner: the most states it stores before giving up (default: ${DEFAULT-VALUE}).")
+  long maxStates;
+
+  /** The planner asked for; null (errors reported) on a bad option. */
+  Planner planner(Reporter reporter) {
+    if (!(timeoutSeconds > 0) || timeoutSeconds > 1e7) {
+      reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
+      return null;
+    }
+    if (maxStates < 1) {
+      reporter.error("--max-states", "bad-max-states", "--max-states must be positive", "");
+      return null;
+    }
+    Duration timeout = Duration.ofMillis(Math.max(1, Math.round(timeoutSeconds * 1000)));
+    String name = planner.toLowerCase(Locale.ROOT);
+    if (command != null && !name.equals("command")) {
+      reporter.error("--planner-command", "bad-planner-option", "--planner-command needs --planner command", "");
+      return null;
+    }
+    switch (name) {
+      case "embedded" -> {
+        if (plannerPath != null) {
+          reporter.error("--planner-path", "bad-planner-option",
+              "the embedded planner has no path", "drop --planner-path or choose --planner fast-downward|enhsp");
+          return null;
+        }
+        return EmbeddedPlanner.create(PlannerSettings.builder()
+            .search(optimal ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY)
+            .timeout(timeout).maxStates(maxStates).build());
+      }
+      case "fast-downward" -> {
+        FastDownwardPlanner.Builder b = FastDownwardPlanner.builder().optimal(optimal).timeout(timeout);
+        if (plannerPath != null) {
+          b.executable(plannerPath);
+        }
+        return b.build();
+      }
+      case "enhsp" -> {
+        EnhspPlanner.Builder b = EnhspPlanner.builder().optimal(optimal).timeout(timeout);
+        if (plannerPath != null) {
+          b.jar(plannerPath);
+        }
+        return b.build();
+      }
+      case "command" -> {
+        if (command == null || command.isBlank()) {
+          reporter.error("--planner", "bad-planner-option", "--planner command needs --planner-command TEMPLATE",
+              "e.g. --planner-command 'my-planner {domain} {problem} {plan}'");
+          return null;
+        }
+        try {
+          return CommandPlanner.builder(command).timeout(timeout).build();
+        } catch (IllegalArgumentException e) {
+          reporter.error("--planner-command", "bad-planner-command", e.getMessage(), "");
+          return null;
+        }
+      }
+      default -> {
+        reporter.error("--planner", "bad-planner", "unknown planner '" + planner + "'",
+            "use embedded, fast-downward, enhsp or command");
+        return null;
+      }
+    }
+  }
+}

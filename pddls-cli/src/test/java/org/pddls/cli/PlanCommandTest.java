@@ -1,0 +1,147 @@
+package org.pddls.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.StringReader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.apache.jena.rdf.model.Model;
+import org.apache.jena.rdf.model.ModelFactory;
+import org.apache.jena.rdf.model.ResourceFactory;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+/** {@code pddls plan}: resolve and plan in one command, plans with IRIs, exit 3 with the reason when none. */
+class PlanCommandTest {
+
+  @TempDir Path dir;
+
+  private static CliRun plan(String example, String... more) {
+    List<String> args = new ArrayList<>(List.of("plan"));
+    args.addAll(Fixtures.example(example));
+    args.addAll(List.of(more));
+    return CliRun.run(args.toArray(String[]::new));
+  }
+
+  private Path write(String name, String text) throws IOException {
+    return Files.writeString(dir.resolve(name), text);
+  }
+
+  private static final String DOMAIN = """
+      (define (domain lamp) (:requirements :strips :negative-preconditions)
+        (:predicates (on) (broken))
+        (:action switch-on :parameters () :precondition (and (not (on)) (not (broken))) :effect (on)))
+      """;
+
+  @Test
+  void thePaperExampleIsPlannedWithTheInferredFact() {
+    CliRun r = plan("pegs-and-holes");
+    assertEquals(0, r.exitCode(), r::toString);
+    assertEquals("(pick-n-insert CylindricalPillar_1 CylindricalHole_4)\n; cost = 1\n", r.out());
+    assertTrue(r.err().contains("pddls plan: 1 step, cost 1, by embedded"), r::toString);
+  }
+
+  @Test
+  void jsonLdNamesTheSkillAndObjectsByIri() {
+    CliRun r = plan("pegs-and-holes", "--format", "jsonld", "--quiet");
+    assertEquals(0, r.exitCode(), r::toString);
+    Model model = ModelFactory.createDefaultModel().read(new StringReader(r.out()), null, "JSON-LD");
+    assertTrue(model.contains(null, ResourceFactory.createProperty("uri:pddls#action"),
+        model.createResource("uri:cril/action/pick-n-insert")), r.out());
+    assertTrue(model.contains(null, ResourceFactory.createProperty("uri:pddls#objectIri"),
+        model.createResource("uri:cril/demo2/CylindricalHole_4")), r.out());
+    assertEquals("", r.err());
+  }
+
+  @Test
+  void theSeedsDemo2IsUnsolvableAndSaysWhichPillarIsStuck() {
+    Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);
+    CliRun r = plan("demo2");
+    assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("no reachable action involves SquarePillar_3"), r::toString);
+    assertEquals("", r.out());
+  }
+
+  @Test
+  void plainPddlIsPlannedAndThePlanValidates() throws IOException {
+    Path domain = write("lamp.pddl", DOMAIN);
+    Path problem = write("p.pddl", "(define (problem p) (:domain lamp) (:init) (:goal (on)))");
+    Path out = dir.resolve("plan.txt");
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString(),
+        "--out", out.toString(), "--optimal");
+    assertEquals(0, r.exitCode(), r::toString);
+    assertEquals("(switch-on)\n; cost = 1\n", Files.readString(out));
+    CliRun v = CliRun.run("validate", domain.toString(), problem.toString(), out.toString());
+    assertEquals(0, v.exitCode(), v::toString);
+  }
+
+  @Test
+  void anUnreachableGoalIsNamed() throws IOException {
+    Path domain = write("lamp.pddl", DOMAIN);
+    Path problem = write("p.pddl", "(define (problem p) (:domain lamp) (:init (broken)) (:goal (on)))");
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString());
+    assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("unreachable goal: (on)"), r::toString);
+  }
+
+  @Test
+  void aCommandTemplateRunsAnyPlanner() throws IOException {
+    Path domain = write("lamp.pddl", DOMAIN);
+    Path problem = write("p.pddl", "(define (problem p) (:domain lamp) (:init) (:goal (on)))");
+    Path script = write("fake-planner.sh", "#!/bin/sh\necho '(switch-on)' > \"$3\"\n");
+    script.toFile().setExecutable(true);
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString(),
+        "--planner", "command", "--planner-command", script + " {domain} {problem} {plan}", "--format", "json");
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().contains("\"planner\": \"command\"") && r.out().contains("\"action\": \"switch-on\""),
+        r::toString);
+  }
+
+  @Test
+  void badInputLeavesNoPlanFile() throws IOException {
+    Path out = dir.resolve("plan.txt");
+    CliRun r = CliRun.run("plan", "--domain", write("d.pddl", "(define (domain d)").toString(),
+        "--problem", write("p.pddl", "(define (problem p) (:domain d) (:goal (and)))").toString(),
+        "--out", out.toString());
+    assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
+    assertFalse(Files.exists(out));
+    assertTrue(r.err().contains("d.pddl:1:"), r::toString);
+  }
+
+  @ParameterizedTest(name = "{0} -> {1}")
+  @CsvSource(delimiter = '|', value = {
+    "--format yaml                          | unknown format 'yaml'",
+    "--planner magic                        | unknown planner 'magic'",
+    "--planner command                      | --planner command needs --planner-command",
+    "--planner-command x                    | --planner-command needs --planner command",
+    "--timeout 0                            | the timeout must be a positive number",
+    "--planner-path /nowhere                | the embedded planner has no path",
+  })
+  void badOptionsAreBadInput(String options, String message) {
+    CliRun r = plan("pegs-and-holes", options.trim().split(" "));
+    assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
+    assertTrue(r.err().contains(message), r::toString);
+  }
+
+  @Test
+  void derivedPredicatesAreRefusedWithTheWayOut() throws IOException {
+    Path domain = write("d.pddl", """
+        (define (domain d) (:requirements :strips :derived-predicates)
+          (:predicates (p) (q))
+          (:derived (q) (p))
+          (:action a :parameters () :precondition (and) :effect (p)))
+        """);
+    Path problem = write("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (q)))");
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString());
+    assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("--planner fast-downward"), r::toString);
+  }
+}

@@ -47,6 +47,11 @@ final class ResolutionInputs {
       description = "Also add the objects the knowledge knows (of a bound type) that the problem lacks.")
   boolean importObjects;
 
+  @Option(names = "--max-rule-results", paramLabel = "N", defaultValue = "1000000",
+      description = "The most facts one conditional predicate's rule may establish before the resolution"
+          + " stops with an error (default: ${DEFAULT-VALUE}); a guard against runaway rules.")
+  long maxRuleResults;
+
   @Mixin ContextOptions contextOptions = new ContextOptions();
 
   /** The documents as read. */
@@ -84,7 +89,8 @@ final class ResolutionInputs {
     return ResolverSettings.builder()
         .importObjects(importObjects)
         .reasoner(ReasonerSettings.builder().timeout(timeout).build())
-        .pipeline(PipelineSettings.builder().cp(CpSettings.builder().timeout(timeout).build()).build())
+        .pipeline(PipelineSettings.builder()
+            .cp(CpSettings.builder().timeout(timeout).maxResults(maxRuleResults).build()).build())
         .contexts(contextOptions.settings())
         .build();
   }
@@ -94,6 +100,10 @@ final class ResolutionInputs {
    * reported against {@code timeoutOption}, the option that sets {@code timeout}.
    */
   Resolution resolve(Read read, Duration timeout, String timeoutOption, Reporter reporter) {
+    if (maxRuleResults < 1) {
+      reporter.error("--max-rule-results", "bad-max-rule-results", "--max-rule-results must be positive", "");
+      return null;
+    }
     try {
       KnowledgeBase kb = knowledge(reporter);
       Resolver resolver = Resolver.builder().knowledge(kb).settings(settings(timeout)).build(reporter);

@@ -61,6 +61,24 @@ class PlanCommandTest {
     assertEquals("", r.err());
   }
 
+  /**
+   * Every resolved example is planned by the embedded planner and, where it is installed, by Fast
+   * Downward, whose translator and search so accept the resolver's plain PDDL.
+   */
+  @ParameterizedTest(name = "{0} by {1}")
+  @CsvSource({
+    "pegs-and-holes, embedded", "stacking, embedded", "two-vendors, embedded",
+    "pegs-and-holes, fast-downward", "stacking, fast-downward", "two-vendors, fast-downward",
+  })
+  void everyExampleIsPlannedFromItsResolvedPddl(String example, String planner) {
+    CliRun r = plan(example, "--planner", planner, "--quiet");
+    if (planner.equals("fast-downward")) {
+      Assumptions.assumeFalse(r.err().contains("pip install up-fast-downward"), "Fast Downward is not installed");
+    }
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().startsWith("(") && r.out().contains("; cost = "), r::toString);
+  }
+
   @Test
   void theSeedsDemo2IsUnsolvableAndSaysWhichPillarIsStuck() {
     Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);

@@ -52,7 +52,7 @@ class ScaledResolutionTest {
     assertEquals(g.expectedInsertable(), r.addedFacts().size());
   }
 
-  private static Problem problem(PegsAndHolesGenerator g) {
+  static Problem problem(PegsAndHolesGenerator g) {
     StringBuilder context = new StringBuilder();
     StringBuilder objects = new StringBuilder();
     StringBuilder init = new StringBuilder();

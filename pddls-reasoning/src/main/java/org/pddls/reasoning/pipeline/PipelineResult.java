@@ -28,7 +28,11 @@ public final class PipelineResult {
   private final boolean fixpoint;
   private final List<Diagnostic> warnings;
 
-  /** For the pipeline's implementation; the collections are copied. */
+  /**
+   * For the pipeline's implementation; the collections are copied. (The pipeline's own run hands its
+   * collections over without copies, through {@link #adopt}: at the scaled pegs and holes, N = 1000, copying
+   * the 188,000-triple ledger and the added set cost a tenth of the resolution.)
+   */
   public PipelineResult(
       Graph graph,
       Set<Triple> added,
@@ -37,13 +41,28 @@ public final class PipelineResult {
       int rounds,
       boolean fixpoint,
       List<Diagnostic> warnings) {
+    this(graph, new LinkedHashSet<>(added), new LinkedHashMap<>(provenance), List.copyOf(facts), rounds, fixpoint,
+        warnings, true);
+  }
+
+  private PipelineResult(Graph graph, Set<Triple> added, Map<Triple, Provenance> provenance,
+      List<EstablishedFact> facts, int rounds, boolean fixpoint, List<Diagnostic> warnings, boolean wrapOnly) {
     this.graph = new GraphReadOnly(graph);
-    this.added = Collections.unmodifiableSet(new LinkedHashSet<>(added));
-    this.provenance = Collections.unmodifiableMap(new LinkedHashMap<>(provenance));
-    this.facts = List.copyOf(facts);
+    this.added = Collections.unmodifiableSet(added);
+    this.provenance = Collections.unmodifiableMap(provenance);
+    this.facts = Collections.unmodifiableList(facts);
     this.rounds = rounds;
     this.fixpoint = fixpoint;
     this.warnings = List.copyOf(warnings);
+  }
+
+  /**
+   * For the pipeline's implementation: a result over collections that the caller hands over and never
+   * changes again (they are wrapped, not copied).
+   */
+  public static PipelineResult adopt(Graph graph, Set<Triple> added, Map<Triple, Provenance> provenance,
+      List<EstablishedFact> facts, int rounds, boolean fixpoint, List<Diagnostic> warnings) {
+    return new PipelineResult(graph, added, provenance, facts, rounds, fixpoint, warnings, true);
   }
 
   /** Asserted, inferred and established triples together; read-only. */

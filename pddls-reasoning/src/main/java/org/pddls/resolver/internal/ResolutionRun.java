@@ -2,7 +2,6 @@ package org.pddls.resolver.internal;
 
 import java.util.ArrayList;
 
-import java.util.Comparator;
 import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
@@ -29,7 +28,6 @@ import org.pddls.core.model.InitElement;
 import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Problem;
-import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Term;
 import org.pddls.core.model.Type;
 import org.pddls.core.model.TypedName;
@@ -124,7 +122,7 @@ public final class ResolutionRun {
     diags.throwIfErrors();
 
     List<InitElement> ownInit = renamed.init().stream().map(objectRenaming::init).toList();
-    List<AddedFact> added = addedFacts(domain, ownInit, table, result, objectRenaming);
+    List<AddedFact> added = new AddedFacts(table, objectRenaming).collect(domain, ownInit, result, warm.kb());
     List<InitElement> allInit = new ArrayList<>(ownInit);
     added.forEach(f -> allInit.add(f.atom()));
     Problem out = renamed.toBuilder()
@@ -384,69 +382,6 @@ public final class ResolutionRun {
   }
 
   // --- facts ----------------------------------------------------------------------------------------
-
-  /**
-   * Every fact the result holds for a bound unary or binary predicate among the objects and constants with
-   * IRIs, not already in {@code init}: found by looking the predicate's IRI up in the graph (never by trying
-   * pairs), sorted by predicate and arguments.
-   */
-  private List<AddedFact> addedFacts(Domain domain, List<InitElement> init, ObjectTable table, PipelineResult result,
-      Renaming objectRenaming) {
-    Set<String> present = new HashSet<>();
-    for (InitElement e : init) {
-      if (e instanceof Atom a) {
-        present.add(key(a));
-      }
-    }
-    Set<String> changed = Effects.changedPredicates(domain);
-    Graph g = result.graph();
-    List<AddedFact> out = new ArrayList<>();
-    for (PredicateDeclaration p : domain.predicates()) {
-      Optional<String> iri = table.predicateIri(p.name());
-      if (iri.isEmpty() || p.arity() < 1 || p.arity() > 2) {
-        continue;
-      }
-      boolean dynamic = changed.contains(p.name().toLowerCase(Locale.ROOT));
-      Node pn = uri(iri.get());
-      var it = p.arity() == 1 ? g.find(Node.ANY, RDF.type.asNode(), pn) : g.find(Node.ANY, pn, Node.ANY);
-      Set<String> seen = new HashSet<>();
-      while (it.hasNext()) {
-        Triple t = it.next();
-        List<Node> args = p.arity() == 1 ? List.of(t.getSubject()) : List.of(t.getSubject(), t.getObject());
-        List<String> argNames = new ArrayList<>();
-        for (Node n : args) {
-          String name = n.isURI() ? table.nameOf(n.getURI()) : null;
-          if (name == null) {
-            break;
-          }
-          argNames.add(objectRenaming.name(SymbolKind.OBJECT, name));
-        }
-        if (argNames.size() != args.size()) {
-          continue;
-        }
-        Atom atom = new Atom(p.name(), argNames.stream().map(n -> (Term) ObjectName.of(n)).toList(), SourceSpan.NONE);
-        String k = key(atom);
-        if (present.contains(k) || !seen.add(k)) {
-          continue;
-        }
-        Provenance why = result.provenanceOf(t)
-            .orElseGet(() -> new Provenance.Asserted(warm.kb().sourcesOf(t).stream().map(s -> s.name()).toList()));
-        out.add(new AddedFact(atom, iri.get(), args.stream().map(Node::getURI).toList(), why, dynamic));
-      }
-    }
-    // The sort keys are built once per fact, not once per comparison (177,665 facts at the scaled pegs and
-    // holes made the comparator's string building the resolver's biggest cost).
-    record Keyed(String predicate, String arguments, AddedFact fact) {}
-    return out.stream()
-        .map(f -> new Keyed(f.atom().predicate().toLowerCase(Locale.ROOT), argumentText(f.atom()), f))
-        .sorted(Comparator.comparing(Keyed::predicate).thenComparing(Keyed::arguments))
-        .map(Keyed::fact)
-        .toList();
-  }
-
-  static String key(Atom a) {
-    return (a.predicate() + " " + argumentText(a)).toLowerCase(Locale.ROOT);
-  }
 
   private static String argumentText(Atom a) {
     StringBuilder sb = new StringBuilder();

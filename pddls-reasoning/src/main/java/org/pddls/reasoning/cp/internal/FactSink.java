@@ -58,7 +58,7 @@ final class FactSink {
   void capError() {
     reporter.error(Codes.RESULT_CAP,
         rule.describe() + " gave more than " + cap + " results: stopped, nothing established",
-        "raise CpSettings.maxResults or narrow the rule");
+        "raise the cap (pddls: --max-rule-results; library: CpSettings.maxResults) or narrow the rule");
   }
 
   List<EstablishedFact> facts() {

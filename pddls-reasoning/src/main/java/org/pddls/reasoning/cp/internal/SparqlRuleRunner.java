@@ -9,6 +9,7 @@ import org.apache.jena.graph.Triple;
 import org.apache.jena.query.ARQ;
 import org.apache.jena.query.Query;
 import org.apache.jena.query.QueryCancelledException;
+import org.apache.jena.sparql.ARQConstants;
 import org.apache.jena.sparql.core.Var;
 import org.apache.jena.sparql.engine.binding.Binding;
 import org.apache.jena.sparql.exec.QueryExec;
@@ -23,16 +24,21 @@ final class SparqlRuleRunner {
 
   private SparqlRuleRunner() {}
 
-  static List<EstablishedFact> run(
+  /** A rule's facts; {@code distinct} when they are known to have no duplicates (a SELECT DISTINCT). */
+  record Facts(List<EstablishedFact> facts, boolean distinct) {
+    static final Facts NONE = new Facts(List.of(), true);
+  }
+
+  static Facts run(
       ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, Reporter reporter) {
     SparqlCheck.Outcome outcome = SparqlCheck.check(rule.body(), rule.describe());
     if (!outcome.ok()) {
       reporter.error(outcome.code(), outcome.message(), outcome.hint());
-      return List.of();
+      return Facts.NONE;
     }
     Query query = outcome.query();
     if (!arityFits(rule, query, signature, reporter)) {
-      return List.of();
+      return Facts.NONE;
     }
     FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
     // DISTINCT without LIMIT/OFFSET is applied to the rows as they stream in (see DistinctRows); with them
@@ -47,6 +53,7 @@ final class SparqlRuleRunner {
         .query(executed)
         .timeout(settings.timeout().toMillis(), TimeUnit.MILLISECONDS)
         .set(ARQ.httpServiceAllowed, false)
+        .set(ARQConstants.sysOptimizerFactory, RuleOptimizer.INSTANCE)
         .build()) {
       if (query.isAskType()) {
         if (exec.ask()) {
@@ -59,18 +66,18 @@ final class SparqlRuleRunner {
       }
     } catch (FactSink.CapExceeded e) {
       sink.capError();
-      return List.of();
+      return Facts.NONE;
     } catch (QueryCancelledException e) {
       reporter.error(Codes.TIMEOUT,
           rule.describe() + " timed out after " + settings.timeout().toMillis() + " ms: nothing established",
           "raise CpSettings.timeout or simplify the query");
-      return List.of();
+      return Facts.NONE;
     } catch (RuntimeException e) {
       reporter.error(Codes.FORM_REFUSED,
           rule.describe() + " failed: " + SparqlCheck.firstLine(e.getMessage()), "");
-      return List.of();
+      return Facts.NONE;
     }
-    return sink.facts();
+    return new Facts(sink.facts(), query.isSelectType() && query.isDistinct());
   }
 
   private static boolean arityFits(

@@ -15,6 +15,7 @@ import org.apache.jena.graph.Triple;
 import org.apache.jena.sparql.graph.GraphReadOnly;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.kb.internal.OfflineOwlApi;
 import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.OwlInferences;
@@ -47,9 +48,14 @@ public final class WarmReasoner implements OwlInferences {
   private final OWLOntology ontology;
   private final Set<OWLAxiom> baseAxioms;
   private final InertFacts inert;
+  private final AboxAxioms abox;
   private final Reasoner reasoner;
   private final Map<String, Duration> timings;
   private Set<OWLAxiom> currentExtra = Set.of();
+  /** What the last materialization pushed to HermiT, and what it inferred from it (see withoutOwnInferences). */
+  private Graph lastPremises;
+  private Graph lastInferred;
+  private final RecentMaterializations recent = new RecentMaterializations();
   private Graph baseInferred;
 
   private WarmReasoner(KnowledgeBase kb, ReasonerSettings settings, OWLOntologyManager manager,
@@ -60,6 +66,7 @@ public final class WarmReasoner implements OwlInferences {
     this.ontology = ontology;
     this.baseAxioms = ontology.axioms().collect(Collectors.toUnmodifiableSet());
     this.inert = new InertFacts(baseAxioms);
+    this.abox = new AboxAxioms(ontology, manager.getOWLDataFactory());
     this.reasoner = reasoner;
     this.timings = Collections.unmodifiableMap(timings);
   }
@@ -130,11 +137,45 @@ public final class WarmReasoner implements OwlInferences {
   public synchronized Graph materialize(Graph data, Collection<String> individualIris,
       Collection<String> propertyIris) {
     long start = System.nanoTime();
-    Graph pushed = inert.extraOf(data, kb.graph());
-    LOG.debug("materialize: {} triples, {} pushed to HermiT, in {} ms", data.size(), pushed.size(),
-        (System.nanoTime() - start) / 1_000_000);
-    // data as what the caller asserts: with the knowledge base's triples, it is the asserted + extra triples.
-    return inferFor(pushed, data, individualIris, propertyIris);
+    Graph pushed = withoutOwnInferences(inert.extraOf(data, kb.graph()));
+    Set<OWLAxiom> wanted = pushed.isEmpty() ? Set.of() : extraAxioms(pushed);
+    Set<String> individuals = individualIris == null ? null : Set.copyOf(individualIris);
+    Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
+    Graph known = recent.find(wanted, individuals, properties, data);
+    LOG.debug("materialize: {} triples, {} pushed to HermiT ({}), in {} ms", data.size(), pushed.size(),
+        known != null ? "asked before" : "new", (System.nanoTime() - start) / 1_000_000);
+    Graph out;
+    if (known != null) {
+      out = Graphs.newGraph();
+      known.find().forEachRemaining(out::add);
+    } else {
+      // data as what the caller asserts: with the knowledge base's triples, it is the asserted + extra triples.
+      out = inferFor(pushed, wanted, data, individualIris, propertyIris);
+      recent.remember(wanted, individuals, properties, data, out);
+    }
+    lastPremises = pushed;
+    // A copy: the caller may change the graph it gets.
+    lastInferred = Graphs.newGraph();
+    out.find().forEachRemaining(lastInferred::add);
+    return out;
+  }
+
+
+  /**
+   * {@code extra} without what the previous materialization inferred, when that one's premises are all still
+   * in {@code extra}: those triples are entailed by the base and the premises, so they add nothing to what
+   * HermiT entails (and pushing them anyway made the second OWL step of OWL → CP → OWL send the first step's
+   * class hierarchy and types back to HermiT, a reload each time, since the extra axioms then differed
+   * between the two steps).
+   */
+  private Graph withoutOwnInferences(Graph extra) {
+    if (lastInferred == null || lastInferred.isEmpty() || lastPremises.size() > extra.size()
+        || !lastPremises.find().filterDrop(extra::contains).toList().isEmpty()) {
+      return extra;
+    }
+    Graph kept = Graphs.newGraph();
+    extra.find().filterDrop(lastInferred::contains).forEachRemaining(kept::add);
+    return kept;
   }
 
   @Override
@@ -164,8 +205,15 @@ public final class WarmReasoner implements OwlInferences {
    */
   private Graph inferFor(Graph extra, Graph known, Collection<String> individualIris,
       Collection<String> propertyIris) {
+    return inferFor(extra, extra == null || extra.isEmpty() ? Set.of() : extraAxioms(extra), known, individualIris,
+        propertyIris);
+  }
+
+  /** {@code wanted}: the axioms of {@code extra} that the base lacks. */
+  private Graph inferFor(Graph extra, Set<OWLAxiom> wanted, Graph known, Collection<String> individualIris,
+      Collection<String> propertyIris) {
     long start = System.nanoTime();
-    useExtra(extra);
+    useExtra(extra, wanted);
     long used = System.nanoTime();
     Set<OWLNamedIndividual> individuals = individuals(individualIris);
     Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
@@ -180,16 +228,22 @@ public final class WarmReasoner implements OwlInferences {
 
   /** Makes the ontology the base plus {@code extra}, and checks that it is still consistent. */
   private void useExtra(Graph extra) {
-    Set<OWLAxiom> wanted = extra == null || extra.isEmpty()
-        ? Set.of()
-        : OntologyBridge.axiomsOf(manager, ontology, extra).stream()
-            .filter(a -> !baseAxioms.contains(a))
-            .collect(Collectors.toSet());
+    useExtra(extra, extra == null || extra.isEmpty() ? Set.of() : extraAxioms(extra));
+  }
+
+  private void useExtra(Graph extra, Set<OWLAxiom> wanted) {
     applyExtra(wanted);
     boolean consistent = Watchdog.run("consistency check", settings.timeout(), reasoner::interrupt, reasoner::isConsistent);
     if (!consistent) {
       throw Explainer.inconsistent(ontology, kb, extra, settings.explanationTimeout());
     }
+  }
+
+  /** The axioms of {@code extra} that the base lacks: built directly for plain ABox triples, else parsed. */
+  private Set<OWLAxiom> extraAxioms(Graph extra) {
+    Set<OWLAxiom> direct = abox.of(extra);
+    Set<OWLAxiom> all = direct != null ? direct : OntologyBridge.axiomsOf(manager, ontology, extra);
+    return all.stream().filter(a -> !baseAxioms.contains(a)).collect(Collectors.toSet());
   }
 
   private void applyExtra(Set<OWLAxiom> wanted) {

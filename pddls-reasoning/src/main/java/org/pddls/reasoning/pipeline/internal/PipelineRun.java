@@ -3,7 +3,8 @@ package org.pddls.reasoning.pipeline.internal;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.LinkedHashMap;
-import java.util.LinkedHashSet;
+import java.util.HashMap;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
@@ -12,6 +13,7 @@ import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Triple;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.ConditionalPredicates;
+import org.pddls.reasoning.cp.ConditionalRule;
 import org.pddls.reasoning.cp.CpResult;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.cp.PredicateSignature;
@@ -40,7 +42,9 @@ public final class PipelineRun {
   private final Graph graph = Graphs.newGraph();
   // Holds every triple of the graph, so it answers "already there?" without asking the graph.
   private final Map<Triple, Provenance> provenance = new LinkedHashMap<>();
-  private final Set<Triple> added = new LinkedHashSet<>();
+  // The triples added, in order; no duplicates since add() checks the ledger first. (A list, not a second
+  // hash set of the 177,665 established triples: the result sees it as a set through AddedTriples.)
+  private final List<Triple> added = new ArrayList<>();
 
   public PipelineRun(Materializer materializer, PipelineSettings settings, ErrorHandler handler) {
     this.materializer = materializer;
@@ -52,24 +56,34 @@ public final class PipelineRun {
     assertSources(sources);
     materialize(0);
     ConditionalPredicates cp = ConditionalPredicates.create(settings.cp());
-    Set<EstablishedFact> facts = new LinkedHashSet<>();
+    // The facts of all rounds, in order found; the set to find those already known is only built for a
+    // second round (a round's own facts are distinct already, see CpResult).
+    List<EstablishedFact> facts = new ArrayList<>();
+    Set<EstablishedFact> known = null;
     int maxRounds = settings.untilFixpoint() ? settings.maxRounds() : 1;
     int round = 0;
     boolean fixpoint = false;
     while (round < maxRounds) {
       round++;
       long start = System.nanoTime();
+      int roundNow = round;
+      // One provenance per rule and round, shared by its facts (a rule establishes its own predicate only).
+      Map<ConditionalRule, Provenance> provenances = new HashMap<>();
       CpResult result = cp.evaluate(graph, signatures, reporter);
       long evaluated = System.nanoTime();
       int newFacts = 0;
       int newTriples = 0;
+      if (round > 1 && known == null) {
+        known = new HashSet<>(facts);
+      }
       for (EstablishedFact fact : result.facts()) {
-        if (facts.add(fact)) {
+        if (known == null || known.add(fact)) {
+          facts.add(fact);
           newFacts++;
         }
         Optional<Triple> triple = fact.toTriple();
-        if (triple.isPresent() && add(triple.get(),
-            new Provenance.Established(fact.predicate(), fact.rule().id(), round))) {
+        if (triple.isPresent() && add(triple.get(), provenances.computeIfAbsent(fact.rule(),
+            r -> new Provenance.Established(fact.predicate(), r.id(), roundNow)))) {
           newTriples++;
         }
       }
@@ -86,8 +100,8 @@ public final class PipelineRun {
           "conditional predicates still established new facts after " + maxRounds + " rounds: stopped",
           "raise PipelineSettings.maxRounds, or check for rules that create new nodes");
     }
-    return new PipelineResult(
-        graph, added, provenance, new ArrayList<>(facts), round, fixpoint, reporter.warnings());
+    return PipelineResult.adopt(
+        graph, new AddedTriples(added, provenance), provenance, facts, round, fixpoint, reporter.warnings());
   }
 
   private void assertSources(List<KnowledgeSource> sources) {

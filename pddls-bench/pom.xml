@@ -22,6 +22,9 @@
          the CLI jar of the same pddls.target, so build pddls-cli in the same command (see README.md). -->
     <rbench.args></rbench.args>
     <rbench.jvm>-Xmx8g</rbench.jvm>
+    <!-- The planner benchmark (-Pbench-planner): -Dpbench.args="..." -Dpbench.jvm="...". -->
+    <pbench.args>${pddls.corpus}</pbench.args>
+    <pbench.jvm>-Xms4g -Xmx4g -XX:+UseParallelGC</pbench.jvm>
   </properties>
 
   <dependencies>
@@ -33,6 +36,11 @@
       <!-- The resolve benchmark: the resolver warm in the library, and the scaled pegs-and-holes generator. -->
       <groupId>org.pddls</groupId>
       <artifactId>pddls-reasoning</artifactId>
+    </dependency>
+    <dependency>
+      <!-- The planner benchmark (-Pbench-planner): the embedded planner, Fast Downward's adapter, our validator. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-planner</artifactId>
     </dependency>
     <dependency>
       <groupId>com.github.pellierd</groupId>
@@ -104,6 +112,30 @@
                 <configuration>
                   <executable>java</executable>
                   <commandlineArgs>${rbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -cp %classpath org.pddls.bench.resolve.ResolveBenchmark --cli-jar ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls-cli.jar --launcher ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls ${rbench.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <!-- mvn -B -q -Dpddls.target=target-pbench -pl pddls-bench -am -Pbench-planner -DskipTests package
+         runs PlannerBenchmark (embedded planner vs Fast Downward lama-first, VAL on every plan) in a forked JVM. -->
+    <profile>
+      <id>bench-planner</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>planner-benchmark</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <commandlineArgs>${pbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -cp %classpath org.pddls.bench.planner.PlannerBenchmark ${pbench.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

@@ -8,8 +8,12 @@ import java.util.Comparator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Predicate;
 
-/** Picks the largest problems of the IPC corpus, with their domains, from its {@code MANIFEST.tsv}. */
+/**
+ * Picks problems of the IPC corpus, with their domains, from its {@code MANIFEST.tsv}: the largest (parser
+ * benchmark) or those of some categories (planner benchmark).
+ */
 public final class CorpusCases {
 
   private CorpusCases() {}
@@ -20,12 +24,24 @@ public final class CorpusCases {
    * corpus folder); the first line is the header.
    */
   public static List<BenchCase> largest(Path corpus, int count) throws IOException {
+    return pairs(corpus, category -> true).stream()
+        .sorted(Comparator.comparingLong(BenchCase::problemBytes).reversed()
+            .thenComparing(c -> c.problem().toString()))
+        .limit(count)
+        .toList();
+  }
+
+  /**
+   * Every pair of the manifest whose category (second column) {@code categories} accepts, in manifest
+   * order, named {@code id/problem-file}; a problem listed twice is taken once, missing files are skipped.
+   */
+  public static List<BenchCase> pairs(Path corpus, Predicate<String> categories) throws IOException {
     Path manifest = corpus.resolve("MANIFEST.tsv");
     Map<Path, BenchCase> byProblem = new LinkedHashMap<>();
     List<String> lines = Files.readAllLines(manifest, StandardCharsets.UTF_8);
     for (String line : lines.subList(1, lines.size())) {
       String[] cols = line.split("\t");
-      if (cols.length < 4) {
+      if (cols.length < 4 || !categories.test(cols[1])) {
         continue;
       }
       Path domain = corpus.resolve(cols[2]);
@@ -35,10 +51,6 @@ public final class CorpusCases {
         byProblem.putIfAbsent(problem, BenchCase.of(name, domain, problem, -1));
       }
     }
-    return byProblem.values().stream()
-        .sorted(Comparator.comparingLong(BenchCase::problemBytes).reversed()
-            .thenComparing(c -> c.problem().toString()))
-        .limit(count)
-        .toList();
+    return List.copyOf(byProblem.values());
   }
 }

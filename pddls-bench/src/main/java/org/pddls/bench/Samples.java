@@ -2,7 +2,7 @@ package org.pddls.bench;
 
 import java.util.Arrays;
 
-/** Timed durations (nanoseconds) of repeated runs, sorted: median, percentiles, range. */
+/** Timed durations (nanoseconds) of repeated runs, sorted: median, percentiles, range (also used for ratios). */
 public record Samples(double[] nanos) {
 
   public Samples {

@@ -16,8 +16,9 @@ import java.util.stream.Stream;
  * child's {@code VmHWM} (a high-water mark, so a poll can only miss the last milliseconds' growth).
  *
  * @param command the command that starts the CLI, e.g. {@code [java, -jar, pddls-cli.jar]} or a launcher
+ * @param maxRuleResults passed as {@code --max-rule-results}, so that N = 3000's 1.6 M facts are allowed
  */
-record ColdRun(List<String> command) {
+record ColdRun(List<String> command, long maxRuleResults) {
 
   private static final Path GNU_TIME = Path.of("/usr/bin/time");
 
@@ -40,7 +41,7 @@ record ColdRun(List<String> command) {
     c.domains().forEach(d -> cmd.addAll(List.of("--domain", d.toString())));
     cmd.addAll(List.of("--problem", c.problem().toString()));
     c.knowledge().forEach(k -> cmd.addAll(List.of("--kb", k.toString())));
-    cmd.addAll(List.of("--out", out.toString()));
+    cmd.addAll(List.of("--out", out.toString(), "--max-rule-results", Long.toString(maxRuleResults)));
     ProcessBuilder pb = new ProcessBuilder(cmd).redirectOutput(ProcessBuilder.Redirect.DISCARD)
         .redirectError(log.toFile());
     long start = System.nanoTime();

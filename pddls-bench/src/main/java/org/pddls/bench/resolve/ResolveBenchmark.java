@@ -112,10 +112,10 @@ public final class ResolveBenchmark {
       return out;
     }
     out.add(new ColdRun(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-jar",
-        o.cliJar().toString())));
+        o.cliJar().toString()), o.maxRuleResults()));
     if (o.launcher() != null) {
       if (Files.isRegularFile(o.launcher())) {
-        out.add(new ColdRun(List.of("sh", o.launcher().toString())));
+        out.add(new ColdRun(List.of("sh", o.launcher().toString()), o.maxRuleResults()));
         primeLauncher(o.launcher());
       } else {
         OUT.println("no launcher " + o.launcher() + ": launcher runs skipped");

@@ -13,7 +13,7 @@ import org.pddls.bench.HarnessSettings;
  * property {@code pddls.root}; without {@code --cli-jar}, or when the jar is missing, cold runs are skipped.
  *
  * @param launcher also time the {@code pddls} launcher (AppCDS) cold, besides {@code java -jar}
- * @param maxRuleResults warm only: the most facts one rule may give (the CLI has the library's 1,000,000)
+ * @param maxRuleResults the most facts one rule may give (warm: the library setting; cold: --max-rule-results)
  * @param coldMaxMillis a cold run slower than this is not repeated (one run is reported)
  */
 record ResolveOptions(Path root, Path cliJar, Path launcher, List<Integer> sizes, long seed, boolean scenarios,

@@ -22,14 +22,14 @@ import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Term;
 import org.pddls.jena.context.SymbolKind;
+import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.pipeline.PipelineResult;
 import org.pddls.reasoning.pipeline.Provenance;
 import org.pddls.resolver.AddedFact;
 
 /**
- * The facts a resolution adds to {@code :init}: every fact the result holds for a bound unary or binary
- * predicate among the objects and constants with IRIs, not already in the problem's init (names compared
+ * The facts a resolution adds to {@code :init}: every fact the result holds for a bound predicate among the objects and constants with IRIs, not already in the problem's init (names compared
  * case-insensitively), found by looking the predicate's IRI up in the graph (never by trying pairs), sorted
  * by predicate (case-insensitively) and then by argument names.
  *
@@ -110,7 +110,76 @@ final class AddedFacts {
         it.close();
       }
     }
-    return sorted(found);
+    List<AddedFact> out = new ArrayList<>(sorted(found));
+    out.addAll(otherArities(domain, ownInit(init), changed, result));
+    return out;
+  }
+
+  /**
+   * 0-ary and n-ary (n &gt; 2) bound predicates have no RDF reading (a triple says one or two things), so
+   * only conditional predicates give them facts: an ASK rule establishes a 0-ary one, a SELECT of n
+   * variables an n-ary one (in argument order). They follow the unary and binary facts, sorted by their
+   * text. The round in their provenance is the first CP round, which is the only one whose rules can read
+   * no such fact (they are not in the graph either).
+   */
+  private List<AddedFact> otherArities(Domain domain, Set<String> present, Set<String> changed, PipelineResult result) {
+    Map<String, PredicateDeclaration> byIri = new HashMap<>();
+    for (PredicateDeclaration p : domain.predicates()) {
+      if (p.arity() == 0 || p.arity() > 2) {
+        table.predicateIri(p.name()).ifPresent(iri -> byIri.putIfAbsent(iri, p));
+      }
+    }
+    if (byIri.isEmpty()) {
+      return List.of();
+    }
+    java.util.TreeMap<String, AddedFact> out = new java.util.TreeMap<>();
+    for (EstablishedFact fact : result.facts()) {
+      PredicateDeclaration p = byIri.get(fact.predicate());
+      if (p == null || p.arity() != fact.arguments().size()) {
+        continue;
+      }
+      List<Term> terms = new ArrayList<>();
+      List<String> iris = new ArrayList<>();
+      for (Node n : fact.arguments()) {
+        Argument a = argument(n);
+        if (a == NONE) {
+          break;
+        }
+        terms.add(a.term());
+        iris.add(a.iri());
+      }
+      if (terms.size() != p.arity()) {
+        continue;
+      }
+      Atom atom = new Atom(p.name(), terms, SourceSpan.NONE);
+      String key = textKey(atom);
+      if (present.contains(key) || out.containsKey(key)) {
+        continue;
+      }
+      out.put(key, new AddedFact(atom, fact.predicate(), iris,
+          new Provenance.Established(fact.predicate(), fact.rule().id(), 1),
+          changed.contains(p.name().toLowerCase(Locale.ROOT))));
+    }
+    return List.copyOf(out.values());
+  }
+
+  /** The problem's own 0-ary and n-ary facts, as lower-case text, so that none is added twice. */
+  private static Set<String> ownInit(List<InitElement> init) {
+    Set<String> own = new HashSet<>();
+    for (InitElement e : init) {
+      if (e instanceof Atom a && (a.arguments().isEmpty() || a.arguments().size() > 2)) {
+        own.add(textKey(a));
+      }
+    }
+    return own;
+  }
+
+  private static String textKey(Atom atom) {
+    StringBuilder key = new StringBuilder(atom.predicate());
+    for (Term t : atom.arguments()) {
+      key.append(' ').append(t instanceof ObjectName o ? o.name() : t.toString());
+    }
+    return key.toString().toLowerCase(Locale.ROOT);
   }
 
   private record Found(String predicate, Argument a, Argument b, AddedFact fact) {}

@@ -63,6 +63,8 @@ final class PlanCommand extends CliCommand {
       description = "Bound of each reasoning task and rule of the resolution (default: ${DEFAULT-VALUE}).")
   long reasoningTimeoutSeconds;
 
+  @Mixin ProgressOption progressOption = new ProgressOption();
+
   @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
   boolean quiet;
 
@@ -73,16 +75,20 @@ final class PlanCommand extends CliCommand {
       reporter.error("--format", "bad-format", "unknown format '" + format + "'", "use text, json or jsonld");
       return ExitCodes.BAD_INPUT;
     }
+    Progress progress = progressOption.progress("pddls plan", quiet, err());
     Planner chosen = planner.planner(reporter);
+    progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.Read read = inputs.read(reporter);
     if (chosen == null || read == null || reporter.hasErrors()) {
       return ExitCodes.BAD_INPUT;
     }
+    progress.step(inputs.kbFiles.isEmpty() && inputs.domainFiles.size() == 1 ? "checking" : "resolving");
     ResolutionInputs.Planned task =
         inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter);
     if (task == null) {
       return ExitCodes.BAD_INPUT;
     }
+    progress.step("planning (" + chosen.name() + ")");
     long start = System.nanoTime();
     PlanningResult result;
     try {
@@ -101,6 +107,7 @@ final class PlanCommand extends CliCommand {
       noPlan.unreachableGoals().forEach(g -> err().println("  unreachable goal: " + g));
       return ExitCodes.NO_PLAN;
     }
+    progress.done();
     Plan plan = ((PlanningResult.Solved) result).plan();
     LinkedPlan linked = LinkedPlan.of(plan, task.names());
     String text = render(linked, chosenFormat, task, chosen.name());

@@ -53,6 +53,8 @@ final class ResolveCommand extends CliCommand {
       description = "Write domain.pddl, problem.pddl and resolution.jsonld into DIR (created if needed).")
   Path outDir;
 
+  @Mixin ProgressOption progressOption = new ProgressOption();
+
   @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
   boolean quiet;
 
@@ -70,7 +72,7 @@ final class ResolveCommand extends CliCommand {
       reporter.error(outDir.toString(), "out-not-a-folder", "exists and is not a folder", "give a folder for --out");
       return ExitCodes.BAD_INPUT;
     }
-    Progress progress = new Progress(!quiet && System.console() != null);
+    Progress progress = progressOption.progress("pddls resolve", quiet, err());
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.Read read = inputs.read(reporter);
     if (read == null) {
@@ -122,32 +124,5 @@ final class ResolveCommand extends CliCommand {
     Writer w = new OutputStreamWriter(out, StandardCharsets.UTF_8);
     content.writeTo(w);
     w.flush();
-  }
-
-  /** Stage lines on a terminal's stderr, with their time; nothing at all otherwise. */
-  private final class Progress {
-    private final boolean shown;
-    private final long start = System.nanoTime();
-
-    Progress(boolean shown) {
-      this.shown = shown;
-    }
-
-    void step(String what) {
-      if (shown) {
-        err().printf(java.util.Locale.ROOT, "pddls resolve: [%5.1f s] %s...%n", seconds(), what);
-        err().flush();
-      }
-    }
-
-    void done() {
-      if (shown) {
-        err().printf(java.util.Locale.ROOT, "pddls resolve: [%5.1f s] done%n", seconds());
-      }
-    }
-
-    private double seconds() {
-      return (System.nanoTime() - start) / 1e9;
-    }
   }
 }

@@ -38,9 +38,38 @@ final class PlannerOptions {
           + " (fast-downward), an admissible search (enhsp).")
   boolean optimal;
 
+  @Option(names = "--search", paramLabel = "ALGORITHM",
+      description = "Embedded planner: greedy (default; best-first with h_FF and helpful actions), wastar"
+          + " (weighted A* with h_FF, see --weight) or astar (optimal, as --optimal).")
+  String search;
+
+  @Option(names = "--weight", paramLabel = "W", defaultValue = "2",
+      description = "Embedded planner, --search wastar: f = g + W*h (default: ${DEFAULT-VALUE}).")
+  double weight;
+
   @Option(names = "--max-states", paramLabel = "N", defaultValue = "5000000",
       description = "Embedded planner: the most states it stores before giving up (default: ${DEFAULT-VALUE}).")
   long maxStates;
+
+  /** --search, with --optimal meaning astar; null (an error reported) when they disagree or are unknown. */
+  private SearchAlgorithm algorithm(Reporter reporter) {
+    if (search == null) {
+      return optimal ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY;
+    }
+    SearchAlgorithm chosen = switch (search.toLowerCase(Locale.ROOT)) {
+      case "greedy" -> SearchAlgorithm.GREEDY;
+      case "wastar" -> SearchAlgorithm.WEIGHTED_ASTAR;
+      case "astar" -> SearchAlgorithm.ASTAR;
+      default -> null;
+    };
+    if (chosen == null) {
+      reporter.error("--search", "bad-search", "unknown search '" + search + "'", "use greedy, wastar or astar");
+    } else if (optimal && chosen != SearchAlgorithm.ASTAR) {
+      reporter.error("--optimal", "bad-planner-option", "--optimal is --search astar, not " + search, "");
+      return null;
+    }
+    return chosen;
+  }
 
   /** The planner asked for; null (errors reported) on a bad option. */
   Planner planner(Reporter reporter) {
@@ -54,6 +83,11 @@ final class PlannerOptions {
     }
     Duration timeout = Duration.ofMillis(Math.max(1, Math.round(timeoutSeconds * 1000)));
     String name = planner.toLowerCase(Locale.ROOT);
+    if (search != null && !name.equals("embedded")) {
+      reporter.error("--search", "bad-planner-option", "--search is an option of the embedded planner",
+          "configure " + planner + " with its own options, or drop --search");
+      return null;
+    }
     if (command != null && !name.equals("command")) {
       reporter.error("--planner-command", "bad-planner-option", "--planner-command needs --planner command", "");
       return null;
@@ -65,9 +99,16 @@ final class PlannerOptions {
               "the embedded planner has no path", "drop --planner-path or choose --planner fast-downward|enhsp");
           return null;
         }
+        SearchAlgorithm algorithm = algorithm(reporter);
+        if (algorithm == null) {
+          return null;
+        }
+        if (!(weight >= 1) || weight > 1e6) {
+          reporter.error("--weight", "bad-weight", "the weight must be at least 1", "e.g. --weight 2");
+          return null;
+        }
         return EmbeddedPlanner.create(PlannerSettings.builder()
-            .search(optimal ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY)
-            .timeout(timeout).maxStates(maxStates).build());
+            .search(algorithm).weight(weight).timeout(timeout).maxStates(maxStates).build());
       }
       case "fast-downward" -> {
         FastDownwardPlanner.Builder b = FastDownwardPlanner.builder().optimal(optimal).timeout(timeout);

@@ -88,6 +88,14 @@ class PlanCommandTest {
     assertEquals("", r.out());
   }
 
+  @ParameterizedTest(name = "--search {0}")
+  @CsvSource({"greedy", "wastar", "astar"})
+  void everyEmbeddedSearchPlansThePaperExample(String search) {
+    CliRun r = plan("pegs-and-holes", "--search", search, "--quiet");
+    assertEquals(0, r.exitCode(), r::toString);
+    assertEquals("(pick-n-insert CylindricalPillar_1 CylindricalHole_4)\n; cost = 1\n", r.out());
+  }
+
   @Test
   void plainPddlIsPlannedAndThePlanValidates() throws IOException {
     Path domain = write("lamp.pddl", DOMAIN);
@@ -142,6 +150,10 @@ class PlanCommandTest {
     "--planner-command x                    | --planner-command needs --planner command",
     "--timeout 0                            | the timeout must be a positive number",
     "--planner-path /nowhere                | the embedded planner has no path",
+    "--search best                          | unknown search 'best'",
+    "--search greedy --optimal              | --optimal is --search astar",
+    "--search wastar --weight 0.5           | the weight must be at least 1",
+    "--planner enhsp --search astar         | --search is an option of the embedded planner",
   })
   void badOptionsAreBadInput(String options, String message) {
     CliRun r = plan("pegs-and-holes", options.trim().split(" "));

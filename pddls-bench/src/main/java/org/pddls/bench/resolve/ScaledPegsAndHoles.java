@@ -48,8 +48,10 @@ public final class ScaledPegsAndHoles {
     StringBuilder context = new StringBuilder();
     StringBuilder objects = new StringBuilder();
     StringBuilder init = new StringBuilder();
-    for (List<Node> items : List.of(g.pillars(), g.holes())) {
-      String type = items == g.pillars() ? "pillar" : "hole";
+    List<Node> pillars = g.pillars();
+    for (List<Node> items : List.of(pillars, g.holes())) {
+      // Compared by identity on purpose: the generator may return a fresh list per call.
+      String type = items == pillars ? "pillar" : "hole";
       for (Node o : items) {
         String name = localName(o.getURI());
         context.append("\n    ").append(name).append(" - ").append(o.getURI());

@@ -31,6 +31,14 @@ class InsertablePairsTest {
   }
 
   @Test
+  void theScaledProblemTypesPillarsAsPillarsAndHolesAsHoles() throws Exception {
+    Path domain = Files.writeString(dir.resolve("domain.pddls"), "(define (domain d))");
+    String problem = Files.readString(ScaledPegsAndHoles.write(5, 42, domain, dir).problem());
+    assertEquals(5, problem.lines().filter(l -> l.matches("\\s*Pillar_\\d+ - pillar")).count(), problem);
+    assertEquals(5, problem.lines().filter(l -> l.matches("\\s*Hole_\\d+ - hole\\)?")).count(), problem);
+  }
+
+  @Test
   void sameShapeAndNoLargerPillarOnly() throws Exception {
     String s = "<uri:cril/shapes#";
     Path kb = Files.writeString(dir.resolve("kb.nt"), String.join("\n",

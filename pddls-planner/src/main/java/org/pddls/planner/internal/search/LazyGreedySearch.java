@@ -40,8 +40,8 @@ final class LazyGreedySearch {
       return space.initialDeadEnd();
     }
     double best = currentH;
-    OpenList all = new OpenList();
-    OpenList helpful = new OpenList();
+    BucketOpenList all = new BucketOpenList();
+    BucketOpenList helpful = new BucketOpenList();
     int allPriority = 0;
     int helpfulPriority = 0;
     IntList applicable = new IntList(256);
@@ -52,9 +52,9 @@ final class LazyGreedySearch {
       for (int i = 0; i < applicable.size(); i++) {
         int a = applicable.get(i);
         long entry = parentBits | a;
-        all.push(currentH, 0, entry);
+        all.push(currentH, entry);
         if (heuristic.isPreferred(a)) {
-          helpful.push(currentH, 0, entry);
+          helpful.push(currentH, entry);
         }
         space.generated++;
       }
@@ -63,7 +63,7 @@ final class LazyGreedySearch {
         if (limit != null) {
           return space.limit(limit);
         }
-        OpenList from;
+        BucketOpenList from;
         if (helpful.isEmpty() && all.isEmpty()) {
           return space.exhausted();
         } else if (helpful.isEmpty() || (!all.isEmpty() && allPriority <= helpfulPriority)) {

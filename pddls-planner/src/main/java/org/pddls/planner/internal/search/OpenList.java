@@ -44,6 +44,11 @@ final class OpenList {
     payload[i] = value;
   }
 
+  /** The key of the least entry; the caller checks {@link #isEmpty()} first. */
+  double peekKey() {
+    return primary[0];
+  }
+
   /** The payload of the least entry, removed. */
   long pop() {
     long top = payload[0];

@@ -118,17 +118,24 @@ public final class ResolvedProblemWriter {
 
   private static List<Group> groups(Resolution resolution) {
     Map<String, List<InitElement>> byComment = new LinkedHashMap<>();
+    // Facts of one rule share their provenance, dynamic flag and predicate: the comment is made once per
+    // such kind, not once per fact (177,665 facts at N = 1000).
+    Map<List<Object>, String> comments = new java.util.HashMap<>();
     for (AddedFact f : resolution.addedFacts()) {
-      byComment.computeIfAbsent(comment(f), k -> new ArrayList<>()).add(f.atom());
+      String comment = comments.computeIfAbsent(
+          java.util.Arrays.asList(f.provenance(), f.dynamic(), f.atom().predicate()), k -> comment(f));
+      byComment.computeIfAbsent(comment, k -> new ArrayList<>()).add(f.atom());
     }
     List<Group> groups = new ArrayList<>();
     byComment.forEach((comment, facts) -> groups.add(new Group(comment, facts)));
     return groups;
   }
 
+  private static final java.util.regex.Pattern LINE_BREAKS = java.util.regex.Pattern.compile("[\\r\\n]+");
+
   /** One line: a comment must not end before its text does. */
   private static String comment(AddedFact f) {
-    String origin = ResolutionReport.origin(f.provenance()).replaceAll("[\\r\\n]+", " ");
+    String origin = LINE_BREAKS.matcher(ResolutionReport.origin(f.provenance())).replaceAll(" ");
     return origin + (f.dynamic()
         ? " (dynamic: actions change " + f.atom().predicate() + ", initial state only)"
         : " (static: no action changes " + f.atom().predicate() + ")");

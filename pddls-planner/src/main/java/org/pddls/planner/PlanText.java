@@ -30,13 +30,11 @@ public final class PlanText {
    * can be reported at its line).
    */
   public static int[] stepLines(String text) {
-    String[] lines = text.split("\r\n|\r|\n", -1);
+    String[] lines = lines(text);
     int[] found = new int[lines.length];
     int count = 0;
     for (int index = 0; index < lines.length; index++) {
-      String line = lines[index];
-      int comment = line.indexOf(';');
-      if (!(comment >= 0 ? line.substring(0, comment) : line).isBlank()) {
+      if (!content(lines[index]).isBlank()) {
         found[count++] = index + 1;
       }
     }
@@ -48,7 +46,7 @@ public final class PlanText {
     List<PlanStep> steps = new ArrayList<>();
     List<Diagnostic> errors = new ArrayList<>();
     OptionalDouble cost = OptionalDouble.empty();
-    String[] lines = text.split("\r\n|\r|\n", -1);
+    String[] lines = lines(text);
     for (int index = 0; index < lines.length; index++) {
       String line = lines[index];
       int lineNumber = index + 1;
@@ -64,8 +62,7 @@ public final class PlanText {
         }
         continue;
       }
-      int comment = line.indexOf(';');
-      String content = comment >= 0 ? line.substring(0, comment) : line;
+      String content = content(line);
       if (content.isBlank()) {
         continue;
       }
@@ -78,6 +75,16 @@ public final class PlanText {
       throw new PlanSyntaxException(errors);
     }
     return new Plan(steps, cost);
+  }
+
+  private static String[] lines(String text) {
+    return text.split("\r\n|\r|\n", -1);
+  }
+
+  /** A line without its comment: what a step is read from (blank for comment and empty lines). */
+  private static String content(String line) {
+    int comment = line.indexOf(';');
+    return comment >= 0 ? line.substring(0, comment) : line;
   }
 
   private static PlanStep parseStep(String content, String file, int line, List<Diagnostic> errors) {

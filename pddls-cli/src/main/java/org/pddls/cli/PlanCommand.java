@@ -123,7 +123,7 @@ final class PlanCommand extends CliCommand {
     }
     if (!quiet) {
       err().printf(Locale.ROOT, "pddls plan: %d step%s, cost %s, by %s in %.2f s%n", plan.length(),
-          plan.length() == 1 ? "" : "s", number(plan.cost().orElse(plan.length())), chosen.name(), seconds);
+          plan.length() == 1 ? "" : "s", PlanText.formatNumber(plan.cost().orElse(plan.length())), chosen.name(), seconds);
     }
     return ExitCodes.OK;
   }
@@ -141,9 +141,5 @@ final class PlanCommand extends CliCommand {
       PlanDocuments.writeJsonLd(plan, header, w);
     }
     return w.toString();
-  }
-
-  private static String number(double value) {
-    return value == Math.rint(value) ? Long.toString((long) value) : Double.toString(value);
   }
 }

@@ -144,7 +144,11 @@ public final class PlanText {
     return text.toString();
   }
 
-  static String formatNumber(double value) {
+  /**
+   * A cost or fluent value as plans and reports write it: whole numbers without a fraction ({@code 10},
+   * not {@code 10.0}), other values as {@link Double#toString(double)}.
+   */
+  public static String formatNumber(double value) {
     return value == Math.rint(value) && Math.abs(value) < 1e15
         ? Long.toString((long) value)
         : Double.toString(value);

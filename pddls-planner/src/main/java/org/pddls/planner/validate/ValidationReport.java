@@ -3,6 +3,7 @@ package org.pddls.planner.validate;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.OptionalDouble;
+import org.pddls.planner.PlanText;
 
 /**
  * The verdict on one plan. Immutable.
@@ -34,14 +35,8 @@ public record ValidationReport(
       return failure.get().describe();
     }
     StringBuilder text = new StringBuilder("plan valid (").append(appliedSteps)
-        .append(appliedSteps == 1 ? " step, cost " : " steps, cost ").append(format(cost));
-    metricValue.ifPresent(value -> text.append(", metric ").append(format(value)));
+        .append(appliedSteps == 1 ? " step, cost " : " steps, cost ").append(PlanText.formatNumber(cost));
+    metricValue.ifPresent(value -> text.append(", metric ").append(PlanText.formatNumber(value)));
     return text.append(')').toString();
-  }
-
-  private static String format(double value) {
-    return value == Math.rint(value) && Math.abs(value) < 1e15
-        ? Long.toString((long) value)
-        : Double.toString(value);
   }
 }

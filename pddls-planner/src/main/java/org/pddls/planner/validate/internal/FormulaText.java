@@ -153,8 +153,6 @@ final class FormulaText {
   }
 
   static String number(double value) {
-    return value == Math.rint(value) && Math.abs(value) < 1e15
-        ? Long.toString((long) value)
-        : Double.toString(value);
+    return org.pddls.planner.PlanText.formatNumber(value);
   }
 }

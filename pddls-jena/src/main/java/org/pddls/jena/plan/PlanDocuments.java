@@ -3,13 +3,11 @@ package org.pddls.jena.plan;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonObjectBuilder;
-import jakarta.json.JsonWriter;
-import jakarta.json.stream.JsonGenerator;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.io.Writer;
-import java.util.Map;
 import java.util.Optional;
+import org.pddls.jena.json.PddlJson;
 import org.pddls.jena.json.internal.Jsons;
 import org.pddls.planner.PlanStep;
 
@@ -99,28 +97,11 @@ public final class PlanDocuments {
   }
 
   private static void write(JsonObject document, Writer out) {
-    try (JsonWriter writer = Jsons.PROVIDER
-        .createWriterFactory(Map.of(JsonGenerator.PRETTY_PRINTING, true))
-        .createWriter(new NonClosing(out))) {
-      writer.writeObject(document);
-    }
     try {
-      out.write('\n');
+      out.write(PddlJson.toText(document, true));
       out.flush();
     } catch (IOException e) {
       throw new UncheckedIOException(e);
-    }
-  }
-
-  /** The JSON writer closes what it writes to; the caller owns {@code out}. */
-  private static final class NonClosing extends java.io.FilterWriter {
-    NonClosing(Writer out) {
-      super(out);
-    }
-
-    @Override
-    public void close() throws IOException {
-      flush();
     }
   }
 }

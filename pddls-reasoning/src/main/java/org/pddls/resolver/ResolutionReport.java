@@ -3,6 +3,7 @@ package org.pddls.resolver;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
+import java.util.IdentityHashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -131,7 +132,7 @@ public final class ResolutionReport {
     }
   }
 
-  /** A hand-written JSON emitter: fixed key order and layout, nothing buffered beyond one line. */
+  /** A hand-written JSON emitter: fixed key order and layout, nothing buffered beyond a 64 KB chunk. */
   private static final class Json {
 
     /**
@@ -179,44 +180,73 @@ public final class ResolutionReport {
           },
         """;
 
+    // Lines go to a buffer handed to out in chunks: out is usually a Writer whose every append passes its
+    // charset encoder and lock (177,665 facts, 64 MB at the scaled pegs and holes, N = 1000).
+    private static final int CHUNK = 1 << 16;
+
     private final Appendable out;
+    private final StringBuilder buffer = new StringBuilder(CHUNK + 1024);
+    // Facts of one rule share one provenance object: its text is made once.
+    private final Map<Provenance, String> provenanceText = new IdentityHashMap<>();
 
     Json(Appendable out) {
       this.out = out;
     }
 
     void report(Resolution r) throws IOException {
-      out.append("{\n").append(CONTEXT);
-      out.append("  \"@type\": \"Resolution\",\n");
-      out.append("  \"domain\": ").append(string(r.domain().name())).append(",\n");
-      out.append("  \"problem\": ").append(string(r.problem().name())).append(",\n");
-      out.append("  \"addedFacts\": [");
+      buffer.append("{\n").append(CONTEXT);
+      buffer.append("  \"@type\": \"Resolution\",\n");
+      buffer.append("  \"domain\": ").append(string(r.domain().name())).append(",\n");
+      buffer.append("  \"problem\": ").append(string(r.problem().name())).append(",\n");
+      buffer.append("  \"addedFacts\": [");
       for (int i = 0; i < r.addedFacts().size(); i++) {
-        out.append(i == 0 ? "\n    " : ",\n    ").append(fact(r.addedFacts().get(i)));
+        buffer.append(i == 0 ? "\n    " : ",\n    ");
+        fact(r.addedFacts().get(i));
+        flushIfFull();
       }
-      out.append(r.addedFacts().isEmpty() ? "],\n" : "\n  ],\n");
-      out.append("  \"filledTypes\": [");
+      buffer.append(r.addedFacts().isEmpty() ? "],\n" : "\n  ],\n");
+      buffer.append("  \"filledTypes\": [");
       for (int i = 0; i < r.filledTypes().size(); i++) {
-        out.append(i == 0 ? "\n    " : ",\n    ").append(filledType(r.filledTypes().get(i)));
+        buffer.append(i == 0 ? "\n    " : ",\n    ").append(filledType(r.filledTypes().get(i)));
+        flushIfFull();
       }
-      out.append(r.filledTypes().isEmpty() ? "],\n" : "\n  ],\n");
-      out.append("  \"unifications\": [");
+      buffer.append(r.filledTypes().isEmpty() ? "],\n" : "\n  ],\n");
+      buffer.append("  \"unifications\": [");
       for (int i = 0; i < r.unifications().size(); i++) {
-        out.append(i == 0 ? "\n    " : ",\n    ").append(unification(r.unifications().get(i)));
+        buffer.append(i == 0 ? "\n    " : ",\n    ").append(unification(r.unifications().get(i)));
+        flushIfFull();
       }
-      out.append(r.unifications().isEmpty() ? "],\n" : "\n  ],\n");
-      out.append("  \"importedObjects\": ").append(strings(r.importedObjects())).append("\n}\n");
+      buffer.append(r.unifications().isEmpty() ? "],\n" : "\n  ],\n");
+      buffer.append("  \"importedObjects\": ").append(strings(r.importedObjects())).append("\n}\n");
+      out.append(buffer);
+      buffer.setLength(0);
     }
 
-    private static String fact(AddedFact f) {
-      return "{\"@type\": \"AddedFact\", \"fact\": " + string(factText(f.atom()))
-          + ", \"predicate\": " + string(f.predicateIri())
-          + ", \"arguments\": " + strings(f.argumentIris())
-          + ", \"dynamic\": " + f.dynamic()
-          + ", \"provenance\": " + provenance(f.provenance()) + "}";
+    private void flushIfFull() throws IOException {
+      if (buffer.length() >= CHUNK) {
+        out.append(buffer);
+        buffer.setLength(0);
+      }
     }
 
-    private static String filledType(FilledType t) {
+    private void fact(AddedFact f) {
+      buffer.append("{\"@type\": \"AddedFact\", \"fact\": ");
+      string(buffer, factText(f.atom()));
+      buffer.append(", \"predicate\": ");
+      string(buffer, f.predicateIri());
+      buffer.append(", \"arguments\": [");
+      List<String> iris = f.argumentIris();
+      for (int i = 0; i < iris.size(); i++) {
+        if (i > 0) {
+          buffer.append(", ");
+        }
+        string(buffer, iris.get(i));
+      }
+      buffer.append("], \"dynamic\": ").append(f.dynamic()).append(", \"provenance\": ")
+          .append(provenanceText.computeIfAbsent(f.provenance(), Json::provenance)).append('}');
+    }
+
+    private String filledType(FilledType t) {
       return "{\"@type\": \"FilledType\", \"object\": " + string(t.object())
           + optional("objectIri", t.objectIri())
           + ", \"filledType\": " + string(t.type())
@@ -265,7 +295,17 @@ public final class ResolutionReport {
       if (s == null) {
         return "null";
       }
-      StringBuilder sb = new StringBuilder(s.length() + 2).append('"');
+      StringBuilder sb = new StringBuilder(s.length() + 2);
+      string(sb, s);
+      return sb.toString();
+    }
+
+    private static void string(StringBuilder sb, String s) {
+      if (s == null) {
+        sb.append("null");
+        return;
+      }
+      sb.append('"');
       for (int i = 0; i < s.length(); i++) {
         char c = s.charAt(i);
         switch (c) {
@@ -283,7 +323,7 @@ public final class ResolutionReport {
           }
         }
       }
-      return sb.append('"').toString();
+      sb.append('"');
     }
   }
 }

@@ -47,8 +47,12 @@ public final class ResolvedProblemWriter {
    * Parsing the written text gives this problem back.
    */
   public static Problem groupedProblem(Resolution resolution) {
+    return groupedProblem(resolution, groups(resolution));
+  }
+
+  private static Problem groupedProblem(Resolution resolution, List<Group> groups) {
     List<InitElement> init = new ArrayList<>(ownFacts(resolution));
-    groups(resolution).forEach(g -> init.addAll(g.facts()));
+    groups.forEach(g -> init.addAll(g.facts()));
     return resolution.problem().toBuilder().init(init).build();
   }
 
@@ -65,7 +69,7 @@ public final class ResolvedProblemWriter {
    */
   public void write(Resolution resolution, Appendable out) {
     List<Group> groups = groups(resolution);
-    String text = writer.write(groupedProblem(resolution));
+    String text = writer.write(groupedProblem(resolution, groups));
     // Index (in :init) of the first fact of each group -> its comment.
     Map<Integer, String> comments = new LinkedHashMap<>();
     int index = ownFacts(resolution).size();

@@ -56,6 +56,8 @@ import org.pddls.resolver.internal.ResolutionRun;
  */
 public final class Resolver {
 
+  private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(Resolver.class);
+
   private final ResolutionRun.Warm warm;
 
   private Resolver(ResolutionRun.Warm warm) {
@@ -115,11 +117,15 @@ public final class Resolver {
      * @throws org.pddls.core.diag.InputException if the knowledge is inconsistent or reasoning times out
      */
     public Resolver build(ErrorHandler handler) {
+      long start = System.nanoTime();
       OwlInferences owl = OwlReasoner.create(settings.reasoner()).prepare(knowledge, handler);
+      long prepared = System.nanoTime();
       // The hierarchies only (no individuals asked): the equivalences the merge aligns names by.
       Equivalences tbox = new Equivalences()
           .addAll(knowledge.graph())
           .addAll(owl.infer(GraphMemFactory.createGraphMem2Basic(), List.of(), List.of()));
+      LOG.debug("resolver: HermiT prepared in {} ms, hierarchies for the merge in {} ms",
+          (prepared - start) / 1_000_000, (System.nanoTime() - prepared) / 1_000_000);
       boolean hasRules = knowledge.graph().contains(
           Node.ANY, NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH), Node.ANY);
       return new Resolver(new ResolutionRun.Warm(knowledge, owl, tbox, hasRules, settings,

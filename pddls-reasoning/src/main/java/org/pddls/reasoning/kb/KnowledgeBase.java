@@ -37,6 +37,8 @@ import org.pddls.reasoning.kb.internal.KnowledgeLoader;
  */
 public final class KnowledgeBase {
 
+  private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(KnowledgeBase.class);
+
   private final KnowledgeSettings settings;
   private final Graph union;
   private final Map<KnowledgeSource, Graph> bySource;
@@ -141,6 +143,7 @@ public final class KnowledgeBase {
      * @throws KnowledgeException if any document could not be read (after reading all of them)
      */
     public KnowledgeBase build(ErrorHandler handler) {
+      long start = System.nanoTime();
       DiagnosticCollector collector =
           new DiagnosticCollector(handler, settings.maxErrors(), KnowledgeException::new);
       List<DocumentInput> inputs = new ArrayList<>();
@@ -168,6 +171,8 @@ public final class KnowledgeBase {
         union.getPrefixMapping().setNsPrefixes(l.graph().getPrefixMapping());
         bySource.put(l.source(), l.graph());
       }
+      LOG.debug("knowledge: {} triples from {} documents in {} ms", union.size(), loaded.size(),
+          (System.nanoTime() - start) / 1_000_000);
       return new KnowledgeBase(settings, union, Collections.unmodifiableMap(bySource));
     }
   }

@@ -60,6 +60,19 @@ public interface OwlInferences {
   Graph materialize(Graph data, Collection<String> individualIris, Collection<String> propertyIris);
 
   /**
+   * Whether {@code facts} (all in {@code data}) are inert: assertions {@code a p b} between individuals that
+   * the knowledge base or {@code data} knows, for properties {@code p} outside the built-in vocabularies that
+   * no logical axiom of the knowledge base and no other triple of {@code data} mentions. Such a fact entails
+   * only itself (and {@code owl:topObjectProperty(a, b)}, true anyway) and cannot make the knowledge
+   * inconsistent, so any materialization of {@code data} adds to it what the same materialization of {@code
+   * data} without the facts adds. True lets OWL → CP → OWL skip an OWL step after rules that established
+   * only such facts. False when not known (the default).
+   */
+  default boolean inert(Graph data, Collection<Triple> facts) {
+    return false;
+  }
+
+  /**
    * Whether the knowledge base plus {@code extraAssertions} entails {@code fact}, its negation, or neither.
    * {@code fact} is {@code a rdf:type C} (negation: {@code ClassAssertion(ObjectComplementOf(C), a)}) or
    * {@code a p b} for an object property {@code p} (negation: {@code NegativeObjectPropertyAssertion(p, a,

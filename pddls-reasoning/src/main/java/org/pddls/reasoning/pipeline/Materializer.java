@@ -16,6 +16,15 @@ public interface Materializer {
    */
   Graph infer(Graph data);
 
+  /**
+   * Whether {@link #infer} of {@code data} may give a triple that {@code data} lacks, knowing that {@code data}
+   * holds all that the previous call inferred and that {@code added} are the triples the pipeline added since
+   * (all in {@code data}). False lets the pipeline skip a call that would add nothing. Default: true.
+   */
+  default boolean mayInferMore(Graph data, java.util.Collection<org.apache.jena.graph.Triple> added) {
+    return true;
+  }
+
   /** How provenance names this reasoner, e.g. {@code HermiT}, {@code Jena OWL micro}. */
   default String name() {
     return "OWL";

@@ -47,6 +47,12 @@ public final class Materializers {
       }
 
       @Override
+      public boolean mayInferMore(org.apache.jena.graph.Graph data,
+          java.util.Collection<org.apache.jena.graph.Triple> added) {
+        return !owl.inert(data, added);
+      }
+
+      @Override
       public String name() {
         return HERMIT;
       }
@@ -70,6 +76,12 @@ public final class Materializers {
       @Override
       public org.apache.jena.graph.Graph infer(org.apache.jena.graph.Graph data) {
         return owl.materialize(data, individuals, properties);
+      }
+
+      @Override
+      public boolean mayInferMore(org.apache.jena.graph.Graph data,
+          java.util.Collection<org.apache.jena.graph.Triple> added) {
+        return !owl.inert(data, added);
       }
 
       @Override

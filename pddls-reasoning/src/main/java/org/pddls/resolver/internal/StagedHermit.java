@@ -35,6 +35,12 @@ final class StagedHermit implements Materializer {
     return calls++ == 0 ? owl.materialize(data) : owl.materialize(data, individuals, properties);
   }
 
+  /** After the rules: HermiT's restricted answer is within its first, full one unless the rules' facts matter. */
+  @Override
+  public boolean mayInferMore(Graph data, java.util.Collection<org.apache.jena.graph.Triple> added) {
+    return !owl.inert(data, added);
+  }
+
   @Override
   public String name() {
     return Materializers.HERMIT;

@@ -3,6 +3,8 @@ package org.pddls.reasoning.owl;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.IOException;
+import java.nio.file.Files;
 import java.util.List;
 import java.util.Set;
 import org.apache.jena.graph.Graph;
@@ -15,6 +17,7 @@ import org.apache.jena.vocabulary.RDFS;
 import org.junit.jupiter.api.Test;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.KnowledgeFormat;
 
 /**
  * A problem's plain ABox facts (types, named individuals, object property assertions; given to HermiT
@@ -37,6 +40,22 @@ class AboxFactsTest {
     assertEquals(viaParser, viaDirect);
     assertTrue(viaDirect.contains(Stacking.cannot("cup", "cone")), viaDirect.toString());
     assertTrue(viaDirect.contains(Stacking.type("cone", "SharpHeadObject")), viaDirect.toString());
+  }
+
+  @Test
+  void factsTypedByAPunnedClassEntailWhatTheParsedOnesDo() throws IOException {
+    // The seed's ontology types its classes owl:Thing too (shapes:Hole rdf:type owl:Thing): a class that is
+    // also an individual must still give class assertions, the same as the OWL API's parser gives.
+    String punned = Files.readString(Stacking.ontology())
+        + "\n<" + Stacking.ST + "Pyramid> a <" + OWL.Thing.getURI() + "> .\n";
+    OwlInferences withPunning = OwlReasoner.create(ReasonerSettings.DEFAULT).prepare(KnowledgeBase.builder()
+        .add("punned.ttl", punned, KnowledgeFormat.TURTLE, Stacking.ST).build(ErrorHandler.silent()), ErrorHandler.silent());
+    Graph plain = facts();
+    Graph parsed = facts();
+    parsed.add(Triple.create(Stacking.iri("cone"), RDFS.label.asNode(), NodeFactory.createLiteralString("cone")));
+    Set<Triple> viaDirect = Set.copyOf(withPunning.materialize(plain).find().toList());
+    assertEquals(Set.copyOf(withPunning.materialize(parsed).find().toList()), viaDirect);
+    assertTrue(viaDirect.contains(Stacking.cannot("cup", "cone")), viaDirect.toString());
   }
 
   @Test

@@ -31,8 +31,9 @@ import org.slf4j.LoggerFactory;
  * ontology the parser path would declare first:
  * <ul>
  *   <li>{@code a rdf:type owl:NamedIndividual} → {@code Declaration(NamedIndividual(a))};
- *   <li>{@code a rdf:type C}, {@code C} a class of the base or unknown to it → {@code ClassAssertion(C, a)};
- *   <li>{@code a p b}, {@code p} an object property of the base (and nothing else) → {@code
+ *   <li>{@code a rdf:type C}, {@code C} a class of the base (possibly punned as an individual, never a
+ *       datatype) or unknown to it → {@code ClassAssertion(C, a)};
+ *   <li>{@code a p b}, {@code p} an object property of the base (never a data or annotation property) → {@code
  *       ObjectPropertyAssertion(p, a, b)}.
  * </ul>
  * Subjects and objects must be IRIs that the base knows as individuals or not at all. Any other triple
@@ -42,9 +43,6 @@ import org.slf4j.LoggerFactory;
 final class AboxAxioms {
 
   private static final List<String> BUILT_IN = List.of(RDF.getURI(), RDFS.getURI(), OWL2.getURI(), XSD.getURI());
-  private static final Set<EntityType<?>> INDIVIDUAL = Set.of(EntityType.NAMED_INDIVIDUAL);
-  private static final Set<EntityType<?>> CLASS = Set.of(EntityType.CLASS);
-  private static final Set<EntityType<?>> OBJECT_PROPERTY = Set.of(EntityType.OBJECT_PROPERTY);
 
   private static final Logger LOG = LoggerFactory.getLogger(AboxAxioms.class);
 
@@ -91,21 +89,29 @@ final class AboxAxioms {
         return df.getOWLDeclarationAxiom(df.getOWLNamedIndividual(IRI.create(s.getURI())));
       }
       Set<EntityType<?>> k = kinds.get(c);
-      if (builtIn(c) || (k != null && !k.equals(CLASS))) {
+      if (builtIn(c) || (k != null && (!k.contains(EntityType.CLASS) || k.contains(EntityType.DATATYPE)))) {
         return null;
       }
       return df.getOWLClassAssertionAxiom(df.getOWLClass(IRI.create(c)), df.getOWLNamedIndividual(IRI.create(s.getURI())));
     }
-    if (builtIn(p.getURI()) || !OBJECT_PROPERTY.equals(kinds.get(p.getURI())) || !individualOrUnknown(o.getURI())) {
+    if (builtIn(p.getURI()) || !onlyPropertyKind(kinds.get(p.getURI())) || !individualOrUnknown(o.getURI())) {
       return null;
     }
     return df.getOWLObjectPropertyAssertionAxiom(df.getOWLObjectProperty(IRI.create(p.getURI())),
         df.getOWLNamedIndividual(IRI.create(s.getURI())), df.getOWLNamedIndividual(IRI.create(o.getURI())));
   }
 
+  // Punning (OWL 2 DL lets one IRI name a class and an individual, as the seed's ontology does with
+  // shapes:Hole, a class typed owl:Thing) does not make these forms ambiguous; only a second kind of the same
+  // role would (a property both object and data property, a class also a datatype).
   private boolean individualOrUnknown(String iri) {
     Set<EntityType<?>> k = kinds.get(iri);
-    return k == null ? !builtIn(iri) : k.equals(INDIVIDUAL);
+    return k == null ? !builtIn(iri) : k.contains(EntityType.NAMED_INDIVIDUAL);
+  }
+
+  private static boolean onlyPropertyKind(Set<EntityType<?>> k) {
+    return k != null && k.contains(EntityType.OBJECT_PROPERTY) && !k.contains(EntityType.DATA_PROPERTY)
+        && !k.contains(EntityType.ANNOTATION_PROPERTY);
   }
 
   private static boolean builtIn(String iri) {

@@ -1,6 +1,9 @@
 package org.pddls.reasoning.owl.internal;
 
 import java.util.ArrayList;
+import java.util.Collection;
+import java.util.HashMap;
+import java.util.Map;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
@@ -8,6 +11,7 @@ import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.Triple;
+import org.apache.jena.util.iterator.ExtendedIterator;
 import org.apache.jena.vocabulary.OWL2;
 import org.apache.jena.vocabulary.RDF;
 import org.apache.jena.vocabulary.RDFS;
@@ -87,6 +91,80 @@ final class InertFacts {
       }
     }
     return out;
+  }
+
+  /**
+   * Whether every one of {@code facts} (all in {@code data}) would be dropped by {@link #extraOf} as inert
+   * with the same or a stricter test: its property is a candidate's, and no triple of {@code data} outside
+   * {@code asserted} mentions it other than as a declared subject or as the predicate of assertions between
+   * known individuals. Asks the graphs' indexes per property and per node, never scans {@code data} (at the scaled
+   * pegs and holes, N = 1000, 177,665 facts in a graph of 187,693 triples).
+   */
+  boolean allInert(Graph data, Collection<Triple> facts, Graph asserted) {
+    Map<Node, Boolean> properties = new HashMap<>();
+    Map<Node, Boolean> knownNodes = new HashMap<>();
+    for (Triple t : facts) {
+      if (!t.getSubject().isURI() || !t.getObject().isURI()) {
+        return false;
+      }
+      // Per property, not per fact: candidate(t)'s tests on the predicate ran a stream per fact.
+      Node p = t.getPredicate();
+      Boolean inert = properties.get(p);
+      if (inert == null) {
+        inert = candidate(t) && unmentioned(p, data, asserted, knownNodes);
+        properties.put(p, inert);
+      }
+      if (!inert) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The knowledge base's own triples count through its logical axioms only (mentioned), as in extraOf: a
+  // rule attached to p (p pddls:establishedWith "...") is an annotation and mentions nothing.
+  private boolean unmentioned(Node p, Graph data, Graph asserted, Map<Node, Boolean> knownNodes) {
+    if (data.find(Node.ANY, Node.ANY, p).filterDrop(asserted::contains).hasNext()
+        || data.find(p, Node.ANY, Node.ANY).filterDrop(t -> declaration(t) || asserted.contains(t)).hasNext()) {
+      return false;
+    }
+    ExtendedIterator<Triple> uses = data.find(Node.ANY, p, Node.ANY);
+    try {
+      while (uses.hasNext()) {
+        Triple u = uses.next();
+        if (!u.getSubject().isURI() || !u.getObject().isURI()
+            || !knownNodes.computeIfAbsent(u.getSubject(), n -> knownIn(n, data))
+            || !knownNodes.computeIfAbsent(u.getObject(), n -> knownIn(n, data))) {
+          return false;
+        }
+      }
+    } finally {
+      uses.close();
+    }
+    return true;
+  }
+
+  /** Known as {@link #extraOf} knows individuals: the base's, or typed in {@code data}. */
+  private boolean knownIn(Node n, Graph data) {
+    if (individuals.contains(n.getURI())) {
+      return true;
+    }
+    ExtendedIterator<Triple> types = data.find(n, RDF.type.asNode(), Node.ANY);
+    try {
+      while (types.hasNext()) {
+        Node type = types.next().getObject();
+        if (type.isURI() && (!builtIn(type.getURI()) || type.equals(OWL2.NamedIndividual.asNode()))) {
+          return true;
+        }
+      }
+      return false;
+    } finally {
+      types.close();
+    }
+  }
+
+  private static boolean declaration(Triple t) {
+    return t.getPredicate().equals(RDF.type.asNode()) && DECLARATIONS.contains(t.getObject());
   }
 
   /** {@code a p b} between IRIs, {@code p} outside the built-in vocabularies and unmentioned by the base. */

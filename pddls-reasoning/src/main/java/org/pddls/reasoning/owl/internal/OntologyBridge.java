@@ -1,28 +1,26 @@
 package org.pddls.reasoning.owl.internal;
 
-import java.io.ByteArrayInputStream;
-import java.io.ByteArrayOutputStream;
+import java.util.HashMap;
 import java.util.Iterator;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.NodeFactory;
 import org.apache.jena.graph.Triple;
-import org.apache.jena.riot.RDFFormat;
-import org.apache.jena.riot.system.StreamRDF;
-import org.apache.jena.riot.system.StreamRDFWriter;
-import org.apache.jena.vocabulary.RDFS;
 import org.apache.jena.vocabulary.OWL;
 import org.apache.jena.vocabulary.RDF;
+import org.apache.jena.vocabulary.RDFS;
+import org.apache.jena.vocabulary.XSD;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.kb.KnowledgeException;
 import org.pddls.reasoning.kb.internal.OfflineOwlApi;
 import org.semanticweb.owlapi.formats.TurtleDocumentFormat;
-import org.semanticweb.owlapi.io.StreamDocumentSource;
 import org.semanticweb.owlapi.model.IRI;
+import org.semanticweb.owlapi.model.NodeID;
 import org.semanticweb.owlapi.model.OWLAxiom;
 import org.semanticweb.owlapi.model.OWLDeclarationAxiom;
 import org.semanticweb.owlapi.model.OWLEntity;
@@ -30,43 +28,84 @@ import org.semanticweb.owlapi.model.OWLOntology;
 import org.semanticweb.owlapi.model.OWLOntologyCreationException;
 import org.semanticweb.owlapi.model.OWLOntologyManager;
 import org.semanticweb.owlapi.model.parameters.Imports;
+import org.semanticweb.owlapi.rdf.rdfxml.parser.OWLRDFConsumer;
 
 /**
- * Jena graph → OWL API ontology, through the OWL API's own RDF-to-OWL mapping: the triples are written as
- * N-Triples (no {@code PREFIX} lines, which the OWL API's Turtle parser rejects) into a buffer that its
- * Turtle parser reads. {@code owl:imports} triples are left out: the knowledge base already merged the
- * import closure.
+ * Jena graph → OWL API ontology, through the OWL API's own RDF-to-OWL mapping: the triples are handed to
+ * its RDF consumer (the part of its RDF/XML and Turtle parsers that maps triples to axioms) one by one, as
+ * its Turtle parser would hand them, blank nodes named as that parser names them. (It used to write the
+ * graph as N-Triples for the Turtle parser to read back: three quarters of a second of a cold start at the
+ * scaled pegs and holes, N = 1000, and an empty graph, which the parsers refuse as unparsable, failed.)
+ * {@code owl:imports} triples are left out: the knowledge base already merged the import closure.
  */
 final class OntologyBridge {
 
   private static final Node IMPORTS = OWL.imports.asNode();
+  private static final String XSD_STRING = XSD.xstring.getURI();
+  private static final String LANG_STRING = RDF.langString.getURI();
   private static int counter;
 
   private OntologyBridge() {}
 
   static OWLOntology toOntology(OWLOntologyManager manager, Graph graph, Iterator<Triple> prelude) {
-    ByteArrayOutputStream buffer = new ByteArrayOutputStream(Math.max(1024, graph.size() * 96));
-    StreamRDF writer = StreamRDFWriter.getWriterStream(buffer, RDFFormat.NTRIPLES_UTF8);
-    writer.start();
-    prelude.forEachRemaining(writer::triple);
-    graph.find().forEachRemaining(t -> {
-      if (!t.getPredicate().equals(IMPORTS)) {
-        writer.triple(t);
-      }
-    });
-    writer.finish();
-    String iri = "urn:pddls:owl:bridge:" + next();
+    IRI iri = IRI.create(OfflineOwlApi.OWN_ONTOLOGIES + "bridge:" + next());
+    OWLOntology ontology = null;
     try {
-      return manager.loadOntologyFromOntologyDocument(
-          new StreamDocumentSource(new ByteArrayInputStream(buffer.toByteArray()), IRI.create(iri),
-              new TurtleDocumentFormat(), null),
-          OfflineOwlApi.loaderConfiguration(10_000));
-    } catch (OWLOntologyCreationException e) {
+      ontology = manager.createOntology(iri);
+      OWLRDFConsumer consumer = new OWLRDFConsumer(ontology, OfflineOwlApi.loaderConfiguration(10_000));
+      TurtleDocumentFormat format = new TurtleDocumentFormat();
+      consumer.setOntologyFormat(format);
+      consumer.startModel(iri);
+      Map<String, IRI> iris = new HashMap<>();
+      prelude.forEachRemaining(t -> feed(consumer, t, iris));
+      graph.find().forEachRemaining(t -> {
+        if (!t.getPredicate().equals(IMPORTS)) {
+          feed(consumer, t, iris);
+        }
+      });
+      consumer.endModel();
+      manager.setOntologyFormat(ontology, format);
+      return ontology;
+    } catch (OWLOntologyCreationException | RuntimeException e) {
+      if (ontology != null) {
+        manager.removeOntology(ontology);
+      }
       throw new KnowledgeException(
           Diagnostic.error(SourceSpan.NONE, "owl-mapping",
               "the OWL API cannot read the knowledge as OWL: " + String.valueOf(e.getMessage()).lines().findFirst().orElse(""),
               "check the knowledge with an OWL tool (e.g. Protégé)"));
     }
+  }
+
+  private static void feed(OWLRDFConsumer consumer, Triple t, Map<String, IRI> iris) {
+    IRI s = resource(t.getSubject(), iris);
+    IRI p = resource(t.getPredicate(), iris);
+    Node o = t.getObject();
+    if (!o.isLiteral()) {
+      consumer.statementWithResourceValue(s, p, resource(o, iris));
+      return;
+    }
+    String lang = o.getLiteralLanguage();
+    String datatype = o.getLiteralDatatypeURI();
+    if (lang != null && !lang.isEmpty()) {
+      consumer.statementWithLiteralValue(s, p, o.getLiteralLexicalForm(), lang, null);
+    } else if (datatype == null || datatype.equals(XSD_STRING) || datatype.equals(LANG_STRING)) {
+      // A plain literal, as the Turtle parser reads "abc" (Jena 5 types it xsd:string).
+      consumer.statementWithLiteralValue(s, p, o.getLiteralLexicalForm(), null, null);
+    } else {
+      consumer.statementWithLiteralValue(s, p, o.getLiteralLexicalForm(), null, iris.computeIfAbsent(datatype, IRI::create));
+    }
+  }
+
+  /** An IRI, or a blank node under the name the OWL API's Turtle parser gives {@code _:label}. */
+  private static IRI resource(Node n, Map<String, IRI> iris) {
+    if (n.isURI()) {
+      return iris.computeIfAbsent(n.getURI(), IRI::create);
+    }
+    if (n.isBlank()) {
+      return iris.computeIfAbsent("_:" + n.getBlankNodeLabel(), k -> IRI.create(NodeID.getIRIFromNodeID(k)));
+    }
+    throw new IllegalArgumentException("an RDF node the OWL mapping has no reading for: " + n);
   }
 
   /**

@@ -179,6 +179,11 @@ public final class WarmReasoner implements OwlInferences {
   }
 
   @Override
+  public boolean inert(Graph data, Collection<Triple> facts) {
+    return inert.allInert(data, facts, kb.graph());
+  }
+
+  @Override
   public Map<String, Duration> timings() {
     return timings;
   }
@@ -264,8 +269,8 @@ public final class WarmReasoner implements OwlInferences {
       reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.CLASS_ASSERTIONS);
       return null;
     });
-    LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms", add.size(), remove.size(),
-        incremental, (System.nanoTime() - start) / 1_000_000);
+    LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms; added e.g. {}", add.size(), remove.size(),
+        incremental, (System.nanoTime() - start) / 1_000_000, add.stream().limit(3).toList());
   }
 
   private Set<OWLNamedIndividual> individuals(Collection<String> iris) {

@@ -41,10 +41,16 @@ public final class PipelineRun {
   // scaled pegs and holes (N = 1000) took 16 s there against 0.3 s in GraphMem2Basic. See Graphs.
   private final Graph graph = Graphs.newGraph();
   // Holds every triple of the graph, so it answers "already there?" without asking the graph.
-  private final Map<Triple, Provenance> provenance = new LinkedHashMap<>();
+  private final Map<Triple, Provenance> provenance = new TripleLedger();
+  // The established triples, apart (see EstablishedGraph); rules, reasoner and result read both through view.
+  private final EstablishedGraph established =
+      new EstablishedGraph(t -> provenance.get(t) instanceof Provenance.Established);
+  private final Graph view = new DisjointUnion(graph, established);
   // The triples added, in order; no duplicates since add() checks the ledger first. (A list, not a second
   // hash set of the 177,665 established triples: the result sees it as a set through AddedTriples.)
   private final List<Triple> added = new ArrayList<>();
+  // How many of the added triples the materializer has seen (those before its last call).
+  private int seenByMaterializer;
 
   public PipelineRun(Materializer materializer, PipelineSettings settings, ErrorHandler handler) {
     this.materializer = materializer;
@@ -69,7 +75,7 @@ public final class PipelineRun {
       int roundNow = round;
       // One provenance per rule and round, shared by its facts (a rule establishes its own predicate only).
       Map<ConditionalRule, Provenance> provenances = new HashMap<>();
-      CpResult result = cp.evaluate(graph, signatures, reporter);
+      CpResult result = cp.evaluate(view, signatures, reporter);
       long evaluated = System.nanoTime();
       int newFacts = 0;
       int newTriples = 0;
@@ -101,7 +107,7 @@ public final class PipelineRun {
           "raise PipelineSettings.maxRounds, or check for rules that create new nodes");
     }
     return PipelineResult.adopt(
-        graph, new AddedTriples(added, provenance), provenance, facts, round, fixpoint, reporter.warnings());
+        view, new AddedTriples(added, provenance), provenance, facts, round, fixpoint, reporter.warnings());
   }
 
   private void assertSources(List<KnowledgeSource> sources) {
@@ -123,7 +129,15 @@ public final class PipelineRun {
 
   private void materialize(int round) {
     long start = System.nanoTime();
-    Graph inferred = materializer.infer(graph);
+    List<Triple> since = added.subList(seenByMaterializer, added.size());
+    if (round > 0 && !materializer.mayInferMore(view, since)) {
+      // At the scaled pegs and holes (N = 1000): 177,665 insertable facts that no axiom mentions, 0.6 s saved.
+      LOG.debug("{} round {}: skipped, the {} triples added since its last call cannot change what it infers ({} ms)",
+          materializer.name(), round, since.size(), millis(start, System.nanoTime()));
+      seenByMaterializer = added.size();
+      return;
+    }
+    Graph inferred = materializer.infer(view);
     long inferredAt = System.nanoTime();
     // Copy first: the inferred graph may be a view over the working graph.
     List<Triple> triples = inferred.find().toList();
@@ -134,6 +148,7 @@ public final class PipelineRun {
         n++;
       }
     }
+    seenByMaterializer = added.size();
     LOG.debug("{} round {}: {} new triples (inference {} ms, adding {} ms)", materializer.name(), round, n,
         millis(start, inferredAt), millis(inferredAt, System.nanoTime()));
   }
@@ -146,7 +161,11 @@ public final class PipelineRun {
     if (provenance.putIfAbsent(t, p) != null) {
       return false;
     }
-    graph.add(t);
+    if (p instanceof Provenance.Established) {
+      established.enter(t);
+    } else {
+      graph.add(t);
+    }
     added.add(t);
     return true;
   }

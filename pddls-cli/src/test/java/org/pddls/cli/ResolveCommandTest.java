@@ -95,6 +95,16 @@ class ResolveCommandTest {
   }
 
   @Test
+  void twoVendorsWithoutKnowledgeMergeByTheirIrisAlone() throws IOException {
+    // No --kb: an empty knowledge base (which the OWL API's parsers refuse as unparsable) must still resolve.
+    List<String> args = new ArrayList<>(List.of("resolve", "--quiet"));
+    args.addAll(Fixtures.example("two-vendors").subList(0, 6));
+    CliRun r = CliRun.run(args.toArray(String[]::new));
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().contains("(:domain vendor-a-cell)"), r::toString);
+  }
+
+  @Test
   void seedDemo2AddsExactlyTheSeedsTwoFactsAndKeepsTheNumbers() throws IOException {
     Resolved r = resolve("demo2");
     assertEquals(List.of("(insertable CylindricalPillar_1 CylindricalHole_4)", "(insertable TriangularPillar_2 TriangularHole_5)"),

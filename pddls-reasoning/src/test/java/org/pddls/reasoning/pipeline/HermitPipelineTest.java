@@ -6,6 +6,7 @@ import static org.pddls.reasoning.cp.TestKnowledge.iri;
 
 import java.util.List;
 import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Node;
 import org.apache.jena.graph.Triple;
 import org.apache.jena.vocabulary.RDF;
 import org.junit.jupiter.api.Test;
@@ -45,6 +46,52 @@ class HermitPipelineTest {
         iri(TestKnowledge.SHAPES + "CylindricalHole"));
     assertEquals(new Provenance.Asserted(List.of(kb.sourcesOf(asserted).get(0).name())),
         r.provenanceOf(asserted).orElseThrow());
+  }
+
+  /** Boxes a and b; a rule establishes {@code near} between any two; the ontology says nothing of near. */
+  private static KnowledgeBase boxes() {
+    return KnowledgeBase.builder().add("boxes.ttl", """
+        @prefix : <urn:ex:> . @prefix owl: <http://www.w3.org/2002/07/owl#> .
+        :Box a owl:Class . :a a owl:NamedIndividual , :Box . :b a owl:NamedIndividual , :Box .
+        :near <uri:pddls#establishedWith>
+            "SELECT ?x ?y WHERE { ?x a <urn:ex:Box> . ?y a <urn:ex:Box> . FILTER (?x != ?y) }"@sparql .
+        """, null, null).build(ErrorHandler.silent());
+  }
+
+  private static PipelineResult runOverBoxes(List<KnowledgeSource> sources) {
+    KnowledgeBase kb = boxes();
+    return ReasoningPipeline.create(Materializers.hermit(OwlReasoner.create().prepare(kb)))
+        .run(kb, sources, List.of(PredicateSignature.of("urn:ex:near", 2)), ErrorHandler.silent());
+  }
+
+  @Test
+  void establishedFactsAreFoundByEveryPatternOfTheResultGraph() {
+    PipelineResult r = runOverBoxes(List.of());
+    Triple ab = Triple.create(iri("urn:ex:a"), iri("urn:ex:near"), iri("urn:ex:b"));
+    Triple ba = Triple.create(iri("urn:ex:b"), iri("urn:ex:near"), iri("urn:ex:a"));
+    assertEquals(java.util.Set.of(ab, ba), java.util.Set.copyOf(r.established()));
+    Graph g = r.graph();
+    assertEquals(List.of(ab), g.find(iri("urn:ex:a"), iri("urn:ex:near"), Node.ANY).toList());
+    assertEquals(List.of(ab), g.find(Node.ANY, Node.ANY, iri("urn:ex:b")).filterKeep(t -> t.getPredicate().equals(iri("urn:ex:near"))).toList());
+    assertEquals(2, g.find(Node.ANY, iri("urn:ex:near"), Node.ANY).toList().size());
+    assertEquals(true, g.contains(ab));
+    assertEquals(false, g.contains(Triple.create(iri("urn:ex:a"), iri("urn:ex:near"), iri("urn:ex:a"))));
+    assertEquals(true, g.find().toList().containsAll(List.of(ab, ba)));
+  }
+
+  @Test
+  void factsThatTheProblemsTriplesMakeMeaningfulReachTheSecondOwlStep() {
+    // near means nothing to the ontology, but the caller's own triples make it a sub-property of close: the
+    // OWL step after the rules must run, and infer close.
+    Graph data = Graphs.newGraph();
+    data.add(Triple.create(iri("urn:ex:near"), iri("http://www.w3.org/2000/01/rdf-schema#subPropertyOf"),
+        iri("urn:ex:close")));
+    data.add(Triple.create(iri("urn:ex:close"), RDF.type.asNode(), iri("http://www.w3.org/2002/07/owl#ObjectProperty")));
+    data.add(Triple.create(iri("urn:ex:near"), RDF.type.asNode(), iri("http://www.w3.org/2002/07/owl#ObjectProperty")));
+    PipelineResult r = runOverBoxes(List.of(new KnowledgeSource("problem", data)));
+    Triple close = Triple.create(iri("urn:ex:a"), iri("urn:ex:close"), iri("urn:ex:b"));
+    assertEquals(new Provenance.Inferred(Materializers.HERMIT, 1), r.provenanceOf(close).orElse(null),
+        () -> r.graph().find().toList().toString());
   }
 
   @Test

@@ -2,6 +2,7 @@ package org.pddls.cli;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
+import java.io.InterruptedIOException;
 import java.io.OutputStream;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
@@ -13,6 +14,10 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import java.util.stream.Stream;
 
 /**
@@ -41,13 +46,7 @@ final class AtomicDirectory {
     Path temp = Files.createTempDirectory(parent, "." + target.getFileName() + ".");
     try {
       usualPermissions(temp, "rwxr-xr-x");
-      for (Map.Entry<String, AtomicOutput.Content> f : files.entrySet()) {
-        Path file = temp.resolve(f.getKey());
-        try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file))) {
-          f.getValue().writeTo(out);
-        }
-        usualPermissions(file, "rw-r--r--");
-      }
+      writeAll(temp);
       if (!Files.exists(target)) {
         move(temp, target);
         return;
@@ -58,6 +57,66 @@ final class AtomicDirectory {
     } finally {
       deleteTree(temp);
     }
+  }
+
+  /**
+   * Writes the files side by side, one thread each up to the processors there are: the contents are
+   * independent (at the scaled pegs and holes, N = 1000, problem.pddl is 6.6 MB and resolution.jsonld 64 MB,
+   * a few tenths of a second each). Waits for every writer before it returns or throws (the first failure in
+   * file order), so that nothing writes into the temporary folder once it is deleted.
+   */
+  private void writeAll(Path temp) throws IOException {
+    int threads = Math.min(files.size(), Runtime.getRuntime().availableProcessors());
+    if (threads <= 1) {
+      for (Map.Entry<String, AtomicOutput.Content> f : files.entrySet()) {
+        write(temp.resolve(f.getKey()), f.getValue());
+      }
+      return;
+    }
+    ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+      Thread t = new Thread(r, "pddls-write");
+      t.setDaemon(true);
+      return t;
+    });
+    try {
+      List<Future<Void>> writes = new ArrayList<>();
+      for (Map.Entry<String, AtomicOutput.Content> f : files.entrySet()) {
+        Path file = temp.resolve(f.getKey());
+        writes.add(pool.submit(() -> {
+          write(file, f.getValue());
+          return null;
+        }));
+      }
+      Throwable first = null;
+      for (Future<Void> w : writes) {
+        try {
+          w.get();
+        } catch (ExecutionException e) {
+          first = first == null ? e.getCause() : first;
+        } catch (InterruptedException e) {
+          Thread.currentThread().interrupt();
+          first = first == null ? new InterruptedIOException("interrupted while writing") : first;
+        }
+      }
+      if (first instanceof IOException io) {
+        throw io;
+      }
+      if (first instanceof RuntimeException re) {
+        throw re;
+      }
+      if (first instanceof Error err) {
+        throw err;
+      }
+    } finally {
+      pool.shutdownNow();
+    }
+  }
+
+  private static void write(Path file, AtomicOutput.Content content) throws IOException {
+    try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(file))) {
+      content.writeTo(out);
+    }
+    usualPermissions(file, "rw-r--r--");
   }
 
   private static void move(Path from, Path to) throws IOException {

@@ -84,7 +84,7 @@ final class PlanCommand extends CliCommand {
     }
     progress.step(inputs.kbFiles.isEmpty() && inputs.domainFiles.size() == 1 ? "checking" : "resolving");
     ResolutionInputs.Planned task =
-        inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), !chosenFormat.equals("text"), reporter);
+        inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter);
     if (task == null) {
       return ExitCodes.BAD_INPUT;
     }

@@ -119,15 +119,14 @@ final class ResolutionInputs {
   /**
    * The plain PDDL a planner reads. With knowledge or several domains, the resolver's output; otherwise
    * the problem as written, checked (the resolver would add nothing, and skipping it keeps plain PDDL
-   * free of the reasoning stack's start-up time). Null (errors reported) on bad input. {@code withIris}:
-   * the caller prints the names' IRIs (JSON, JSON-LD), so {@link Planned#names()} must hold them.
+   * free of the reasoning stack's start-up time). Null (errors reported) on bad input. {@link
+   * Planned#names()} names the output's names by IRI: the resolution's own after a resolution.
    */
-  Planned toPlainPddl(Read read, Duration reasoningTimeout, boolean withIris, Reporter reporter) {
+  Planned toPlainPddl(Read read, Duration reasoningTimeout, Reporter reporter) {
     if (!kbFiles.isEmpty() || read.domains().size() > 1) {
       Resolution resolution = resolve(read, reasoningTimeout, "--reasoning-timeout", reporter);
-      // The resolver resolved (and reported on) the contexts already: resolve them again only for the IRIs.
-      return resolution == null ? null : new Planned(resolution.domain(), resolution.problem(),
-          withIris ? names(read, reporter) : List.of());
+      return resolution == null ? null
+          : new Planned(resolution.domain(), resolution.problem(), List.of(resolution.names()));
     }
     Domain domain = read.domains().get(0);
     ModelChecker checker = ModelChecker.create(CheckSettings.LENIENT);

@@ -61,6 +61,15 @@ class PlanCommandTest {
     assertEquals("", r.err());
   }
 
+  @Test
+  void jsonNamesBothVendorsSkillsByTheirOwnIrisAfterTheMerge() {
+    CliRun r = plan("two-vendors", "--format", "json", "--quiet");
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().contains("\"actionIri\": \"http://vendor-a.example/skills#movePart\"")
+        && r.out().contains("\"actionIri\": \"http://vendor-b.example/vocab#inspect\""), r.out());
+    assertTrue(r.out().contains("\"iri\": \"http://example.org/cell#cameraStation\""), r.out());
+  }
+
   /**
    * Every resolved example is planned by the embedded planner and, where it is installed, by Fast
    * Downward, whose translator and search so accept the resolver's plain PDDL.

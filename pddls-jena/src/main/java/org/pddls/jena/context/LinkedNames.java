@@ -59,6 +59,18 @@ public final class LinkedNames {
     return new NameKey(k.kind(), k.name().toLowerCase(Locale.ROOT));
   }
 
+  /** Equal when they bind the same names (case kept) to the same IRIs and came from equal contexts. */
+  @Override
+  public boolean equals(Object o) {
+    return o instanceof LinkedNames other && bindings.equals(other.bindings)
+        && java.util.Objects.equals(jsonLdContext, other.jsonLdContext);
+  }
+
+  @Override
+  public int hashCode() {
+    return bindings.hashCode();
+  }
+
   @Override
   public String toString() {
     return "LinkedNames" + bindings;

@@ -1,5 +1,6 @@
 package org.pddls.resolver.internal;
 
+import jakarta.json.JsonValue;
 import java.util.ArrayList;
 
 import java.util.HashMap;
@@ -136,7 +137,26 @@ public final class ResolutionRun {
     Domain outDomain = Requirements.adjust(domain);
     LOG.debug("resolution: names and merge {} ms, pipeline {} ms, facts/types/renaming {} ms",
         (reasoning - start) / 1_000_000, (reasoned - reasoning) / 1_000_000, (System.nanoTime() - reasoned) / 1_000_000);
-    return new Resolution(outDomain, out, added, filled, unifications, imported);
+    return new Resolution(outDomain, out, added, filled, unifications, imported,
+        LinkedNames.of(outputBindings(bindings, objectRenaming), JsonValue.EMPTY_JSON_OBJECT));
+  }
+
+  /**
+   * The IRIs of the output's names: objects and constants under their unified names, a unified name keeping
+   * its own IRI (the names it absorbed may have other IRIs, proven the same).
+   */
+  private static Map<NameKey, String> outputBindings(Map<NameKey, String> bindings, Renaming objectRenaming) {
+    Map<NameKey, String> out = new LinkedHashMap<>();
+    for (boolean own : new boolean[] {true, false}) {
+      bindings.forEach((k, iri) -> {
+        boolean object = k.kind() == SymbolKind.OBJECT || k.kind() == SymbolKind.CONSTANT;
+        String name = object ? objectRenaming.name(k.kind(), k.name()) : k.name();
+        if (name.equalsIgnoreCase(k.name()) == own) {
+          out.putIfAbsent(new NameKey(k.kind(), name), iri);
+        }
+      });
+    }
+    return out;
   }
 
   private List<Domain> primaryFirst(List<Domain> domains, Problem problem) {

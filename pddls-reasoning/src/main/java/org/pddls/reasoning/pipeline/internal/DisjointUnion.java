@@ -25,7 +25,8 @@ final class DisjointUnion extends GraphBase {
 
   @Override
   protected ExtendedIterator<Triple> graphBaseFind(Triple m) {
-    return left.find(m).andThen(right.find(m));
+    // Rules of a first round read through here before anything is established: one iterator, not two.
+    return right.isEmpty() ? left.find(m) : left.find(m).andThen(right.find(m));
   }
 
   @Override

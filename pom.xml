@@ -206,6 +206,21 @@
           </configuration>
         </plugin>
         <plugin>
+          <!-- Integration tests (*IT) of packaged artifacts, e.g. the CLI's launcher script beside its jar. -->
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-failsafe-plugin</artifactId>
+          <version>3.5.2</version>
+          <configuration>
+            <systemPropertyVariables>
+              <pddls.fixtures>${pddls.fixtures}</pddls.fixtures>
+              <pddls.corpus>${pddls.corpus}</pddls.corpus>
+              <pddls.seed>${pddls.seed}</pddls.seed>
+            </systemPropertyVariables>
+            <excludedGroups>${pddls.excludedGroups}</excludedGroups>
+            <trimStackTrace>true</trimStackTrace>
+          </configuration>
+        </plugin>
+        <plugin>
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-jar-plugin</artifactId>
           <version>3.4.2</version>

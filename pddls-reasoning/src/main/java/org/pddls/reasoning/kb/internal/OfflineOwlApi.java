@@ -14,9 +14,6 @@ import org.semanticweb.owlapi.model.OWLOntologyManager;
  */
 public final class OfflineOwlApi {
 
-  /** The IRIs of the ontologies PDDLS creates in a manager (bridged graphs, extra facts). */
-  public static final String OWN_ONTOLOGIES = "urn:pddls:owl:";
-
   private static final IRI NOWHERE = IRI.create("file:///pddls-owl-api-never-loads-imports/none.owl");
 
   private OfflineOwlApi() {}
@@ -24,9 +21,7 @@ public final class OfflineOwlApi {
   public static OWLOntologyManager manager() {
     OWLOntologyManager m = OWLManager.createOWLOntologyManager();
     m.getIRIMappers().clear();
-    // The ontologies PDDLS makes itself (urn:pddls:owl:...) keep their own IRI as document IRI: mapped to
-    // NOWHERE like imports, a second one in the same manager would clash with the first one's document.
-    m.getIRIMappers().add(iri -> iri.toString().startsWith(OWN_ONTOLOGIES) ? iri : NOWHERE);
+    m.getIRIMappers().add(iri -> NOWHERE);
     m.setOntologyLoaderConfiguration(loaderConfiguration(10_000));
     return m;
   }

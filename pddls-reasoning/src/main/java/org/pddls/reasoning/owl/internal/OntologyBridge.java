@@ -48,10 +48,12 @@ final class OntologyBridge {
   private OntologyBridge() {}
 
   static OWLOntology toOntology(OWLOntologyManager manager, Graph graph, Iterator<Triple> prelude) {
-    IRI iri = IRI.create(OfflineOwlApi.OWN_ONTOLOGIES + "bridge:" + next());
+    IRI iri = IRI.create("urn:pddls:owl:bridge:" + next());
     OWLOntology ontology = null;
     try {
-      ontology = manager.createOntology(iri);
+      // Anonymous, as the OWL API's loader makes it: the consumer gives it the IRI of the graph's
+      // owl:Ontology header, if any.
+      ontology = manager.createOntology();
       OWLRDFConsumer consumer = new OWLRDFConsumer(ontology, OfflineOwlApi.loaderConfiguration(10_000));
       TurtleDocumentFormat format = new TurtleDocumentFormat();
       consumer.setOntologyFormat(format);

@@ -117,6 +117,24 @@ class ContextResolverTest {
   }
 
   @Test
+  void anEqualQuestionGetsTheSameAnswerAndWarningsAreNeverSwallowed() {
+    Domain d = Fixtures.demoDomain(Fixtures.context("available", "http://d.org/available"));
+    Problem p = Fixtures.problem(Fixtures.context("CylindricalPillar_1", "http://p.org/p1"), "CylindricalPillar_1");
+    LinkedNames first = resolver.resolve(p, d, seen::add);
+    assertEquals(first, resolver.resolve(p, d, seen::add));
+    Problem other = Fixtures.problem(Fixtures.context("CylindricalPillar_1", "http://p.org/other"), "CylindricalPillar_1");
+    assertEquals(Optional.of("http://p.org/other"),
+        resolver.resolve(other, d, seen::add).iriOf(SymbolKind.OBJECT, "CylindricalPillar_1"), "a changed context");
+    assertEquals(Optional.of("http://p.org/p1"),
+        resolver.resolve(p, d, seen::add).iriOf(SymbolKind.OBJECT, "CylindricalPillar_1"), "and back");
+    Domain warned = Fixtures.demoDomain(Fixtures.context("Available", "http://x.org/available"));
+    resolver.resolve(warned, seen::add);
+    resolver.resolve(warned, seen::add);
+    assertEquals(List.of("term-case", "term-case"), seen.stream().map(Diagnostic::code).toList(),
+        "a resolution that warned is done again, warning again");
+  }
+
+  @Test
   void catalogResolvesReferencesLocally() throws URISyntaxException {
     ContextResolver withCatalog = ContextResolver.create(ContextSettings.builder().catalog(catalog()).build());
     Problem p =

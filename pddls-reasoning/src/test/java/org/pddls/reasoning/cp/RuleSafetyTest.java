@@ -63,6 +63,24 @@ class RuleSafetyTest {
   }
 
   @Test
+  void aRuleRefusedOnceIsRefusedAgainOnEveryEvaluation() {
+    // Rules' parsed queries are remembered between evaluations: the refusal must be reported every time.
+    for (int i = 0; i < 2; i++) {
+      assertEquals("cp-service-refused", refused("SELECT ?x ?y WHERE { SERVICE <urn:s> { ?x ?q ?y } }", 2,
+          CpSettings.DEFAULT).errors().get(0).code(), "evaluation " + i);
+    }
+  }
+
+  @Test
+  void aDistinctRuleGivesTheSameFactsOnEveryEvaluation() {
+    Graph data = withRule(EX + "SELECT DISTINCT ?x ?y WHERE { ?x ex:near ?y . ?y ex:near ?z }");
+    List<PredicateSignature> p = List.of(PredicateSignature.of("urn:ex:p", 2));
+    CpResult first = ConditionalPredicates.create().evaluate(data, p, ErrorHandler.silent());
+    assertEquals(3, first.facts().size(), first.facts()::toString);
+    assertEquals(first.facts(), ConditionalPredicates.create().evaluate(data, p, ErrorHandler.silent()).facts());
+  }
+
+  @Test
   void syntaxErrorNamesLineAndColumnOfTheQuery() {
     CpException e = refused(EX + "\nSELECT ?x ?y\nWHERE { ?x ex:near ?y . FILTER (?x = ) }", 2, CpSettings.DEFAULT);
     assertTrue(e.getMessage().contains("line 3, column 38"), e.getMessage());

@@ -1,7 +1,9 @@
 package org.pddls.reasoning.cp.internal;
 
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.apache.jena.query.Query;
@@ -28,18 +30,48 @@ import org.apache.jena.update.UpdateFactory;
  */
 final class SparqlCheck {
 
-  /** A parsed, allowed query, or the reason it is refused (a code and a message). */
-  record Outcome(Query query, String code, String message, String hint) {
+  /**
+   * A parsed, allowed query, or the reason it is refused (a code and a message). {@code withoutDistinct}: for
+   * a SELECT DISTINCT without LIMIT or OFFSET, the same query without DISTINCT (the runner makes the rows
+   * distinct as they stream in), else null. Shared between runs: neither query may be changed.
+   */
+  record Outcome(Query query, Query withoutDistinct, String code, String message, String hint) {
     boolean ok() {
       return query != null;
     }
   }
+
+  private static final int REMEMBERED = 64;
+  // The outcomes of the last texts checked: a warm resolver evaluates the same rules on every call, and
+  // parsing, compiling and walking the seed's query was a sixth of a warm resolution of the paper's pegs and
+  // holes. A pure function of (text, rule name), so answers from memory are the answers.
+  private static final Map<List<String>, Outcome> RECENT = new LinkedHashMap<>(128, 0.75f, true) {
+    @Override
+    protected boolean removeEldestEntry(Map.Entry<List<String>, Outcome> eldest) {
+      return size() > REMEMBERED;
+    }
+  };
 
   private static final Pattern POSITION = Pattern.compile("\\s*at line (\\d+), column (\\d+)\\.?");
 
   private SparqlCheck() {}
 
   static Outcome check(String text, String ruleName) {
+    List<String> key = List.of(text, ruleName);
+    synchronized (RECENT) {
+      Outcome known = RECENT.get(key);
+      if (known != null) {
+        return known;
+      }
+    }
+    Outcome outcome = checkNow(text, ruleName);
+    synchronized (RECENT) {
+      RECENT.put(key, outcome);
+    }
+    return outcome;
+  }
+
+  private static Outcome checkNow(String text, String ruleName) {
     Query query;
     try {
       query = QueryFactory.create(text, Syntax.syntaxSPARQL_11);
@@ -103,7 +135,16 @@ final class SparqlCheck {
       return refused(Codes.SCRIPT_REFUSED,
           ruleName + " calls the script function <" + scripts.get(0) + ">: script functions are refused", "");
     }
-    return new Outcome(query, "", "", "");
+    Query withoutDistinct = null;
+    if (query.isSelectType() && query.isDistinct() && !query.hasLimit() && !query.hasOffset()) {
+      withoutDistinct = query.cloneQuery();
+      withoutDistinct.setDistinct(false);
+      withoutDistinct.getResultVars();
+    }
+    // Fixes the result variables now (ARQ computes them on first use), so that runs that share the query
+    // only read it.
+    query.getResultVars();
+    return new Outcome(query, withoutDistinct, "", "", "");
   }
 
   private static String name(org.apache.jena.graph.Node n) {
@@ -120,7 +161,7 @@ final class SparqlCheck {
   }
 
   private static Outcome refused(String code, String message, String hint) {
-    return new Outcome(null, code, message, hint);
+    return new Outcome(null, null, code, message, hint);
   }
 
   static String firstLine(String s) {

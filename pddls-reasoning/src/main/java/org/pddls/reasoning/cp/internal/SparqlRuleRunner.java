@@ -43,12 +43,8 @@ final class SparqlRuleRunner {
     FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
     // DISTINCT without LIMIT/OFFSET is applied to the rows as they stream in (see DistinctRows); with them
     // ARQ must apply it before cutting.
-    boolean ownDistinct = query.isSelectType() && query.isDistinct() && !query.hasLimit() && !query.hasOffset();
-    Query executed = query;
-    if (ownDistinct) {
-      executed = query.cloneQuery();
-      executed.setDistinct(false);
-    }
+    boolean ownDistinct = outcome.withoutDistinct() != null;
+    Query executed = ownDistinct ? outcome.withoutDistinct() : query;
     try (QueryExec exec = QueryExec.graph(data)
         .query(executed)
         .timeout(settings.timeout().toMillis(), TimeUnit.MILLISECONDS)

@@ -1,5 +1,6 @@
 package org.pddls.reasoning.cp.internal;
 
+import java.util.Arrays;
 import java.util.Iterator;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
@@ -99,9 +100,15 @@ final class SparqlRuleRunner {
 
   /** {@code distinct}: null when ARQ already made the rows distinct (or the query did not ask). */
   private static void collectRows(RowSet rows, List<Var> vars, FactSink sink, DistinctRows distinct) {
+    int width = vars.size();
     while (rows.hasNext()) {
       Binding b = rows.next();
-      List<Node> row = vars.stream().map(b::get).toList();
+      // A loop, not a stream per row (177,665 rows at the scaled pegs and holes, N = 1000); unbound: null.
+      Node[] nodes = new Node[width];
+      for (int i = 0; i < width; i++) {
+        nodes[i] = b.get(vars.get(i));
+      }
+      List<Node> row = Arrays.asList(nodes);
       if (distinct != null && !distinct.firstTime(row)) {
         continue;
       }

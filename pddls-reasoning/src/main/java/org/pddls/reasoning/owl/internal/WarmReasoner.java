@@ -269,8 +269,10 @@ public final class WarmReasoner implements OwlInferences {
       reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.CLASS_ASSERTIONS);
       return null;
     });
-    LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms; added e.g. {}", add.size(), remove.size(),
-        incremental, (System.nanoTime() - start) / 1_000_000, add.stream().limit(3).toList());
+    if (LOG.isDebugEnabled()) {
+      LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms; added e.g. {}", add.size(), remove.size(),
+          incremental, (System.nanoTime() - start) / 1_000_000, add.stream().limit(3).toList());
+    }
   }
 
   private Set<OWLNamedIndividual> individuals(Collection<String> iris) {

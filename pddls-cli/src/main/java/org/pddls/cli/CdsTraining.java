@@ -51,6 +51,9 @@ public final class CdsTraining {
           dir.resolve("out").toString()});
       runs.add(new String[] {"ask", "--kb", kb, "--kb", objects, "--domain", d, "--problem", p,
           "(insertable CylindricalPillar_1 CylindricalHole_4)"});
+      // The README's first command: resolve, plan with the embedded planner, print the plan's IRIs.
+      runs.add(new String[] {"plan", "--domain", d, "--problem", p, "--kb", kb, "--kb", objects, "--format",
+          "jsonld", "--quiet"});
       failed = 0;
       for (String[] run : runs) {
         CommandLine cli = PddlsCommand.commandLine(Map.of());

@@ -15,6 +15,7 @@ import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanText;
 import org.pddls.planner.UnsupportedFeatureException;
+import org.pddls.planner.external.FastDownwardPlanner;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -94,8 +95,12 @@ final class PlanCommand extends CliCommand {
     try {
       result = chosen.plan(task.domain(), task.problem());
     } catch (UnsupportedFeatureException e) {
-      reporter.error(inputs.problemFile.toString(), "plan-unsupported", e.getMessage(),
-          "use --planner fast-downward (derived predicates) or --planner enhsp (numeric, temporal)");
+      // Fast Downward refuses a feature in some configurations only (--optimal's seq-opt-lmcut has neither
+      // axioms nor conditional effects); the embedded planner refuses derived predicates and temporal planning.
+      String hint = chosen instanceof FastDownwardPlanner
+          ? "plan without --optimal (Fast Downward's lama-first handles more features), or with --planner embedded"
+          : "use --planner fast-downward (derived predicates) or --planner enhsp (numeric, temporal)";
+      reporter.error(inputs.problemFile.toString(), "plan-unsupported", e.getMessage(), hint);
       return ExitCodes.BAD_INPUT;
     } catch (PlanningException e) {
       reporter.error(inputs.problemFile.toString(), "planner-failed", e.getMessage(), "");

@@ -20,6 +20,7 @@ import org.pddls.planner.Plan;
 import org.pddls.planner.PlanStep;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
+import org.pddls.planner.UnsupportedFeatureException;
 
 /**
  * Fast Downward's exit codes (driver/returncodes.py), played by a fake driver: a script that writes
@@ -88,6 +89,22 @@ class FastDownwardExitCodeTest {
     } else {
       assertEquals(expected, assertInstanceOf(PlanningResult.NoPlan.class, result).reason().name());
     }
+  }
+
+  /** Exit 34: the search names what it cannot do; the adapter says it as the PDDL requirement. */
+  @ParameterizedTest(name = "{0} -> {1}")
+  @CsvSource(delimiter = '|', value = {
+      "This configuration does not support axioms! | :derived-predicates",
+      "Translator axioms: 0\\nThis configuration does not support conditional effects (operator 3)! | :conditional-effects",
+      "Unsupported | a feature of this task",
+  })
+  void anUnsupportedFeatureIsNamed(String printed, String feature) {
+    // printf turns the two characters \n into a line break: the translator's lines come above the search's.
+    UnsupportedFeatureException e = assertThrows(UnsupportedFeatureException.class,
+        () -> runFake("printf '" + printed + "\\n'\nexit 34"));
+    assertEquals(feature, e.feature());
+    String[] lines = printed.split("\\\\n");
+    assertTrue(e.getMessage().contains(lines[lines.length - 1]), e.getMessage());
   }
 
   @Test

@@ -3,12 +3,16 @@ package org.pddls.planner.external.internal;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
+import java.util.Locale;
 import java.util.Optional;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.pddls.planner.Plan;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningResult.NoPlanReason;
 import org.pddls.planner.PlanningStatistics;
+import org.pddls.planner.UnsupportedFeatureException;
 
 /**
  * Reads Fast Downward's exit code, as its driver defines them in {@code driver/returncodes.py}
@@ -19,6 +23,8 @@ public final class FastDownwardOutcome {
 
   public static final String PROGRAM = "Fast Downward";
   public static final String PLAN_FILE = "sas_plan";
+  private static final int SEARCH_UNSUPPORTED = 34;
+  private static final Pattern UNSUPPORTED = Pattern.compile("does not support ([a-z -]+)");
 
   private FastDownwardOutcome() {}
 
@@ -67,6 +73,9 @@ public final class FastDownwardOutcome {
           PROGRAM + " found no plan within " + ExternalRun.format(timeout), List.of(), statistics);
     }
     Meaning meaning = meaning(outcome.exitCode());
+    if (outcome.exitCode() == SEARCH_UNSUPPORTED) {
+      throw unsupported(outcome);
+    }
     if (meaning.error() != null) {
       throw new PlanningException(PROGRAM + " failed with exit code " + outcome.exitCode() + " ("
           + meaning.error() + ")\n" + outcome.outputTail());
@@ -81,6 +90,23 @@ public final class FastDownwardOutcome {
     }
     Plan plan = reader.readFile(planFile.get(), PROGRAM);
     return new PlanningResult.Solved(plan, statistics);
+  }
+
+  /**
+   * Exit 34: the search configuration cannot handle a feature of the task, which the search names in its
+   * output ("This configuration does not support axioms!", "... conditional effects ..."). Said as the PDDL
+   * requirement the user wrote, so that a caller can choose another configuration or planner.
+   */
+  private static UnsupportedFeatureException unsupported(ProcessOutcome outcome) {
+    // Only the search's own sentence: the translator's statistics above it count axioms too.
+    Matcher m = UNSUPPORTED.matcher(outcome.outputTail().toLowerCase(Locale.ROOT));
+    String what = m.find() ? m.group(1) : "";
+    String feature = what.contains("axiom") ? ":derived-predicates"
+        : what.contains("conditional effect") ? ":conditional-effects"
+        : what.contains("action cost") ? ":action-costs"
+        : "a feature of this task";
+    return new UnsupportedFeatureException(feature, PROGRAM + "'s search configuration does not support "
+        + feature + " (exit code " + SEARCH_UNSUPPORTED + ")\n" + outcome.outputTail());
   }
 
   private static boolean complete(Path planFile) {

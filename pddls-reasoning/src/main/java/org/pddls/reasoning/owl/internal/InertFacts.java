@@ -152,8 +152,7 @@ final class InertFacts {
     ExtendedIterator<Triple> types = data.find(n, RDF.type.asNode(), Node.ANY);
     try {
       while (types.hasNext()) {
-        Node type = types.next().getObject();
-        if (type.isURI() && (!builtIn(type.getURI()) || type.equals(OWL2.NamedIndividual.asNode()))) {
+        if (makesIndividual(types.next().getObject())) {
           return true;
         }
       }
@@ -180,16 +179,19 @@ final class InertFacts {
 
   /** A declaration ({@code x rdf:type owl:ObjectProperty}) does not mention {@code x} in the OWL sense. */
   private static void use(Triple t, Set<Node> used, Set<Node> typed) {
-    boolean type = t.getPredicate().equals(RDF.type.asNode()) && t.getObject().isURI();
-    boolean declaration = type && DECLARATIONS.contains(t.getObject());
-    if (!declaration) {
+    if (!declaration(t)) {
       used.add(t.getSubject());
     }
     used.add(t.getPredicate());
     used.add(t.getObject());
-    if (type && (!builtIn(t.getObject().getURI()) || t.getObject().equals(OWL2.NamedIndividual.asNode()))) {
+    if (t.getPredicate().equals(RDF.type.asNode()) && makesIndividual(t.getObject())) {
       typed.add(t.getSubject());
     }
+  }
+
+  /** Whether {@code x rdf:type type} makes {@code x} a known individual: a class of its own, or owl:NamedIndividual. */
+  private static boolean makesIndividual(Node type) {
+    return type.isURI() && (!builtIn(type.getURI()) || type.equals(OWL2.NamedIndividual.asNode()));
   }
 
   private static boolean builtIn(String iri) {

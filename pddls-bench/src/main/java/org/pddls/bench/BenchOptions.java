@@ -1,5 +1,7 @@
 package org.pddls.bench;
 
+import static org.pddls.bench.OptionValues.value;
+
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -55,13 +57,6 @@ public record BenchOptions(Path corpus, List<ProblemShape> shapes, List<Integer>
     }
     return new BenchOptions(corpus == null || corpus.isBlank() ? null : Path.of(corpus), shapes, sizes,
         corpusFiles, h, only, work, maxParseMillis, stackMegabytes);
-  }
-
-  private static String value(String[] args, int i, String option) {
-    if (i >= args.length) {
-      throw new IllegalArgumentException(option + " needs a value");
-    }
-    return args[i];
   }
 
   private static List<Integer> ints(String csv) {

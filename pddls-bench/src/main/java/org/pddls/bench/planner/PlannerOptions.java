@@ -1,5 +1,7 @@
 package org.pddls.bench.planner;
 
+import static org.pddls.bench.OptionValues.value;
+
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
@@ -57,12 +59,5 @@ record PlannerOptions(Path corpus, Duration timeout, List<String> categories, Pa
       throw new IllegalArgumentException("--timeout must be positive");
     }
     return new PlannerOptions(Path.of(corpus), timeout, categories, filter, quick, quickCount, val, work);
-  }
-
-  private static String value(String[] args, int i, String option) {
-    if (i >= args.length) {
-      throw new IllegalArgumentException(option + " needs a value");
-    }
-    return args[i];
   }
 }

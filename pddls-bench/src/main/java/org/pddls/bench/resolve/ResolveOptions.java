@@ -1,5 +1,7 @@
 package org.pddls.bench.resolve;
 
+import static org.pddls.bench.OptionValues.value;
+
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -66,13 +68,6 @@ record ResolveOptions(Path root, Path cliJar, Path launcher, List<Integer> sizes
     }
     return new ResolveOptions(Path.of(root), jar, launcher, sizes, seed, scenarios, coldRuns, coldMax, warm, h,
         budget, maxRuleResults, work);
-  }
-
-  private static String value(String[] args, int i, String option) {
-    if (i >= args.length) {
-      throw new IllegalArgumentException(option + " needs a value");
-    }
-    return args[i];
   }
 
   private static List<Integer> ints(String csv) {

@@ -15,8 +15,9 @@
   <modules>
     <module>pddls-core</module>
     <module>pddls-jena</module>
-    <module>pddls-reasoning</module>
     <module>pddls-planner</module>
+    <module>pddls-reasoning</module>
+    <module>pddls-resolver</module>
     <module>pddls-cli</module>
     <module>pddls-bench</module>
   </modules>
@@ -94,6 +95,29 @@
         <groupId>org.pddls</groupId>
         <artifactId>pddls-planner</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-resolver</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-jena</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-reasoning</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-resolver</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
       </dependency>
       <dependency>
         <groupId>net.sourceforge.owlapi</groupId>

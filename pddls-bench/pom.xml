@@ -33,9 +33,17 @@
       <artifactId>pddls-core</artifactId>
     </dependency>
     <dependency>
-      <!-- The resolve benchmark: the resolver warm in the library, and the scaled pegs-and-holes generator. -->
+      <!-- The resolve benchmark: the resolver warm in the library. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-resolver</artifactId>
+    </dependency>
+    <dependency>
       <groupId>org.pddls</groupId>
       <artifactId>pddls-reasoning</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-jena</artifactId>
     </dependency>
     <dependency>
       <!-- The planner benchmark (-Pbench-planner): the embedded planner, Fast Downward's adapter, our validator. -->
@@ -62,6 +70,24 @@
       <groupId>org.slf4j</groupId>
       <artifactId>slf4j-simple</artifactId>
       <scope>runtime</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-jena</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-reasoning</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-resolver</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>

@@ -27,6 +27,16 @@
       <artifactId>pddls-reasoning</artifactId>
     </dependency>
     <dependency>
+      <!-- pddls resolve, and pddls plan's resolution step. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-resolver</artifactId>
+    </dependency>
+    <dependency>
+      <!-- pddls plan and validate: the embedded planner, external planners, the validator. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-planner</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

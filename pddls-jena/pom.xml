@@ -18,11 +18,6 @@
       <artifactId>pddls-core</artifactId>
     </dependency>
     <dependency>
-      <!-- Plans with IRIs (org.pddls.jena.plan); the planner module itself needs only pddls-core. -->
-      <groupId>org.pddls</groupId>
-      <artifactId>pddls-planner</artifactId>
-    </dependency>
-    <dependency>
       <groupId>org.apache.jena</groupId>
       <artifactId>jena-arq</artifactId>
     </dependency>
@@ -64,5 +59,17 @@
         </includes>
       </resource>
     </resources>
+    <plugins>
+      <plugin>
+        <!-- Test fixtures (inputs, generated knowledge) shared with the benchmarks' timing classes. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <goals><goal>test-jar</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+    </plugins>
   </build>
 </project>

@@ -1,8 +1,8 @@
 package org.pddls.cli;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.charset.CharacterCodingException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.pddls.core.check.CheckSettings;
@@ -13,8 +13,8 @@ import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.ParserSettings;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanText;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanText;
 import org.pddls.planner.UnsupportedFeatureException;
 import org.pddls.planner.validate.PlanValidator;
 import org.pddls.planner.validate.ValidationFailure;

@@ -6,6 +6,8 @@ import java.util.List;
 import java.util.Objects;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.planner.internal.ground.Grounder;
 import org.pddls.planner.internal.ground.Grounding;
 import org.pddls.planner.internal.search.Search;

@@ -2,6 +2,7 @@ package org.pddls.planner;
 
 import java.util.List;
 import java.util.Objects;
+import org.pddls.core.plan.Plan;
 
 /** What a planner answered: a plan, or why there is none. */
 public sealed interface PlanningResult {

@@ -13,6 +13,8 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.planner.validate.PlanValidator;
 
 /** The embedded planner through its public API: what it answers, and that its answers can be trusted. */

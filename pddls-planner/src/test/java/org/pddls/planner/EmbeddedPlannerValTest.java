@@ -19,6 +19,8 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanText;
 import org.pddls.core.testing.CorpusManifest;
 import org.pddls.core.testing.ExternalTools;
 import org.pddls.core.testing.ExternalToolsRun;

@@ -7,8 +7,8 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanText;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanText;
 
 /**
  * VAL's {@code Validate} on a plan, as the benchmark's referee. A plan is valid only when VAL exits 0 and

@@ -10,7 +10,7 @@ import java.util.Set;
 import org.apache.jena.graph.Node;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFDataMgr;
-import org.pddls.reasoning.bench.PegsAndHolesGenerator;
+import org.pddls.bench.generate.PegsAndHolesGenerator;
 
 /**
  * Writes the scaled pegs-and-holes inputs of size N as files: the knowledge ({@link PegsAndHolesGenerator}

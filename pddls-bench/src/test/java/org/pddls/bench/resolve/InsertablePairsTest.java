@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.pddls.reasoning.bench.PegsAndHolesGenerator;
+import org.pddls.bench.generate.PegsAndHolesGenerator;
 
 /**
  * The benchmark's independent expectation: the rule evaluated by hand over the written N-Triples agrees with

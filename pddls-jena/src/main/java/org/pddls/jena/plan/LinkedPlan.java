@@ -4,10 +4,10 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.SymbolKind;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
 
 /**
  * A plan whose action and argument names carry their IRIs: what the paper's robot executes ("a sequence

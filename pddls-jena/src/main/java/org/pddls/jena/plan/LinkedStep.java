@@ -3,7 +3,7 @@ package org.pddls.jena.plan;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.PlanStep;
 
 /**
  * A plan step with the IRIs its names stand for: the action's (a skill a robot runs by IRI) and each

@@ -7,9 +7,9 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.util.Optional;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.jena.json.PddlJson;
 import org.pddls.jena.json.internal.Jsons;
-import org.pddls.planner.PlanStep;
 
 /**
  * A {@link LinkedPlan} as JSON, and as JSON-LD: the same document plus an {@code @context} that maps its

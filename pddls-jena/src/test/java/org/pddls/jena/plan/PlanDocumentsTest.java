@@ -18,10 +18,10 @@ import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.LinkedNames;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
 
 class PlanDocumentsTest {
 

@@ -2,7 +2,7 @@ package org.pddls.planner.validate;
 
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
-import org.pddls.planner.Plan;
+import org.pddls.core.plan.Plan;
 import org.pddls.planner.validate.internal.LiftedPlanValidator;
 
 /**

@@ -3,7 +3,7 @@ package org.pddls.planner.validate;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.PlanStep;
 
 /**
  * The first thing that makes a plan invalid.

@@ -3,7 +3,7 @@ package org.pddls.planner.validate;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.OptionalDouble;
-import org.pddls.planner.PlanText;
+import org.pddls.core.plan.PlanText;
 
 /**
  * The verdict on one plan. Immutable.

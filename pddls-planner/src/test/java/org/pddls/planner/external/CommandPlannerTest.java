@@ -15,11 +15,11 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.condition.DisabledOnOs;
 import org.junit.jupiter.api.condition.OS;
 import org.junit.jupiter.api.io.TempDir;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.planner.PlanningException;
-import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.PlanningResult;
 
 /** The command template adapter, with fake planners written by the test. */
 @DisabledOnOs(OS.WINDOWS)

@@ -1,6 +1,5 @@
 package org.pddls.planner.external;
 
-import org.pddls.core.testing.CorpusManifest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -18,10 +17,11 @@ import org.junit.jupiter.api.io.TempDir;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
-import org.pddls.planner.PlanningResult;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
+import org.pddls.core.testing.CorpusManifest;
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.PlanningResult;
 
 /**
  * The real ENHSP (pip install up-enhsp, or PDDLS_ENHSP) on the seed's numeric demo2, parsed as PDDLS

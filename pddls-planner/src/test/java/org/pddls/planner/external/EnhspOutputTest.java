@@ -16,8 +16,8 @@ import org.junit.jupiter.api.condition.OS;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
 

@@ -1,6 +1,5 @@
 package org.pddls.planner.external;
 
-import org.pddls.core.testing.CorpusManifest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
@@ -19,10 +18,11 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.pddls.planner.Plan;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.testing.CorpusManifest;
 import org.pddls.planner.PlanningException;
-import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.PlanningResult;
 
 /** The real Fast Downward (pip install up-fast-downward, or PDDLS_FAST_DOWNWARD); skipped when absent. */
 class FastDownwardIntegrationTest {

@@ -5,8 +5,8 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanText;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanText;
 
 /** A domain and problem given as PDDL text, parsed once, against which plans given as text are validated. */
 record InlineTask(Domain domain, Problem problem, String domainText, String problemText) {

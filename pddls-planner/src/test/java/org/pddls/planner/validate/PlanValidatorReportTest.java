@@ -9,7 +9,7 @@ import java.util.Optional;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.planner.UnsupportedFeatureException;
 
 /** The structured parts of a report, and the features the validator refuses. */

@@ -6,8 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 
 /**
  * Thousands of objects and steps: a walk along a chain whose every step reads a quantifier

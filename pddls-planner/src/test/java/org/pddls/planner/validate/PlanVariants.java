@@ -6,8 +6,8 @@ import java.util.List;
 import java.util.Map;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.TypedName;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
 
 /**
  * Deliberately broken variants of a plan, each named for a test's display. The breaks are chosen

@@ -1,6 +1,5 @@
 package org.pddls.planner.validate;
 
-import org.pddls.core.testing.CorpusManifest;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
@@ -27,9 +26,10 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanText;
+import org.pddls.core.testing.CorpusManifest;
 import org.pddls.core.testing.ExternalTools;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanText;
 
 /**
  * Our verdict must equal VAL's on Fast Downward's plans for the classical corpus and on broken variants of

@@ -12,8 +12,8 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
+import org.pddls.core.plan.PlanText;
 import org.pddls.core.testing.ExternalTools;
-import org.pddls.planner.PlanText;
 
 /**
  * Every case of {@link PlanValidatorSemanticsTest} also has VAL's verdict: the inline domains cover what

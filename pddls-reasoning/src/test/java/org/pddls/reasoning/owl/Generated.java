@@ -1,7 +1,7 @@
 package org.pddls.reasoning.owl;
 
 /** Generated knowledge for timing and timeout tests. */
-final class Generated {
+public final class Generated {
   private static final String PREFIXES =
       "@prefix ex: <http://example.org/gen#> . @prefix owl: <http://www.w3.org/2002/07/owl#> . "
           + "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n";
@@ -12,7 +12,7 @@ final class Generated {
    * A TBox HermiT needs a while for: every class has an existential successor and a disjunction of its
    * neighbours, with a functional property, so classification builds many large models.
    */
-  static String hardTBox(int n) {
+  public static String hardTBox(int n) {
     StringBuilder sb = new StringBuilder(PREFIXES);
     sb.append("ex:r a owl:ObjectProperty , owl:FunctionalProperty . ex:s a owl:ObjectProperty .\n");
     for (int i = 0; i < n; i++) {
@@ -28,7 +28,7 @@ final class Generated {
    * The stacking vocabulary with {@code n} sequentially numbered objects ({@code obj1, obj2, ...}), one in ten
    * a pyramid, each on the next.
    */
-  static String scene(int n) {
+  public static String scene(int n) {
     StringBuilder sb = new StringBuilder();
     sb.append("@prefix st: <http://example.org/stacking#> .\n");
     for (int i = 1; i <= n; i++) {

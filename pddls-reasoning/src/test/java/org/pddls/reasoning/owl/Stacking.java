@@ -7,26 +7,26 @@ import org.apache.jena.graph.Triple;
 import org.apache.jena.vocabulary.RDF;
 
 /** The paper's stacking example (ontologies/examples/stacking.ttl) and its IRIs. */
-final class Stacking {
-  static final String ST = "http://example.org/stacking#";
+public final class Stacking {
+  public static final String ST = "http://example.org/stacking#";
 
   private Stacking() {}
 
-  static Path ontology() {
+  public static Path ontology() {
     String fixtures = System.getProperty("pddls.fixtures");
     Path root = fixtures != null ? Paths.get(fixtures).getParent().getParent().getParent() : Paths.get("..");
     return root.resolve("ontologies/examples/stacking.ttl");
   }
 
-  static Triple cannot(String x, String y) {
+  public static Triple cannot(String x, String y) {
     return Triple.create(iri(x), NodeFactory.createURI(ST + "cannotBeOnTopOf"), iri(y));
   }
 
-  static Triple type(String x, String c) {
+  public static Triple type(String x, String c) {
     return Triple.create(iri(x), RDF.type.asNode(), iri(c));
   }
 
-  static org.apache.jena.graph.Node iri(String local) {
+  public static org.apache.jena.graph.Node iri(String local) {
     return NodeFactory.createURI(ST + local);
   }
 }

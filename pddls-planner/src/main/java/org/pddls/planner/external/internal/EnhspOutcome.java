@@ -6,10 +6,10 @@ import java.util.List;
 import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import org.pddls.planner.Plan;
+import org.pddls.core.plan.Plan;
 import org.pddls.planner.PlanningException;
-import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningStatistics;
 
 /**

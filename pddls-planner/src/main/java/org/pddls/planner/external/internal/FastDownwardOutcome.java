@@ -7,10 +7,10 @@ import java.util.Locale;
 import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import org.pddls.planner.Plan;
+import org.pddls.core.plan.Plan;
 import org.pddls.planner.PlanningException;
-import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.PlanningResult;
 import org.pddls.planner.PlanningStatistics;
 import org.pddls.planner.UnsupportedFeatureException;
 

@@ -9,10 +9,10 @@ import java.util.regex.Pattern;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.TypedName;
-import org.pddls.planner.Plan;
-import org.pddls.planner.PlanStep;
-import org.pddls.planner.PlanSyntaxException;
-import org.pddls.planner.PlanText;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanStep;
+import org.pddls.core.plan.PlanSyntaxException;
+import org.pddls.core.plan.PlanText;
 import org.pddls.planner.PlanningException;
 
 /**

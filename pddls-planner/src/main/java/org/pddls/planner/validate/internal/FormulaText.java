@@ -153,6 +153,6 @@ final class FormulaText {
   }
 
   static String number(double value) {
-    return org.pddls.planner.PlanText.formatNumber(value);
+    return org.pddls.core.plan.PlanText.formatNumber(value);
   }
 }

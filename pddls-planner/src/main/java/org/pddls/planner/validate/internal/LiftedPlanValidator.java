@@ -7,7 +7,7 @@ import java.util.Optional;
 import java.util.OptionalDouble;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
-import org.pddls.planner.Plan;
+import org.pddls.core.plan.Plan;
 import org.pddls.planner.validate.FailureKind;
 import org.pddls.planner.validate.PlanValidator;
 import org.pddls.planner.validate.ValidationFailure;

@@ -5,7 +5,7 @@ import java.util.List;
 import java.util.Optional;
 import org.pddls.core.model.Action;
 import org.pddls.core.model.TypedName;
-import org.pddls.planner.PlanStep;
+import org.pddls.core.plan.PlanStep;
 import org.pddls.planner.validate.FailureKind;
 import org.pddls.planner.validate.ValidationFailure;
 

@@ -22,57 +22,57 @@ import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
 
 /** Test inputs: files of the repository and the seed, inline PDDLS and Turtle; the output's check. */
-final class Inputs {
+public final class Inputs {
   private Inputs() {}
 
-  static Path root() {
+  public static Path root() {
     String fixtures = System.getProperty("pddls.fixtures");
     Path p = fixtures != null ? Path.of(fixtures).resolve("../../..") : Path.of("..");
     return p.toAbsolutePath().normalize();
   }
 
-  static Path scenario(String name, String file) {
+  public static Path scenario(String name, String file) {
     return root().resolve("src/test/resources/scenarios").resolve(name).resolve(file);
   }
 
-  static Path example(String name) {
+  public static Path example(String name) {
     return root().resolve("ontologies/examples").resolve(name);
   }
 
-  static Domain domain(Path file) {
+  public static Domain domain(Path file) {
     return PddlParser.create().parseDomain(file, ErrorHandler.silent());
   }
 
-  static Problem problem(Path file) {
+  public static Problem problem(Path file) {
     return PddlParser.create().parseProblem(file, ErrorHandler.silent());
   }
 
-  static Domain domain(String name, String text) {
+  public static Domain domain(String name, String text) {
     return PddlParser.create().parseDomain(text, name, ErrorHandler.silent());
   }
 
-  static Problem problem(String name, String text) {
+  public static Problem problem(String name, String text) {
     return PddlParser.create().parseProblem(text, name, ErrorHandler.silent());
   }
 
-  static KnowledgeBase kb(Path... files) {
+  public static KnowledgeBase kb(Path... files) {
     return KnowledgeBase.builder().addAll(List.of(files)).build(ErrorHandler.silent());
   }
 
-  static KnowledgeBase turtle(String text) {
+  public static KnowledgeBase turtle(String text) {
     return KnowledgeBase.builder().add("inline.ttl", text, KnowledgeFormat.TURTLE, null).build(ErrorHandler.silent());
   }
 
-  static Resolver resolver(KnowledgeBase kb) {
+  public static Resolver resolver(KnowledgeBase kb) {
     return Resolver.builder().knowledge(kb).build(ErrorHandler.silent());
   }
 
   /** {@code (p a b)} of each added fact. */
-  static List<String> added(Resolution r) {
+  public static List<String> added(Resolution r) {
     return r.addedFacts().stream().map(f -> text(f.atom())).toList();
   }
 
-  static String text(Atom a) {
+  public static String text(Atom a) {
     StringBuilder sb = new StringBuilder("(").append(a.predicate());
     for (Term t : a.arguments()) {
       sb.append(' ').append(t instanceof org.pddls.core.model.ObjectName o ? o.name() : t.toString());
@@ -84,7 +84,7 @@ final class Inputs {
    * The output is plain PDDL that the core checker accepts without errors, and that parses back to the same
    * model after writing.
    */
-  static void assertPlainAndValid(Resolution r) throws Exception {
+  public static void assertPlainAndValid(Resolution r) throws Exception {
     List<Diagnostic> seen = new ArrayList<>();
     ModelChecker checker = ModelChecker.create(CheckSettings.LENIENT);
     checker.check(r.domain(), seen::add);

@@ -1,4 +1,4 @@
-package org.pddls.reasoning.kb;
+package org.pddls.bench.timing;
 
 import java.util.function.Supplier;
 import org.apache.jena.graph.Graph;
@@ -9,6 +9,7 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 /** Prints (does not assert) how fast Jena's in-memory graphs take sequentially numbered IRIs. */
+@Tag("slow")
 class GraphStoreTimingTest {
 
   @Test

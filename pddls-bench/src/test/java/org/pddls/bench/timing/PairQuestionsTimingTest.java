@@ -1,4 +1,4 @@
-package org.pddls.reasoning.owl;
+package org.pddls.bench.timing;
 
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -11,12 +11,19 @@ import org.junit.jupiter.api.Test;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
+import org.pddls.reasoning.owl.Generated;
+import org.pddls.reasoning.owl.OwlInferences;
+import org.pddls.reasoning.owl.OwlReasoner;
+import org.pddls.reasoning.owl.ReasonerSettings;
+import org.pddls.reasoning.owl.ReasoningTimeoutException;
+import org.pddls.reasoning.owl.Stacking;
 
 /**
  * Prints (does not assert) the time of the first {@code infer} for 3 individuals of a generated stacking scene
  * whose top-chain property {@code cannotBeOnTopOf} has n² instances: pair by pair (the default) and by
  * enumeration ({@code maxPairQuestions(0)}, the former strategy). The answers are asserted, and equal.
  */
+@Tag("slow")
 class PairQuestionsTimingTest {
 
   private static final List<String> FEW =

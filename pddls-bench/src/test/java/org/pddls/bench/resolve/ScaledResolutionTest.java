@@ -1,8 +1,9 @@
-package org.pddls.resolver;
+package org.pddls.bench.resolve;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
 import java.io.StringWriter;
+import java.nio.file.Path;
 import java.util.List;
 import org.apache.jena.graph.Node;
 import org.apache.jena.riot.Lang;
@@ -10,17 +11,20 @@ import org.apache.jena.riot.RDFDataMgr;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.pddls.bench.generate.PegsAndHolesGenerator;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Problem;
-import org.pddls.reasoning.bench.PegsAndHolesGenerator;
+import org.pddls.core.parser.PddlParser;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
+import org.pddls.resolver.Resolution;
+import org.pddls.resolver.Resolver;
 
 /**
  * The scaled pegs and holes through the resolver: the added facts equal a plain-Java count; prepare and
  * resolve times are printed, not asserted (shared machine).
  */
-class ScaledResolutionTest {
+public class ScaledResolutionTest {
 
   @ParameterizedTest(name = "N = {0}")
   @ValueSource(ints = {10, 100})
@@ -44,7 +48,7 @@ class ScaledResolutionTest {
     long t0 = System.nanoTime();
     Resolver resolver = Resolver.builder().knowledge(kb).build(ErrorHandler.silent());
     long t1 = System.nanoTime();
-    Resolution r = resolver.resolve(List.of(Inputs.domain(Inputs.scenario("pegs-and-holes", "domain.pddls"))),
+    Resolution r = resolver.resolve(List.of(PddlParser.create().parseDomain(Path.of(System.getProperty("pddls.fixtures"), "scenarios/pegs-and-holes/domain.pddls"), ErrorHandler.silent())),
         problem(g), ErrorHandler.silent());
     long t2 = System.nanoTime();
     System.out.printf("resolve pegs-and-holes N=%5d: %7d facts added, prepare %6d ms, resolve %6d ms%n",
@@ -52,7 +56,7 @@ class ScaledResolutionTest {
     assertEquals(g.expectedInsertable(), r.addedFacts().size());
   }
 
-  static Problem problem(PegsAndHolesGenerator g) {
+  public static Problem problem(PegsAndHolesGenerator g) {
     StringBuilder context = new StringBuilder();
     StringBuilder objects = new StringBuilder();
     StringBuilder init = new StringBuilder();
@@ -64,8 +68,8 @@ class ScaledResolutionTest {
         init.append(" (available ").append(name).append(')');
       }
     }
-    return Inputs.problem("scaled.pddls", "(define (problem scaled) (:domain example-ur5-domain)"
+    return PddlParser.create().parseProblem("(define (problem scaled) (:domain example-ur5-domain)"
         + " (:context available - uri:cril/action/available" + context + ")"
-        + " (:objects" + objects + ") (:init" + init + ") (:goal (not (available Hole_1))))");
+        + " (:objects" + objects + ") (:init" + init + ") (:goal (not (available Hole_1))))", "scaled.pddls", ErrorHandler.silent());
   }
 }

@@ -1,4 +1,4 @@
-package org.pddls.planner;
+package org.pddls.core.plan;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;

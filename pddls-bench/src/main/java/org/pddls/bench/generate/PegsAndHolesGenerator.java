@@ -1,4 +1,4 @@
-package org.pddls.reasoning.bench;
+package org.pddls.bench.generate;
 
 import java.util.ArrayList;
 import java.util.List;

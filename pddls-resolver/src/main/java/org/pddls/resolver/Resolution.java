@@ -1,12 +1,12 @@
 package org.pddls.resolver;
 
 import jakarta.json.JsonValue;
+import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import org.pddls.jena.context.LinkedNames;
-import java.util.List;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
+import org.pddls.jena.context.LinkedNames;
 
 /**
  * What one resolution gives: a plain PDDL domain and problem (no {@code :context}, no {@code :semantics},

@@ -1,4 +1,4 @@
-package org.pddls.reasoning.bench;
+package org.pddls.bench.timing;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -17,6 +17,7 @@ import org.apache.jena.riot.RDFDataMgr;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import org.pddls.bench.generate.PegsAndHolesGenerator;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.PredicateSignature;
 import org.pddls.reasoning.kb.KnowledgeBase;

@@ -1,4 +1,4 @@
-package org.pddls.resolver;
+package org.pddls.bench.timing;
 
 import java.io.StringWriter;
 import java.util.ArrayList;
@@ -6,14 +6,19 @@ import java.util.Collections;
 import java.util.List;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFDataMgr;
+import org.pddls.bench.generate.PegsAndHolesGenerator;
+import org.pddls.bench.resolve.ScaledResolutionTest;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
-import org.pddls.reasoning.bench.PegsAndHolesGenerator;
+import org.pddls.reasoning.cp.CpSettings;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
-import org.pddls.reasoning.cp.CpSettings;
 import org.pddls.reasoning.pipeline.PipelineSettings;
+import org.pddls.resolver.Inputs;
+import org.pddls.resolver.Resolution;
+import org.pddls.resolver.Resolver;
+import org.pddls.resolver.ResolverSettings;
 
 /**
  * A measuring tool, not a test: the scaled pegs and holes per N (build, first resolve, and the best of a few

@@ -1,4 +1,4 @@
-package org.pddls.reasoning.cp;
+package org.pddls.bench.generate;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
@@ -8,9 +8,13 @@ import org.apache.jena.graph.Graph;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
+import org.pddls.bench.generate.PegsAndHolesGenerator.Rule;
+import org.pddls.bench.generate.PegsAndHolesGenerator;
 import org.pddls.core.diag.ErrorHandler;
-import org.pddls.reasoning.bench.PegsAndHolesGenerator;
-import org.pddls.reasoning.bench.PegsAndHolesGenerator.Rule;
+import org.pddls.reasoning.cp.ConditionalPredicates;
+import org.pddls.reasoning.cp.CpResult;
+import org.pddls.reasoning.cp.CpSettings;
+import org.pddls.reasoning.cp.PredicateSignature;
 
 /**
  * The scaled scenario: the count of established facts equals a plain-Java count; times are printed, not

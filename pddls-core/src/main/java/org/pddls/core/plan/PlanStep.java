@@ -1,4 +1,4 @@
-package org.pddls.planner;
+package org.pddls.core.plan;
 
 import java.util.List;
 import java.util.Locale;

@@ -1,4 +1,4 @@
-package org.pddls.jena.rdf;
+package org.pddls.bench.timing;
 
 import java.io.ByteArrayOutputStream;
 import java.io.StringReader;
@@ -16,6 +16,7 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.jena.json.Examples;
 import org.pddls.jena.json.PddlJson;
+import org.pddls.jena.rdf.PddlRdf;
 
 /** Where the time of the corpus round trips goes, phase by phase (prints; run with -Pslow). */
 @Tag("slow")

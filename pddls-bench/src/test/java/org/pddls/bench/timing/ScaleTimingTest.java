@@ -1,4 +1,4 @@
-package org.pddls.reasoning.owl;
+package org.pddls.bench.timing;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -9,8 +9,14 @@ import org.junit.jupiter.api.Test;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
+import org.pddls.reasoning.owl.Generated;
+import org.pddls.reasoning.owl.OwlInferences;
+import org.pddls.reasoning.owl.OwlReasoner;
+import org.pddls.reasoning.owl.ReasonerSettings;
+import org.pddls.reasoning.owl.Stacking;
 
 /** Prints (does not assert) load + classify + realize times of generated scenes. */
+@Tag("slow")
 class ScaleTimingTest {
 
   @Test

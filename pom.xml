@@ -39,6 +39,7 @@
     <hermit.version>1.4.5.519</hermit.version>
     <owlexplanation.version>5.0.0</owlexplanation.version>
     <topbraid-shacl.version>1.4.4</topbraid-shacl.version>
+    <archunit.version>1.5.1</archunit.version>
     <json-schema-validator.version>3.0.9</json-schema-validator.version>
 
     <!-- The shared scenarios in src/test (used by several modules) and the IPC corpus. -->
@@ -49,6 +50,8 @@
     <!-- Slow suites (JUnit tag "slow") run only with -Pslow. -->
     <pddls.excludedGroups>slow</pddls.excludedGroups>
     <pddls.target>target</pddls.target>
+    <!-- Benchmarks and examples may lean on transitive dependencies; product modules may not. -->
+    <pddls.skipDependencyAnalysis>false</pddls.skipDependencyAnalysis>
   </properties>
 
   <dependencyManagement>
@@ -202,6 +205,22 @@
         <artifactId>pddl4j</artifactId>
         <version>${pddl4j.version}</version>
       </dependency>
+      <dependency>
+        <!-- Module boundaries: no module imports another module's internal packages (tests only). -->
+        <groupId>com.tngtech.archunit</groupId>
+        <artifactId>archunit</artifactId>
+        <version>${archunit.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.opentest4j</groupId>
+        <artifactId>opentest4j</artifactId>
+        <version>1.3.0</version>
+      </dependency>
+      <dependency>
+        <groupId>net.jqwik</groupId>
+        <artifactId>jqwik-api</artifactId>
+        <version>${jqwik.version}</version>
+      </dependency>
     </dependencies>
   </dependencyManagement>
 
@@ -272,6 +291,29 @@
       </plugins>
     </pluginManagement>
     <plugins>
+      <plugin>
+        <!-- Every product module declares what it imports: a used but undeclared dependency fails the build
+             (unused declared ones are left to review: runtime-only and API-bringing dependencies look unused). -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-dependency-plugin</artifactId>
+        <version>3.8.1</version>
+        <executions>
+          <execution>
+            <id>declared-imports</id>
+            <goals><goal>analyze-only</goal></goals>
+            <configuration>
+              <failOnWarning>true</failOnWarning>
+              <ignoredUnusedDeclaredDependencies>
+                <ignoredUnusedDeclaredDependency>*:*</ignoredUnusedDeclaredDependency>
+              </ignoredUnusedDeclaredDependencies>
+              <ignoredNonTestScopedDependencies>
+                <ignoredNonTestScopedDependency>*:*</ignoredNonTestScopedDependency>
+              </ignoredNonTestScopedDependencies>
+              <skip>${pddls.skipDependencyAnalysis}</skip>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-enforcer-plugin</artifactId>

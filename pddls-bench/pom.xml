@@ -15,6 +15,7 @@
   <name>PDDLS benchmarks</name>
 
   <properties>
+    <pddls.skipDependencyAnalysis>true</pddls.skipDependencyAnalysis>
     <!-- Overridable on the command line: -Dbench.args="..." -Dbench.jvm="...". -->
     <bench.args>${pddls.corpus}</bench.args>
     <bench.jvm>-Xms4g -Xmx4g -XX:+UseParallelGC</bench.jvm>

@@ -17,6 +17,10 @@
   <dependencies>
     <dependency>
       <groupId>org.pddls</groupId>
+      <artifactId>pddls-core</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
       <artifactId>pddls-jena</artifactId>
     </dependency>
     <dependency>
@@ -57,6 +61,35 @@
     <dependency>
       <groupId>net.sourceforge.owlapi</groupId>
       <artifactId>owlexplanation</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>com.tngtech.archunit</groupId>
+      <artifactId>archunit</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-core</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.jena</groupId>
+      <artifactId>jena-core</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.junit.jupiter</groupId>
+      <artifactId>junit-jupiter-api</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>net.sourceforge.owlapi</groupId>
+      <artifactId>owlapi-parsers</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.junit.jupiter</groupId>
+      <artifactId>junit-jupiter-params</artifactId>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>

@@ -11,7 +11,6 @@ import org.pddls.core.model.Context;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.TermMapping;
-import org.pddls.jena.context.internal.Catalog;
 import org.pddls.jena.context.internal.GuardedDocumentLoader;
 import org.pddls.jena.context.internal.NameSets;
 import org.pddls.jena.context.internal.NamedSymbol;

@@ -18,6 +18,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.atomic.AtomicInteger;
+import org.pddls.jena.context.Catalog;
 import org.pddls.jena.context.ContextSettings;
 
 /**

@@ -1,8 +1,9 @@
 package org.pddls.jena.context.internal;
 
+import static org.pddls.jena.context.internal.JsonValues.JSON;
+
 import com.apicatalog.jsonld.JsonLdError;
 import com.apicatalog.jsonld.JsonLdOptions;
-import static org.pddls.jena.context.internal.JsonValues.JSON;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonValue;
 import java.util.ArrayList;
@@ -24,6 +25,7 @@ import org.pddls.core.model.ContextEntry;
 import org.pddls.core.model.ContextReference;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.TermMapping;
+import org.pddls.jena.context.Catalog;
 import org.pddls.jena.context.ContextException;
 import org.pddls.jena.context.ContextSettings;
 import org.pddls.jena.context.LinkedNames;

@@ -12,7 +12,7 @@ import java.util.Optional;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.jena.context.ContextException;
-import org.pddls.jena.context.internal.Catalog;
+import org.pddls.jena.context.Catalog;
 import org.pddls.reasoning.kb.KnowledgeException;
 import org.pddls.reasoning.kb.KnowledgeFormat;
 import org.pddls.reasoning.kb.KnowledgeSettings;

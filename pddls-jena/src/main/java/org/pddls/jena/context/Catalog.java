@@ -1,4 +1,4 @@
-package org.pddls.jena.context.internal;
+package org.pddls.jena.context;
 
 import java.io.IOException;
 import java.net.URI;
@@ -15,7 +15,7 @@ import javax.xml.parsers.DocumentBuilderFactory;
 import javax.xml.parsers.ParserConfigurationException;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
-import org.pddls.jena.context.ContextException;
+import org.pddls.jena.context.internal.Iris;
 import org.w3c.dom.Element;
 import org.w3c.dom.NodeList;
 import org.xml.sax.SAXException;

@@ -1,0 +1,13 @@
+package org.pddls.cli;
+
+import org.junit.jupiter.api.Test;
+import org.pddls.core.testing.ModuleBoundaries;
+
+/** This module uses the other modules through their API packages only. */
+class ModuleBoundaryTest {
+
+  @Test
+  void usesNoInternalPackageOfAnotherModule() {
+    ModuleBoundaries.check("cli");
+  }
+}

@@ -51,8 +51,25 @@ import org.pddls.resolver.internal.ResolutionRun;
  * with an error at that fact's position ({@code resolve-contradicted-init}, {@code
  * resolve-contradicted-type}), since no reading makes the problem's state true.
  *
- * <p>Not thread-safe: confine a resolver to one thread (the warm HermiT reasoner is one mutable ABox). It is
- * reusable for any number of problems; results of successive calls are independent.
+ * <p>Not thread-safe: confine a resolver to one thread (the warm HermiT reasoner is one mutable ABox), or
+ * keep one per thread (a {@link ThreadLocal}, or a pool of resolvers built alike). It is reusable for any
+ * number of problems; results of successive calls are independent.
+ *
+ * <p>A control loop builds it once and, per cycle, resolves the current scene with the knowledge perception
+ * just produced, for that call only, and a budget ({@link CallContext}); then plans the resolution:
+ *
+ * <pre>{@code
+ * Resolver resolver = Resolver.builder().knowledge(commonSense).build(handler);   // once: HermiT warm
+ * Planner planner = EmbeddedPlanner.create();                                      // thread-safe
+ * while (running) {
+ *   CallContext call = CallContext.builder()
+ *       .scene("perception", sceneGraph)              // added for this call only
+ *       .timeout(Duration.ofMillis(500)).cancelled(newSceneArrived::get).build();
+ *   Resolution r = resolver.resolve(List.of(domain), problemOf(scene), call, handler);
+ *   PlanningResult result = planner.plan(r.domain(), r.problem());
+ *   // execute result's steps; r.names() gives each action's and object's IRI
+ * }
+ * }</pre>
  */
 public final class Resolver {
 
@@ -89,9 +106,21 @@ public final class Resolver {
    * @throws org.pddls.core.diag.InputException for bad contexts, inconsistent knowledge, reasoning timeouts
    */
   public Resolution resolve(List<Domain> domains, Problem problem, ErrorHandler handler) {
+    return resolve(domains, problem, CallContext.NONE, handler);
+  }
+
+  /**
+   * Like {@link #resolve(List, Problem, ErrorHandler)}, with the scene knowledge of {@code call} asserted for
+   * this call only (it is a source of its own: provenance says "asserted in NAME") and its budget and
+   * cancellation checked between stages.
+   *
+   * @throws ResolverException also {@code resolve-timeout} or {@code resolve-cancelled}
+   */
+  public Resolution resolve(List<Domain> domains, Problem problem, CallContext call, ErrorHandler handler) {
     Objects.requireNonNull(domains, "domains");
     Objects.requireNonNull(problem, "problem");
-    return new ResolutionRun(warm, handler).run(List.copyOf(domains), problem);
+    Objects.requireNonNull(call, "call");
+    return new ResolutionRun(warm, call, handler).run(List.copyOf(domains), problem);
   }
 
   /** Builds a {@link Resolver}; not thread-safe. */

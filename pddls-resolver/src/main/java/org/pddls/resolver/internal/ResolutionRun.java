@@ -46,6 +46,7 @@ import org.pddls.reasoning.pipeline.PipelineResult;
 import org.pddls.reasoning.pipeline.Provenance;
 import org.pddls.reasoning.pipeline.ReasoningPipeline;
 import org.pddls.resolver.AddedFact;
+import org.pddls.resolver.CallContext;
 import org.pddls.resolver.FilledType;
 import org.pddls.resolver.Resolution;
 import org.pddls.resolver.ResolverException;
@@ -67,15 +68,37 @@ public final class ResolutionRun {
       ResolverSettings settings, ContextResolver contexts) {}
 
   private final Warm warm;
+  private final CallContext call;
   private final DiagnosticCollector diags;
+  private final long deadline;
 
   public ResolutionRun(Warm warm, ErrorHandler handler) {
+    this(warm, CallContext.NONE, handler);
+  }
+
+  public ResolutionRun(Warm warm, CallContext call, ErrorHandler handler) {
     this.warm = warm;
+    this.call = call;
     this.diags = new DiagnosticCollector(handler, 100, ResolverException::new);
+    this.deadline = call.timeout().map(t -> System.nanoTime() + t.toNanos()).orElse(Long.MAX_VALUE);
+  }
+
+  /** Stops the call when its budget is spent or the caller cancelled it, before {@code stage}. */
+  private void checkpoint(Problem problem, String stage) {
+    if (call.cancelled().getAsBoolean()) {
+      throw new ResolverException(Diagnostic.error(problem.span(), "resolve-cancelled",
+          "the resolution was cancelled before " + stage, "resolve again when the caller needs it"));
+    }
+    if (deadline != Long.MAX_VALUE && System.nanoTime() - deadline > 0) {
+      throw new ResolverException(Diagnostic.error(problem.span(), "resolve-timeout",
+          "the resolution did not finish within " + call.timeout().orElseThrow().toMillis() + " ms (before "
+              + stage + ")", "give the call a larger timeout"));
+    }
   }
 
   public Resolution run(List<Domain> domains, Problem problem) {
     long start = System.nanoTime();
+    checkpoint(problem, "names and merge");
     if (domains.isEmpty()) {
       diags.report(Diagnostic.error(problem.span(), "resolve-no-domain", "no domain given", "give the problem's domain"));
       diags.throwIfErrors();
@@ -109,9 +132,11 @@ public final class ResolutionRun {
 
     PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
     String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
+    checkpoint(problem, "reasoning");
     long reasoning = System.nanoTime();
     PipelineResult result = reason(domain, renamed, names, pddl, source);
     long reasoned = System.nanoTime();
+    checkpoint(problem, "facts and types");
 
     ObjectTable table = ObjectTable.of(domain, renamed, names);
     List<Unification> unifications = new ArrayList<>(merged.unifications());
@@ -193,11 +218,21 @@ public final class ResolutionRun {
         : Materializers.hermit(warm.owl(), pddl.individuals(), boundProperties(domain, names));
     try {
       return ReasoningPipeline.create(hermit, warm.settings().pipeline())
-          .run(warm.kb(), List.of(new KnowledgeSource(source, pddl.facts())), pddl.signatures(), diags);
+          .run(warm.kb(), asserted(source, pddl), pddl.signatures(), diags);
     } catch (InconsistentKnowledgeException e) {
       explainContradiction(domain, problem, names, e);
       throw e;
     }
+  }
+
+  /** The problem's facts, then the call's scene knowledge: sources of this call only. */
+  private List<KnowledgeSource> asserted(String source, PddlKnowledge pddl) {
+    List<KnowledgeSource> out = new ArrayList<>();
+    out.add(new KnowledgeSource(source, pddl.facts()));
+    for (CallContext.Scene s : call.scene()) {
+      out.add(new KnowledgeSource(s.name(), s.triples()));
+    }
+    return out;
   }
 
   private static Set<String> boundProperties(Domain domain, LinkedNames names) {

@@ -19,6 +19,7 @@
     <module>pddls-reasoning</module>
     <module>pddls-resolver</module>
     <module>pddls-cli</module>
+    <module>pddls-junit</module>
     <module>pddls-bench</module>
   </modules>
 
@@ -118,6 +119,11 @@
         <artifactId>pddls-resolver</artifactId>
         <version>${project.version}</version>
         <type>test-jar</type>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-junit</artifactId>
+        <version>${project.version}</version>
       </dependency>
       <dependency>
         <groupId>net.sourceforge.owlapi</groupId>

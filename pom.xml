@@ -20,6 +20,7 @@
     <module>pddls-resolver</module>
     <module>pddls-cli</module>
     <module>pddls-junit</module>
+    <module>pddls-maven-plugin</module>
     <module>pddls-bench</module>
   </modules>
 
@@ -41,6 +42,12 @@
     <owlexplanation.version>5.0.0</owlexplanation.version>
     <topbraid-shacl.version>1.4.4</topbraid-shacl.version>
     <json-schema-validator.version>3.0.9</json-schema-validator.version>
+    <!-- pddls-maven-plugin: the Maven API it is built against (the oldest Maven it supports) and its tools. -->
+    <maven-plugin-api.version>3.8.7</maven-plugin-api.version>
+    <maven-plugin-tools.version>3.15.1</maven-plugin-tools.version>
+    <maven-invoker-plugin.version>3.9.0</maven-invoker-plugin.version>
+    <!-- -Dpddls.skipIts=true skips the Maven plugin's invoker runs. -->
+    <pddls.skipIts>false</pddls.skipIts>
 
     <!-- The shared scenarios in src/test (used by several modules) and the IPC corpus. -->
     <pddls.fixtures>${maven.multiModuleProjectDirectory}/src/test/resources</pddls.fixtures>
@@ -204,6 +211,16 @@
         <version>${json-schema-validator.version}</version>
       </dependency>
       <dependency>
+        <groupId>org.apache.maven</groupId>
+        <artifactId>maven-plugin-api</artifactId>
+        <version>${maven-plugin-api.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.apache.maven.plugin-tools</groupId>
+        <artifactId>maven-plugin-annotations</artifactId>
+        <version>${maven-plugin-tools.version}</version>
+      </dependency>
+      <dependency>
         <groupId>com.github.pellierd</groupId>
         <artifactId>pddl4j</artifactId>
         <version>${pddl4j.version}</version>
@@ -269,6 +286,16 @@
           <groupId>org.antlr</groupId>
           <artifactId>antlr4-maven-plugin</artifactId>
           <version>${antlr.version}</version>
+        </plugin>
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-plugin-plugin</artifactId>
+          <version>${maven-plugin-tools.version}</version>
+        </plugin>
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-invoker-plugin</artifactId>
+          <version>${maven-invoker-plugin.version}</version>
         </plugin>
         <plugin>
           <groupId>org.codehaus.mojo</groupId>

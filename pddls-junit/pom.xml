@@ -28,6 +28,18 @@
       <artifactId>junit-jupiter-api</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.opentest4j</groupId>
+      <artifactId>opentest4j</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-reasoning</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-core</artifactId>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>

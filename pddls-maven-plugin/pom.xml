@@ -21,6 +21,18 @@
   <dependencies>
     <dependency>
       <groupId>org.pddls</groupId>
+      <artifactId>pddls-core</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-jena</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-reasoning</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.pddls</groupId>
       <artifactId>pddls-resolver</artifactId>
     </dependency>
     <dependency>

@@ -21,6 +21,8 @@
     <module>pddls-cli</module>
     <module>pddls-junit</module>
     <module>pddls-maven-plugin</module>
+    <!-- A user's project of its own (no parent), built here after the plugin it uses. -->
+    <module>examples/robot-cell</module>
     <module>pddls-bench</module>
   </modules>
 

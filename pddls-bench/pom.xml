@@ -25,12 +25,21 @@
     <!-- The planner benchmark (-Pbench-planner): -Dpbench.args="..." -Dpbench.jvm="...". -->
     <pbench.args>${pddls.corpus}</pbench.args>
     <pbench.jvm>-Xms4g -Xmx4g -XX:+UseParallelGC</pbench.jvm>
+    <!-- The control-loop latency benchmark (-Pbench-control): -Dcbench.args="..." -Dcbench.jvm="...". -->
+    <cbench.args></cbench.args>
+    <cbench.jvm>-Xmx1g</cbench.jvm>
   </properties>
 
   <dependencies>
     <dependency>
       <groupId>org.pddls</groupId>
       <artifactId>pddls-core</artifactId>
+    </dependency>
+    <dependency>
+      <!-- The control-loop latency benchmark measures the example's own controller. -->
+      <groupId>org.pddls.examples</groupId>
+      <artifactId>robot-cell</artifactId>
+      <version>${project.version}</version>
     </dependency>
     <dependency>
       <!-- The resolve benchmark: the resolver warm in the library. -->
@@ -162,6 +171,30 @@
                 <configuration>
                   <executable>java</executable>
                   <commandlineArgs>${pbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -cp %classpath org.pddls.bench.planner.PlannerBenchmark ${pbench.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <!-- mvn -B -q -Dpddls.target=target-cbench -pl pddls-bench -am -Pbench-control -DskipTests -Dpddls.skipIts=true package
+         runs ControlLoopLatency (the robot-cell example's controller, 1,000 cycles) in a forked JVM. -->
+    <profile>
+      <id>bench-control</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>control-loop-latency</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <commandlineArgs>${cbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -cp %classpath org.pddls.bench.control.ControlLoopLatency ${cbench.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

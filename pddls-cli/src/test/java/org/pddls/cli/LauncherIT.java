@@ -2,23 +2,32 @@ package org.pddls.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.FileTime;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 
 /**
  * The packaged launcher ({@code target/pddls}, run with {@code sh}) against the packaged jar, as users run
- * them: the same output and exit codes, with and without its class-data archive, and the archive made on
- * first use where {@code PDDLS_CDS_ARCHIVE} says. Runs after {@code package} (failsafe), since it needs both
+ * them: the same output and exit codes, with and without its class cache (the class-data archive on Java
+ * 17-24, the AOT cache on 25+, each tested where such a JDK is installed), the cache made on first use and
+ * again for a newer jar, and which Java it runs. Runs after {@code package} (failsafe), since it needs both
  * files.
  */
 class LauncherIT {
@@ -55,14 +64,21 @@ class LauncherIT {
   }
 
   private static List<String> viaLauncher(String... args) {
-    List<String> c = new ArrayList<>(List.of("sh", launcher.toString()));
+    return viaLauncher(launcher, args);
+  }
+
+  private static List<String> viaLauncher(Path script, String... args) {
+    List<String> c = new ArrayList<>(List.of("sh", script.toString()));
     c.addAll(List.of(args));
     return c;
   }
 
   private static List<String> viaJar(String... args) {
-    List<String> c = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-        "-jar", jar.toString()));
+    return viaJar(Path.of(System.getProperty("java.home"), "bin", "java"), jar, args);
+  }
+
+  private static List<String> viaJar(Path java, Path jarFile, String... args) {
+    List<String> c = new ArrayList<>(List.of(java.toString(), "-jar", jarFile.toString()));
     c.addAll(List.of(args));
     return c;
   }
@@ -79,11 +95,10 @@ class LauncherIT {
   }
 
   @Test
-  void firstRunMakesTheArchiveAndResolvesAsTheJarDoes() throws Exception {
-    Path archive = dir.resolve("cache").resolve("pddls.jsa");
+  void firstRunMakesTheArchiveWherePddlsCdsArchiveSays() throws Exception {
+    Path archive = dir.resolve("cache").resolve("pddls.cache");
     Map<String, String> env = Map.of("PDDLS_CDS_ARCHIVE", archive.toString(), "JAVA_HOME", System.getProperty("java.home"));
-    List<String> example = new ArrayList<>(List.of("resolve", "--quiet"));
-    example.addAll(Fixtures.example("pegs-and-holes"));
+    List<String> example = example();
     Run first = run(env, viaLauncher(example.toArray(String[]::new)));
     assertEquals(0, first.exitCode(), first::toString);
     assertTrue(Files.size(archive) > 1_000_000, "an archive of the jar's classes at " + archive);
@@ -92,6 +107,101 @@ class LauncherIT {
     assertEquals(direct, second);
     assertEquals(direct, first);
     assertTrue(direct.out().contains("(insertable CylindricalPillar_1 CylindricalHole_4)"), direct::toString);
+  }
+
+  /**
+   * Per kind of Java: the class-data archive on 17-24, the AOT cache on 25 and newer. Made beside the jar on
+   * the first run and then used (the JVM's class-loading log says where each class came from); a jar newer
+   * than the file makes it again; a file the JVM rejects (the jar changed under it, or damaged) is passed
+   * over without a word. Output and exit code are always those of {@code java -jar} with the same Java.
+   */
+  @ParameterizedTest(name = "Java {0}-{1}")
+  @CsvSource({"17, 24, jsa", "25, 1000, aot"})
+  void cacheIsMadeOnFirstUseRebuiltForANewerJarAndPassedOverWhenRejected(int min, int max, String kind)
+      throws Exception {
+    Optional<InstalledJdks.Jdk> found = InstalledJdks.find(min, max);
+    assumeTrue(found.isPresent(), "no JDK " + min + "-" + max + " installed (set pddls.it.jdks to a JDK home): skipped");
+    InstalledJdks.Jdk jdk = found.get();
+    Path dist = Files.createDirectories(dir.resolve("dist"));
+    Path copiedLauncher = Files.copy(launcher, dist.resolve("pddls"));
+    Path copiedJar = Files.copy(jar, dist.resolve("pddls-cli.jar"));
+    Map<String, String> env = Map.of("PDDLS_JAVA", jdk.java().toString());
+    String[] example = example().toArray(String[]::new);
+    Run direct = run(Map.of(), viaJar(jdk.java(), copiedJar, example));
+    assertEquals(0, direct.exitCode(), direct::toString);
+
+    Run first = run(env, viaLauncher(copiedLauncher, example));
+    assertEquals(direct, first);
+    Path cache = onlyCache(dist, kind);
+    assertTrue(Files.size(cache) > 1_000_000, "a cache of the jar's classes at " + cache);
+
+    Path log = dir.resolve("class-load.log");
+    Map<String, String> logged = new HashMap<>(env);
+    logged.put("PDDLS_JAVA_OPTS", "-Xlog:class+load=info:file=" + log);
+    Run used = run(logged, viaLauncher(copiedLauncher, example));
+    assertEquals(direct.out(), used.out());
+    assertEquals(direct.exitCode(), used.exitCode());
+    assertTrue(Files.readString(log).lines().anyMatch(l -> l.contains(" org.pddls.cli.PddlsCommand ")
+        && l.contains("source: shared objects file")), "the launcher's classes come from " + cache);
+
+    // The jar changed under the cache, with an older time stamp: the JVM rejects the cache, quietly.
+    FileTime made = Files.getLastModifiedTime(cache);
+    Files.setLastModifiedTime(copiedJar, FileTime.fromMillis(made.toMillis() - 60_000));
+    assertEquals(direct, run(env, viaLauncher(copiedLauncher, example)));
+    assertEquals(made, Files.getLastModifiedTime(onlyCache(dist, kind)), "a cache newer than the jar is kept");
+
+    // Damaged: the same.
+    assertTrue(cache.toFile().setWritable(true), "writable: " + cache);
+    Files.write(cache, new byte[4096], StandardOpenOption.TRUNCATE_EXISTING);
+    Files.setLastModifiedTime(cache, made);
+    assertEquals(direct, run(env, viaLauncher(copiedLauncher, example)));
+
+    // A jar newer than the cache: made again.
+    Files.setLastModifiedTime(cache, FileTime.fromMillis(System.currentTimeMillis() - 120_000));
+    Files.setLastModifiedTime(copiedJar, FileTime.fromMillis(System.currentTimeMillis() - 60_000));
+    assertEquals(direct, run(env, viaLauncher(copiedLauncher, example)));
+    Path remade = onlyCache(dist, kind);
+    assertTrue(Files.size(remade) > 1_000_000, "made again at " + remade);
+    assertTrue(Files.getLastModifiedTime(remade).compareTo(Files.getLastModifiedTime(copiedJar)) > 0,
+        "the new cache is newer than the jar");
+  }
+
+  @Test
+  void javaIsPddlsJavaThenJavaHomeThenThePath() throws Exception {
+    Optional<InstalledJdks.Jdk> older = InstalledJdks.find(17, 24);
+    Optional<InstalledJdks.Jdk> newer = InstalledJdks.find(25, 1000);
+    assumeTrue(older.isPresent() && newer.isPresent(), "needs a JDK 17-24 and a JDK 25+ (pddls.it.jdks): skipped");
+    String a = older.get().home().toString();
+    String path = newer.get().home().resolve("bin") + ":/usr/bin:/bin";
+    assertEquals("Java " + newer.get().feature(), javaOf(Map.of("PDDLS_JAVA", newer.get().java().toString(), "JAVA_HOME", a)));
+    assertEquals("Java " + older.get().feature(), javaOf(Map.of("JAVA_HOME", a, "PATH", path)));
+    assertEquals("Java " + newer.get().feature(), javaOf(Map.of("PATH", path)));
+    assertEquals("Java " + older.get().feature(), javaOf(Map.of("PATH", older.get().home().resolve("bin") + ":/usr/bin:/bin", "JAVA_HOME", "")));
+  }
+
+  /** The feature version the launcher's Java reports in {@code --version} ("Java 25"). */
+  private String javaOf(Map<String, String> environment) throws Exception {
+    Map<String, String> env = new HashMap<>(environment);
+    env.put("PDDLS_CDS", "0");
+    env.putIfAbsent("JAVA_HOME", "");
+    Run version = run(env, viaLauncher("--version"));
+    assertEquals(0, version.exitCode(), version::toString);
+    String line = version.out().lines().filter(l -> l.startsWith("Java ")).findFirst().orElseThrow();
+    return line.replaceFirst("^(Java \\d+).*", "$1");
+  }
+
+  private static Path onlyCache(Path folder, String kind) throws IOException {
+    try (Stream<Path> files = Files.list(folder)) {
+      List<Path> caches = files.filter(f -> f.getFileName().toString().endsWith("." + kind)).toList();
+      assertEquals(1, caches.size(), "one ." + kind + " file in " + folder + ": " + caches);
+      return caches.get(0);
+    }
+  }
+
+  private static List<String> example() {
+    List<String> example = new ArrayList<>(List.of("resolve", "--quiet"));
+    example.addAll(Fixtures.example("pegs-and-holes"));
+    return example;
   }
 
   @Test

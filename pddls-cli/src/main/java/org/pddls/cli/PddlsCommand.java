@@ -5,6 +5,7 @@ import java.io.FileDescriptor;
 import java.io.OutputStreamWriter;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
@@ -30,10 +31,6 @@ import picocli.CommandLine.Spec;
       "Exit status of every command: 0 success, 2 bad input or usage, 3 no plan exists or found,"
           + " 1 internal error."
     },
-    subcommands = {
-      CheckCommand.class, ConvertCommand.class, AskCommand.class, ResolveCommand.class, PlanCommand.class,
-      ValidateCommand.class, HelpCommand.class
-    },
     footerHeading = "%nExample:%n",
     footer = {
       "  pddls check domain.pddls problem.pddls",
@@ -42,6 +39,28 @@ import picocli.CommandLine.Spec;
       "  pddls help convert"
     })
 public final class PddlsCommand implements Callable<Integer> {
+
+  /**
+   * The subcommands, in the order of the usage help ({@code help} last). Added to the command line here rather
+   * than in {@code @Command(subcommands)} so that a run of one command builds picocli's model of that command
+   * alone: picocli reads every command's annotations by reflection, a measurable part of a short run.
+   */
+  private static final List<String> SUBCOMMANDS = List.of("check", "convert", "ask", "resolve", "plan", "validate", "help");
+
+  // A switch, not a map of constructor references: JDK 25's AOT cache fails to archive a method reference to
+  // picocli's HelpCommand (a Java 5 class, which the cache leaves out).
+  private static Object subcommand(String name) {
+    return switch (name) {
+      case "check" -> new CheckCommand();
+      case "convert" -> new ConvertCommand();
+      case "ask" -> new AskCommand();
+      case "resolve" -> new ResolveCommand();
+      case "plan" -> new PlanCommand();
+      case "validate" -> new ValidateCommand();
+      case "help" -> new HelpCommand();
+      default -> throw new IllegalArgumentException(name);
+    };
+  }
 
   /** Shows the stack trace of an internal error; so does the environment variable PDDLS_DEBUG=1. */
   @Option(
@@ -58,7 +77,8 @@ public final class PddlsCommand implements Callable<Integer> {
   }
 
   public static void main(String[] args) {
-    CommandLine cli = commandLine(System.getenv());
+    StartupPreload.startFor(args);
+    CommandLine cli = commandLine(System.getenv(), args.length > 0 ? args[0] : null);
     cli.setOut(new PrintWriter(new OutputStreamWriter(new FileOutputStream(FileDescriptor.out), StandardCharsets.UTF_8), true));
     cli.setErr(new PrintWriter(new OutputStreamWriter(new FileOutputStream(FileDescriptor.err), StandardCharsets.UTF_8), true));
     System.exit(cli.execute(args));
@@ -66,7 +86,23 @@ public final class PddlsCommand implements Callable<Integer> {
 
   /** The fully configured command line, for {@code main} and for tests that run it in-process. */
   public static CommandLine commandLine(Map<String, String> environment) {
+    return commandLine(environment, null);
+  }
+
+  /**
+   * The command line for arguments starting with {@code first}: with only that subcommand when it names one
+   * other than {@code help} (what it parses, prints and returns is the same), else with all of them (usage
+   * help, {@code --version}, a misspelt command's suggestions).
+   */
+  static CommandLine commandLine(Map<String, String> environment, String first) {
     CommandLine cli = new CommandLine(new PddlsCommand());
+    if (first != null && !first.equals("help") && SUBCOMMANDS.contains(first)) {
+      cli.addSubcommand(subcommand(first));
+    } else {
+      for (String name : SUBCOMMANDS) {
+        cli.addSubcommand(subcommand(name));
+      }
+    }
     boolean debugFromEnvironment = "1".equals(environment.get("PDDLS_DEBUG"));
     cli.setExitCodeExceptionMapper(ExitCodes.MAPPER);
     cli.setParameterExceptionHandler(ErrorHandlers.usage());

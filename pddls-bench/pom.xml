@@ -22,6 +22,8 @@
          the CLI jar of the same pddls.target, so build pddls-cli in the same command (see README.md). -->
     <rbench.args></rbench.args>
     <rbench.jvm>-Xmx8g</rbench.jvm>
+    <!-- The cold-start benchmark (-Pbench-cold): its options in -Dcbench.args="..." (see README.md). -->
+    <cbench.args></cbench.args>
     <!-- The planner benchmark (-Pbench-planner): -Dpbench.args="..." -Dpbench.jvm="...". -->
     <pbench.args>${pddls.corpus}</pbench.args>
     <pbench.jvm>-Xms4g -Xmx4g -XX:+UseParallelGC</pbench.jvm>
@@ -138,6 +140,31 @@
                 <configuration>
                   <executable>java</executable>
                   <commandlineArgs>${rbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -cp %classpath org.pddls.bench.resolve.ResolveBenchmark --cli-jar ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls-cli.jar --launcher ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls ${rbench.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <!-- mvn -B -q -Dpddls.target=target-bench -pl pddls-cli,pddls-bench -am -Pbench-cold -DskipTests package
+         -Dcbench.args="..." builds the CLI jar and its launcher, then runs ColdStartBenchmark (cold
+         pddls resolve on JDK 25 and 17 against IBM's pddlsc) in a forked JVM. -->
+    <profile>
+      <id>bench-cold</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>cold-start-benchmark</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <commandlineArgs>-Xmx1g -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -cp %classpath org.pddls.bench.cold.ColdStartBenchmark --cli-jar ${maven.multiModuleProjectDirectory}/pddls-cli/${pddls.target}/pddls-cli.jar ${cbench.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

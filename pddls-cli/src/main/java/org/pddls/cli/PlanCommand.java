@@ -15,7 +15,6 @@ import org.pddls.planner.Planner;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
 import org.pddls.planner.UnsupportedFeatureException;
-import org.pddls.planner.external.FastDownwardPlanner;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -77,7 +76,8 @@ final class PlanCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     Progress progress = progressOption.progress("pddls plan", quiet, err());
-    Planner chosen = planner.planner(reporter);
+    PlannerOptions.Chosen choice = planner.planner(reporter);
+    Planner chosen = choice == null ? null : choice.planner();
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.Read read = inputs.read(reporter);
     if (chosen == null || read == null || reporter.hasErrors()) {
@@ -95,12 +95,8 @@ final class PlanCommand extends CliCommand {
     try {
       result = chosen.plan(task.domain(), task.problem());
     } catch (UnsupportedFeatureException e) {
-      // Fast Downward refuses a feature in some configurations only (--optimal's seq-opt-lmcut has neither
-      // axioms nor conditional effects); the embedded planner refuses derived predicates and temporal planning.
-      String hint = chosen instanceof FastDownwardPlanner
-          ? "plan without --optimal (Fast Downward's lama-first handles more features), or with --planner embedded"
-          : "use --planner fast-downward (derived predicates) or --planner enhsp (numeric, temporal)";
-      reporter.error(inputs.problemFile.toString(), "plan-unsupported", e.getMessage(), hint);
+      reporter.error(inputs.problemFile.toString(), "plan-unsupported", e.getMessage(),
+          choice.provider().refusalHint(e));
       return ExitCodes.BAD_INPUT;
     } catch (PlanningException e) {
       reporter.error(inputs.problemFile.toString(), "planner-failed", e.getMessage(), "");

@@ -2,14 +2,14 @@ package org.pddls.cli;
 
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.List;
 import java.util.Locale;
-import org.pddls.planner.EmbeddedPlanner;
 import org.pddls.planner.Planner;
-import org.pddls.planner.PlannerSettings;
+import org.pddls.planner.PlannerOption;
+import org.pddls.planner.PlannerProvider;
+import org.pddls.planner.PlannerRegistry;
+import org.pddls.planner.PlannerRequest;
 import org.pddls.planner.SearchAlgorithm;
-import org.pddls.planner.external.CommandPlanner;
-import org.pddls.planner.external.EnhspPlanner;
-import org.pddls.planner.external.FastDownwardPlanner;
 import picocli.CommandLine.Option;
 
 /** Which planner {@code pddls plan} runs, and its limits. */
@@ -71,8 +71,8 @@ final class PlannerOptions {
     return chosen;
   }
 
-  /** The planner asked for; null (errors reported) on a bad option. */
-  Planner planner(Reporter reporter) {
+  /** The planner asked for, with its provider; null (errors reported) on a bad option. */
+  Chosen planner(Reporter reporter) {
     if (!(timeoutSeconds > 0) || timeoutSeconds > 1e7) {
       reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
       return null;
@@ -82,66 +82,70 @@ final class PlannerOptions {
       return null;
     }
     Duration timeout = Duration.ofMillis(Math.max(1, Math.round(timeoutSeconds * 1000)));
-    String name = planner.toLowerCase(Locale.ROOT);
-    if (search != null && !name.equals("embedded")) {
+    PlannerProvider provider = PlannerRegistry.find(planner).orElse(null);
+    if (search != null && !accepts(provider, PlannerOption.SEARCH)) {
       reporter.error("--search", "bad-planner-option", "--search is an option of the embedded planner",
           "configure " + planner + " with its own options, or drop --search");
       return null;
     }
-    if (command != null && !name.equals("command")) {
+    if (command != null && !accepts(provider, PlannerOption.COMMAND)) {
       reporter.error("--planner-command", "bad-planner-option", "--planner-command needs --planner command", "");
       return null;
     }
-    switch (name) {
-      case "embedded" -> {
-        if (plannerPath != null) {
-          reporter.error("--planner-path", "bad-planner-option",
-              "the embedded planner has no path", "drop --planner-path or choose --planner fast-downward|enhsp");
-          return null;
-        }
-        SearchAlgorithm algorithm = algorithm(reporter);
-        if (algorithm == null) {
-          return null;
-        }
-        if (!(weight >= 1) || weight > 1e6) {
-          reporter.error("--weight", "bad-weight", "the weight must be at least 1", "e.g. --weight 2");
-          return null;
-        }
-        return EmbeddedPlanner.create(PlannerSettings.builder()
-            .search(algorithm).weight(weight).timeout(timeout).maxStates(maxStates).build());
-      }
-      case "fast-downward" -> {
-        FastDownwardPlanner.Builder b = FastDownwardPlanner.builder().optimal(optimal).timeout(timeout);
-        if (plannerPath != null) {
-          b.executable(plannerPath);
-        }
-        return b.build();
-      }
-      case "enhsp" -> {
-        EnhspPlanner.Builder b = EnhspPlanner.builder().optimal(optimal).timeout(timeout);
-        if (plannerPath != null) {
-          b.jar(plannerPath);
-        }
-        return b.build();
-      }
-      case "command" -> {
-        if (command == null || command.isBlank()) {
-          reporter.error("--planner", "bad-planner-option", "--planner command needs --planner-command TEMPLATE",
-              "e.g. --planner-command 'my-planner {domain} {problem} {plan}'");
-          return null;
-        }
-        try {
-          return CommandPlanner.builder(command).timeout(timeout).build();
-        } catch (IllegalArgumentException e) {
-          reporter.error("--planner-command", "bad-planner-command", e.getMessage(), "");
-          return null;
-        }
-      }
-      default -> {
-        reporter.error("--planner", "bad-planner", "unknown planner '" + planner + "'",
-            "use embedded, fast-downward, enhsp or command");
+    if (provider == null) {
+      reporter.error("--planner", "bad-planner", "unknown planner '" + planner + "'",
+          "use " + names(PlannerRegistry.builtInNames()));
+      return null;
+    }
+    if (plannerPath != null && !accepts(provider, PlannerOption.PATH)) {
+      reporter.error("--planner-path", "bad-planner-option",
+          "the " + provider.name() + " planner has no path",
+          "drop --planner-path or choose --planner fast-downward|enhsp");
+      return null;
+    }
+    PlannerRequest.Builder request = PlannerRequest.builder().timeout(timeout).optimal(optimal).path(plannerPath)
+        .maxStates(maxStates);
+    if (accepts(provider, PlannerOption.SEARCH)) {
+      SearchAlgorithm algorithm = algorithm(reporter);
+      if (algorithm == null) {
         return null;
       }
+      if (!(weight >= 1) || weight > 1e6) {
+        reporter.error("--weight", "bad-weight", "the weight must be at least 1", "e.g. --weight 2");
+        return null;
+      }
+      request.search(algorithm).weight(weight);
     }
+    if (accepts(provider, PlannerOption.COMMAND)) {
+      if (command == null || command.isBlank()) {
+        reporter.error("--planner", "bad-planner-option", "--planner command needs --planner-command TEMPLATE",
+            "e.g. --planner-command 'my-planner {domain} {problem} {plan}'");
+        return null;
+      }
+      request.command(command);
+    }
+    try {
+      return new Chosen(provider, provider.create(request.build()));
+    } catch (IllegalArgumentException e) {
+      if (accepts(provider, PlannerOption.COMMAND)) {
+        reporter.error("--planner-command", "bad-planner-command", e.getMessage(), "");
+      } else {
+        reporter.error("--planner", "bad-planner-option", e.getMessage(), "");
+      }
+      return null;
+    }
+  }
+
+  /** A planner and the provider that made it (for its name and its refusal hint). */
+  record Chosen(PlannerProvider provider, Planner planner) {}
+
+  private static boolean accepts(PlannerProvider provider, PlannerOption option) {
+    return provider != null && provider.options().contains(option);
+  }
+
+  /** "a, b, c or d". */
+  private static String names(List<String> names) {
+    return names.size() == 1 ? names.get(0)
+        : String.join(", ", names.subList(0, names.size() - 1)) + " or " + names.get(names.size() - 1);
   }
 }

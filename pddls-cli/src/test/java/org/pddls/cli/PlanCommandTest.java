@@ -183,4 +183,40 @@ class PlanCommandTest {
     assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
     assertTrue(r.err().contains("--planner fast-downward"), r::toString);
   }
+
+  @Test
+  void aCommandPlannersInvalidPlanIsAnErrorNamingThePlannerAndTheStep() throws IOException {
+    Path domain = write("lamp.pddl", DOMAIN);
+    Path problem = write("p.pddl", "(define (problem p) (:domain lamp) (:init) (:goal (on)))");
+    Path script = write("fake-planner.sh", "#!/bin/sh\necho '(switch-on)'\necho '(switch-off)'\n");
+    script.toFile().setExecutable(true);
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString(),
+        "--planner", "command", "--planner-command", script + " {domain} {problem}", "--format", "jsonld");
+    assertEquals(ExitCodes.INTERNAL_ERROR, r.exitCode(), r::toString);
+    assertEquals("", r.out(), "an invalid plan is never printed");
+    assertTrue(r.err().contains("planner 'command'") && r.err().contains("step 2 (switch-off): unknown action"),
+        r::toString);
+  }
+
+  @Test
+  void aCommandPlannersHugeOutputIsCappedNotReadAsAPlan() throws IOException {
+    Path domain = write("lamp.pddl", DOMAIN);
+    Path problem = write("p.pddl", "(define (problem p) (:domain lamp) (:init) (:goal (on)))");
+    Path script = write("fake-planner.sh", "#!/bin/sh\nyes '(switch-on)' | head -c 50000000\n");
+    script.toFile().setExecutable(true);
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString(),
+        "--planner", "command", "--planner-command", script + " {domain} {problem}", "--timeout", "30");
+    assertEquals(ExitCodes.INTERNAL_ERROR, r.exitCode(), r::toString);
+    assertEquals("", r.out());
+    assertTrue(r.err().contains("wrote more than 16 MiB of plan output"), r::toString);
+  }
+
+  @Test
+  void theTimeoutCoversGroundingALargeTask() throws IOException {
+    Path folder = Fixtures.root().resolve("planning").resolve("stacking-300");
+    CliRun r = CliRun.run("plan", "--domain", folder.resolve("domain.pddl").toString(),
+        "--problem", folder.resolve("problem.pddl").toString(), "--timeout", "0.2");
+    assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("time limit"), r::toString);
+  }
 }

@@ -8,6 +8,7 @@ import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.plan.Plan;
 import org.pddls.core.plan.PlanStep;
+import org.pddls.planner.internal.Deadline;
 import org.pddls.planner.internal.ground.Grounder;
 import org.pddls.planner.internal.ground.Grounding;
 import org.pddls.planner.internal.search.Search;
@@ -58,7 +59,18 @@ public final class EmbeddedPlanner implements Planner {
   @Override
   public PlanningResult plan(Domain domain, Problem problem) {
     long start = System.nanoTime();
-    Grounding grounding = Grounder.ground(domain, problem);
+    // One limit for the whole call: grounding a large task can take longer than its search.
+    Deadline deadline = Deadline.after(settings.timeout());
+    Grounding grounding;
+    try {
+      grounding = Grounder.ground(domain, problem, deadline);
+    } catch (Deadline.Exceeded e) {
+      return groundingStopped(PlanningResult.NoPlanReason.TIME_LIMIT,
+          "the time limit of " + seconds(settings.timeout()) + " passed while grounding the task", start);
+    } catch (OutOfMemoryError e) {
+      return groundingStopped(PlanningResult.NoPlanReason.MEMORY_LIMIT,
+          "the JVM ran out of memory while grounding the task", start);
+    }
     GroundTask task = grounding.task();
     Duration grounded = Duration.ofNanos(System.nanoTime() - start);
     if (!grounding.unreachableGoals().isEmpty()) {
@@ -68,10 +80,8 @@ public final class EmbeddedPlanner implements Planner {
               + " not reachable even ignoring deletes and numeric conditions",
           grounding.unreachableGoals(), statistics(grounded, Duration.ZERO, task, 0, 0, 0));
     }
-    PlannerSettings remaining = settings.toBuilder()
-        .timeout(positive(settings.timeout().minus(grounded))).build();
     long searchStart = System.nanoTime();
-    SearchResult result = Search.run(task, remaining);
+    SearchResult result = Search.run(task, settings, deadline);
     Duration searched = Duration.ofNanos(System.nanoTime() - searchStart);
     if (result instanceof SearchResult.Failed failed) {
       String explanation = failed.reason() == PlanningResult.NoPlanReason.UNSOLVABLE
@@ -125,8 +135,14 @@ public final class EmbeddedPlanner implements Planner {
     return Plan.of(steps);
   }
 
-  private static Duration positive(Duration d) {
-    return d.isNegative() || d.isZero() ? Duration.ofMillis(1) : d;
+  private static PlanningResult groundingStopped(PlanningResult.NoPlanReason reason, String explanation, long start) {
+    return new PlanningResult.NoPlan(reason, explanation, List.of(), new PlanningStatistics(
+        Duration.ofNanos(System.nanoTime() - start), Duration.ZERO, -1, -1, 0, 0, 0));
+  }
+
+  /** "3 s", "2.5 s". */
+  private static String seconds(Duration d) {
+    return org.pddls.core.plan.PlanText.formatNumber(d.toMillis() / 1000.0) + " s";
   }
 
   private static PlanningStatistics statistics(Duration grounding, Duration search, GroundTask task,

@@ -40,6 +40,9 @@ import org.pddls.planner.external.internal.Workspace;
  *       {@code ; cost = N} comment and ignoring all other lines; no step line gives
  *       {@code NoPlan(INCOMPLETE)} (print {@code ; cost = 0} to report an empty plan).
  * </ul>
+ * Every plan is then validated against the task; an invalid one, or more output than
+ * {@link Builder#maxOutputBytes} (default {@value ExternalSettings#DEFAULT_MAX_OUTPUT_BYTES} bytes), is a
+ * {@link org.pddls.planner.PlanningException} naming the planner (and the first bad step).
  */
 public final class CommandPlanner implements Planner {
 
@@ -52,6 +55,7 @@ public final class CommandPlanner implements Planner {
   private final Duration timeout;
   private final Map<Integer, NoPlanReason> exitCodes;
   private final Path temporaryDirectory;
+  private final long maxOutputBytes;
 
   private CommandPlanner(Builder builder) {
     this.name = builder.name;
@@ -59,6 +63,7 @@ public final class CommandPlanner implements Planner {
     this.timeout = builder.timeout;
     this.exitCodes = Map.copyOf(builder.exitCodes);
     this.temporaryDirectory = builder.temporaryDirectory;
+    this.maxOutputBytes = builder.maxOutputBytes;
   }
 
   public static Builder builder(CommandTemplate template) {
@@ -71,7 +76,8 @@ public final class CommandPlanner implements Planner {
   }
 
   public Builder toBuilder() {
-    Builder builder = new Builder(template).name(name).timeout(timeout).temporaryDirectory(temporaryDirectory);
+    Builder builder = new Builder(template).name(name).timeout(timeout).temporaryDirectory(temporaryDirectory)
+        .maxOutputBytes(maxOutputBytes);
     builder.exitCodes.putAll(exitCodes);
     return builder;
   }
@@ -87,6 +93,11 @@ public final class CommandPlanner implements Planner {
 
   public Duration timeout() {
     return timeout;
+  }
+
+  /** The most bytes read back from the command: its plan files, or its stdout when the plan is there. */
+  public long maxOutputBytes() {
+    return maxOutputBytes;
   }
 
   /** The exit codes that mean "no plan", with the reason each gives. */
@@ -116,12 +127,17 @@ public final class CommandPlanner implements Planner {
       }
 
       @Override
+      public boolean read(String fileName) {
+        return template.writesPlanFile() ? fileName.startsWith(PLAN_FILE) : fileName.equals("stdout.txt");
+      }
+
+      @Override
       public PlanningResult interpret(ProcessOutcome outcome, Workspace workspace, PlanReader reader) {
         Path planFile = template.writesPlanFile() ? workspace.file(PLAN_FILE) : null;
         return CommandOutcome.interpret(outcome, planFile, reader, program(), timeout, exitCodes);
       }
     };
-    return ExternalRun.run(adapter, domain, problem, timeout, temporaryDirectory);
+    return ExternalRun.run(adapter, domain, problem, timeout, temporaryDirectory, maxOutputBytes);
   }
 
   @Override
@@ -136,6 +152,7 @@ public final class CommandPlanner implements Planner {
     private Duration timeout = DEFAULT_TIMEOUT;
     private final Map<Integer, NoPlanReason> exitCodes = new LinkedHashMap<>();
     private Path temporaryDirectory;
+    private long maxOutputBytes = ExternalSettings.DEFAULT_MAX_OUTPUT_BYTES;
 
     private Builder(CommandTemplate template) {
       this.template = Objects.requireNonNull(template, "template");
@@ -173,6 +190,15 @@ public final class CommandPlanner implements Planner {
     /** Where the per-call temporary directories go; null for the system's temp directory. */
     public Builder temporaryDirectory(Path directory) {
       this.temporaryDirectory = directory;
+      return this;
+    }
+
+    /** The most bytes read back from the command (its plans); beyond it the run is stopped and fails. */
+    public Builder maxOutputBytes(long bytes) {
+      if (bytes < 1) {
+        throw new IllegalArgumentException("maxOutputBytes must be positive, got " + bytes);
+      }
+      this.maxOutputBytes = bytes;
       return this;
     }
 

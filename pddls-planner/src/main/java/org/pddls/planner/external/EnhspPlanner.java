@@ -8,13 +8,10 @@ import java.util.List;
 import java.util.Optional;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
-import org.pddls.planner.Planner;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
 import org.pddls.planner.external.internal.EnhspOutcome;
 import org.pddls.planner.external.internal.ExternalRun;
-import org.pddls.planner.external.internal.Installation;
-import org.pddls.planner.external.internal.Memo;
 import org.pddls.planner.external.internal.PlanReader;
 import org.pddls.planner.external.internal.ProcessOutcome;
 import org.pddls.planner.external.internal.PythonPackages;
@@ -40,7 +37,7 @@ import org.pddls.planner.external.internal.Workspace;
  * {@link PlanningException} with the end of the output. The JVM is killed at {@link #timeout()}
  * ({@code TIME_LIMIT}).
  */
-public final class EnhspPlanner implements Planner {
+public final class EnhspPlanner extends InstalledPlanner {
 
   public static final String NAME = "enhsp";
   public static final String JAR_VARIABLE = "PDDLS_ENHSP";
@@ -48,32 +45,19 @@ public final class EnhspPlanner implements Planner {
   public static final List<String> DEFAULT_SEARCH = List.of("-h", "hadd", "-s", "gbfs");
   /** A* with the admissible numeric h_max with redundant constraints, as up-enhsp's optimal engine. */
   public static final List<String> OPTIMAL_SEARCH = List.of("-s", "WAStar", "-h", "hrmax");
-  public static final Duration DEFAULT_TIMEOUT = Duration.ofSeconds(60);
+  public static final Duration DEFAULT_TIMEOUT = ExternalSettings.DEFAULT_TIMEOUT;
   static final String INSTALL_HINT = "install it with 'pip install up-enhsp' (it needs Java 17+), or give the path"
       + " of enhsp.jar with --planner-path or the environment variable " + JAR_VARIABLE;
 
-  private final Path jar;
   private final Path java;
-  private final Path python;
   private final List<String> jvmArguments;
   private final List<String> search;
-  private final List<String> extraArguments;
-  private final Duration timeout;
-  private final Path temporaryDirectory;
-  private final Memo<Optional<Installation>> installation;
 
   private EnhspPlanner(Builder builder) {
-    this.jar = builder.jar;
+    super(builder.settings, JAR_VARIABLE, "up_enhsp", "ENHSP", "enhsp.jar");
     this.java = builder.java;
-    this.python = builder.python;
     this.jvmArguments = builder.jvmArguments;
     this.search = builder.search;
-    this.extraArguments = builder.extraArguments;
-    this.timeout = builder.timeout;
-    this.temporaryDirectory = builder.temporaryDirectory;
-    this.installation = new Memo<>(() -> Installation.locate(jar, JAR_VARIABLE,
-        () -> PythonPackages.packageDirectory(PythonPackages.interpreter(python), "up_enhsp")
-            .map(directory -> directory.resolve("ENHSP").resolve("enhsp.jar"))));
   }
 
   public static Builder builder() {
@@ -81,15 +65,10 @@ public final class EnhspPlanner implements Planner {
   }
 
   public Builder toBuilder() {
-    Builder builder = new Builder();
-    builder.jar = jar;
+    Builder builder = new Builder().settings(settings);
     builder.java = java;
-    builder.python = python;
     builder.jvmArguments = jvmArguments;
     builder.search = search;
-    builder.extraArguments = extraArguments;
-    builder.timeout = timeout;
-    builder.temporaryDirectory = temporaryDirectory;
     return builder;
   }
 
@@ -99,7 +78,7 @@ public final class EnhspPlanner implements Planner {
   }
 
   public Optional<Path> jar() {
-    return Optional.ofNullable(jar);
+    return settings.programPath();
   }
 
   /** The {@code java} launcher: the explicit one, else the running JVM's. */
@@ -116,31 +95,11 @@ public final class EnhspPlanner implements Planner {
     return search;
   }
 
-  public List<String> extraArguments() {
-    return extraArguments;
-  }
-
-  public Duration timeout() {
-    return timeout;
-  }
-
-  /**
-   * The jar this planner would run, or empty when ENHSP is not installed.
-   *
-   * @throws PlanningException when the explicit path or {@value #JAR_VARIABLE} names a missing file
-   */
-  public Optional<Path> locate() {
-    return installation.get().map(Installation::path);
-  }
-
   @Override
   public PlanningResult plan(Domain domain, Problem problem) {
-    String interpreter = PythonPackages.interpreter(python);
-    Path enhsp = locate().orElseThrow(() -> new PlanningException("ENHSP is not installed (" + interpreter
-        + " found no up_enhsp; " + PythonPackages.PYTHON_VARIABLE + " selects another Python): "
-        + INSTALL_HINT));
+    Path enhsp = located("ENHSP", "up_enhsp", INSTALL_HINT);
     Path launcher = java();
-    boolean incompleteSearch = helpfulActions(search) || helpfulActions(extraArguments);
+    boolean incompleteSearch = helpfulActions(search) || helpfulActions(settings.extraArguments());
     ExternalRun.Adapter adapter = new ExternalRun.Adapter() {
       @Override
       public String program() {
@@ -163,16 +122,16 @@ public final class EnhspPlanner implements Planner {
             "-f", workspace.file("problem.pddl").toString(),
             "-sp", workspace.file(EnhspOutcome.PLAN_FILE).toString(), "-npm"));
         command.addAll(search);
-        command.addAll(extraArguments);
+        command.addAll(settings.extraArguments());
         return command;
       }
 
       @Override
       public PlanningResult interpret(ProcessOutcome outcome, Workspace workspace, PlanReader reader) {
-        return EnhspOutcome.interpret(outcome, workspace, reader, timeout, incompleteSearch);
+        return EnhspOutcome.interpret(outcome, workspace, reader, settings.timeout(), incompleteSearch);
       }
     };
-    return ExternalRun.run(adapter, domain, problem, timeout, temporaryDirectory);
+    return run(adapter, domain, problem);
   }
 
   private static boolean helpfulActions(List<String> arguments) {
@@ -201,33 +160,26 @@ public final class EnhspPlanner implements Planner {
   }
 
   /** Builds an {@link EnhspPlanner}; defaults: {@link #DEFAULT_SEARCH}, 60 s. Not thread-safe. */
-  public static final class Builder {
-    private Path jar;
+  public static final class Builder extends ExternalPlannerBuilder<Builder> {
     private Path java;
-    private Path python;
     private List<String> jvmArguments = List.of();
     private List<String> search = DEFAULT_SEARCH;
-    private List<String> extraArguments = List.of();
-    private Duration timeout = DEFAULT_TIMEOUT;
-    private Path temporaryDirectory;
 
     private Builder() {}
 
+    @Override
+    Builder self() {
+      return this;
+    }
+
     /** ENHSP's jar; null to locate it. */
     public Builder jar(Path jar) {
-      this.jar = jar;
-      return this;
+      return program(jar);
     }
 
     /** The {@code java} launcher; null for the running JVM's. */
     public Builder java(Path java) {
       this.java = java;
-      return this;
-    }
-
-    /** The Python interpreter asked where up-enhsp is; null for {@code $PDDLS_PYTHON} or python3. */
-    public Builder python(Path python) {
-      this.python = python;
       return this;
     }
 
@@ -237,7 +189,10 @@ public final class EnhspPlanner implements Planner {
       return this;
     }
 
-    /** ENHSP's search options, e.g. {@code List.of("-h", "hmrp", "-s", "gbfs", "-ha", "true")}. */
+    /**
+     * ENHSP's search options, e.g. {@code List.of("-h", "hmrp", "-s", "gbfs", "-ha", "true")}; more
+     * options, after these, are {@link #extraArguments}.
+     */
     public Builder search(List<String> options) {
       this.search = SettingChecks.arguments(options, "the search options");
       return this;
@@ -246,24 +201,6 @@ public final class EnhspPlanner implements Planner {
     /** True: {@link #OPTIMAL_SEARCH}; false: {@link #DEFAULT_SEARCH}. */
     public Builder optimal(boolean optimal) {
       return search(optimal ? OPTIMAL_SEARCH : DEFAULT_SEARCH);
-    }
-
-    /** More ENHSP options, after the search options. */
-    public Builder extraArguments(List<String> arguments) {
-      this.extraArguments = SettingChecks.arguments(arguments, "the extra arguments");
-      return this;
-    }
-
-    /** Wall-clock limit of one call; the JVM is killed when it passes. */
-    public Builder timeout(Duration timeout) {
-      this.timeout = SettingChecks.positive(timeout);
-      return this;
-    }
-
-    /** Where the per-call temporary directories go; null for the system's temp directory. */
-    public Builder temporaryDirectory(Path directory) {
-      this.temporaryDirectory = directory;
-      return this;
     }
 
     public EnhspPlanner build() {

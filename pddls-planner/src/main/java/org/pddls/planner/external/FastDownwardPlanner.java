@@ -4,17 +4,13 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Objects;
 import java.util.Optional;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
-import org.pddls.planner.Planner;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
 import org.pddls.planner.external.internal.ExternalRun;
 import org.pddls.planner.external.internal.FastDownwardOutcome;
-import org.pddls.planner.external.internal.Installation;
-import org.pddls.planner.external.internal.Memo;
 import org.pddls.planner.external.internal.PlanReader;
 import org.pddls.planner.external.internal.ProcessOutcome;
 import org.pddls.planner.external.internal.PythonPackages;
@@ -40,36 +36,23 @@ import org.pddls.planner.external.internal.Workspace;
  * is then returned). Anytime configurations write {@code sas_plan.1}, {@code sas_plan.2}, ...: the last
  * is returned.
  */
-public final class FastDownwardPlanner implements Planner {
+public final class FastDownwardPlanner extends InstalledPlanner {
 
   public static final String NAME = "fast-downward";
   public static final String PATH_VARIABLE = "PDDLS_FAST_DOWNWARD";
   public static final String DEFAULT_ALIAS = "lama-first";
   public static final String OPTIMAL_ALIAS = "seq-opt-lmcut";
-  public static final Duration DEFAULT_TIMEOUT = Duration.ofSeconds(60);
+  public static final Duration DEFAULT_TIMEOUT = ExternalSettings.DEFAULT_TIMEOUT;
   static final String INSTALL_HINT = "install it with 'pip install up-fast-downward', or give the path of"
       + " fast-downward.py with --planner-path or the environment variable " + PATH_VARIABLE;
 
-  private final Path executable;
-  private final Path python;
   private final String alias;
   private final List<String> searchOptions;
-  private final List<String> extraArguments;
-  private final Duration timeout;
-  private final Path temporaryDirectory;
-  private final Memo<Optional<Installation>> installation;
 
   private FastDownwardPlanner(Builder builder) {
-    this.executable = builder.executable;
-    this.python = builder.python;
+    super(builder.settings, PATH_VARIABLE, "up_fast_downward", "downward", "fast-downward.py");
     this.alias = builder.alias;
     this.searchOptions = builder.searchOptions;
-    this.extraArguments = builder.extraArguments;
-    this.timeout = builder.timeout;
-    this.temporaryDirectory = builder.temporaryDirectory;
-    this.installation = new Memo<>(() -> Installation.locate(executable, PATH_VARIABLE,
-        () -> PythonPackages.packageDirectory(PythonPackages.interpreter(python), "up_fast_downward")
-            .map(directory -> directory.resolve("downward").resolve("fast-downward.py"))));
   }
 
   public static Builder builder() {
@@ -77,14 +60,9 @@ public final class FastDownwardPlanner implements Planner {
   }
 
   public Builder toBuilder() {
-    Builder builder = new Builder();
-    builder.executable = executable;
-    builder.python = python;
+    Builder builder = new Builder().settings(settings);
     builder.alias = alias;
     builder.searchOptions = searchOptions;
-    builder.extraArguments = extraArguments;
-    builder.timeout = timeout;
-    builder.temporaryDirectory = temporaryDirectory;
     return builder;
   }
 
@@ -95,12 +73,7 @@ public final class FastDownwardPlanner implements Planner {
 
   /** The explicit driver path, if one was set. */
   public Optional<Path> executable() {
-    return Optional.ofNullable(executable);
-  }
-
-  /** The explicit Python interpreter, if one was set. */
-  public Optional<Path> python() {
-    return Optional.ofNullable(python);
+    return settings.programPath();
   }
 
   /** The {@code --alias}, or empty when {@link #searchOptions()} configure the search instead. */
@@ -113,30 +86,10 @@ public final class FastDownwardPlanner implements Planner {
     return searchOptions;
   }
 
-  /** Driver options before the input files, e.g. {@code --overall-memory-limit 4G}. */
-  public List<String> extraArguments() {
-    return extraArguments;
-  }
-
-  public Duration timeout() {
-    return timeout;
-  }
-
-  /**
-   * The driver this planner would run, or empty when Fast Downward is not installed.
-   *
-   * @throws PlanningException when the explicit path or {@value #PATH_VARIABLE} names a missing file
-   */
-  public Optional<Path> locate() {
-    return installation.get().map(Installation::path);
-  }
-
   @Override
   public PlanningResult plan(Domain domain, Problem problem) {
-    String interpreter = PythonPackages.interpreter(python);
-    Path driver = locate().orElseThrow(() -> new PlanningException("Fast Downward is not installed (" + interpreter
-        + " found no up_fast_downward; " + PythonPackages.PYTHON_VARIABLE + " selects another Python): "
-        + INSTALL_HINT));
+    String interpreter = PythonPackages.interpreter(settings.python());
+    Path driver = located("Fast Downward", "up_fast_downward", INSTALL_HINT);
     ExternalRun.Adapter adapter = new ExternalRun.Adapter() {
       @Override
       public String program() {
@@ -161,7 +114,7 @@ public final class FastDownwardPlanner implements Planner {
           command.add(interpreter);
         }
         command.add(driver.toString());
-        command.addAll(extraArguments);
+        command.addAll(settings.extraArguments());
         if (alias != null) {
           command.add("--alias");
           command.add(alias);
@@ -173,11 +126,16 @@ public final class FastDownwardPlanner implements Planner {
       }
 
       @Override
+      public boolean read(String fileName) {
+        return fileName.startsWith(FastDownwardOutcome.PLAN_FILE);
+      }
+
+      @Override
       public PlanningResult interpret(ProcessOutcome outcome, Workspace workspace, PlanReader reader) {
-        return FastDownwardOutcome.interpret(outcome, workspace, reader, timeout);
+        return FastDownwardOutcome.interpret(outcome, workspace, reader, settings.timeout());
       }
     };
-    return ExternalRun.run(adapter, domain, problem, timeout, temporaryDirectory);
+    return run(adapter, domain, problem);
   }
 
   @Override
@@ -186,27 +144,20 @@ public final class FastDownwardPlanner implements Planner {
   }
 
   /** Builds a {@link FastDownwardPlanner}; defaults: {@value #DEFAULT_ALIAS}, 60 s. Not thread-safe. */
-  public static final class Builder {
-    private Path executable;
-    private Path python;
+  public static final class Builder extends ExternalPlannerBuilder<Builder> {
     private String alias = DEFAULT_ALIAS;
     private List<String> searchOptions = List.of();
-    private List<String> extraArguments = List.of();
-    private Duration timeout = DEFAULT_TIMEOUT;
-    private Path temporaryDirectory;
 
     private Builder() {}
 
-    /** The driver ({@code fast-downward.py} or an executable wrapper); null to locate it. */
-    public Builder executable(Path executable) {
-      this.executable = executable;
+    @Override
+    Builder self() {
       return this;
     }
 
-    /** The Python interpreter for a {@code .py} driver; null for {@code $PDDLS_PYTHON} or python3. */
-    public Builder python(Path python) {
-      this.python = python;
-      return this;
+    /** The driver ({@code fast-downward.py} or an executable wrapper); null to locate it. */
+    public Builder executable(Path executable) {
+      return program(executable);
     }
 
     /** Runs {@code --alias alias} (see {@code fast-downward.py --show-aliases}); clears search options. */
@@ -226,7 +177,8 @@ public final class FastDownwardPlanner implements Planner {
 
     /**
      * Configures the search with component options, passed after the input files, e.g.
-     * {@code List.of("--search", "astar(lmcut())")}; clears the alias.
+     * {@code List.of("--search", "astar(lmcut())")}; clears the alias. (Driver options, passed before
+     * the input files, are {@link #extraArguments}.)
      */
     public Builder searchOptions(List<String> options) {
       List<String> copy = SettingChecks.arguments(options, "the search options");
@@ -238,26 +190,7 @@ public final class FastDownwardPlanner implements Planner {
       return this;
     }
 
-    /** Driver options, passed before the input files. */
-    public Builder extraArguments(List<String> arguments) {
-      this.extraArguments = SettingChecks.arguments(arguments, "the extra arguments");
-      return this;
-    }
-
-    /** Wall-clock limit of one call; the process tree is killed when it passes. */
-    public Builder timeout(Duration timeout) {
-      this.timeout = SettingChecks.positive(timeout);
-      return this;
-    }
-
-    /** Where the per-call temporary directories go; null for the system's temp directory. */
-    public Builder temporaryDirectory(Path directory) {
-      this.temporaryDirectory = directory;
-      return this;
-    }
-
     public FastDownwardPlanner build() {
-      Objects.requireNonNull(timeout);
       return new FastDownwardPlanner(this);
     }
   }

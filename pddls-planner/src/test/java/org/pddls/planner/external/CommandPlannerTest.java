@@ -141,4 +141,41 @@ class CommandPlannerTest {
     assertThrows(IllegalArgumentException.class,
         () -> CommandPlanner.builder("p {domain} {problem}").exitCode(0, NoPlanReason.UNSOLVABLE));
   }
+
+  @Test
+  void aPlanOfActionsThatDoNotExistIsAnErrorNamingThePlannerAndTheStep() throws IOException {
+    String planner = script("echo '(drive home work)'; echo '(fly work shop)'");
+    PlanningException error = assertThrows(PlanningException.class,
+        () -> run(planner + " {domain} {problem}", Duration.ofSeconds(20)));
+    assertTrue(error.getMessage().startsWith("planner 'fake'"), error.getMessage());
+    assertTrue(error.getMessage().contains("step 2 (fly Work Shop): unknown action"), error.getMessage());
+  }
+
+  @Test
+  void aPlanThatMissesTheGoalIsAnError() throws IOException {
+    String planner = script("printf '; cost = 0\\n' > \"$3\"");
+    PlanningException error = assertThrows(PlanningException.class,
+        () -> run(planner + " {domain} {problem} {plan}", Duration.ofSeconds(20)));
+    assertTrue(error.getMessage().contains("without reaching the goal"), error.getMessage());
+  }
+
+  @Test
+  void aHugePlanOnStdoutIsStoppedAtTheOutputLimit() throws IOException {
+    // 50 MB of steps: read as a plan, this would be millions of steps.
+    String planner = script("yes '(drive home work)' | head -c 50000000");
+    PlanningException error = assertThrows(PlanningException.class,
+        () -> run(planner + " {domain} {problem}", Duration.ofSeconds(60)));
+    assertTrue(error.getMessage().contains("planner 'fake' wrote more than 16 MiB of plan output"),
+        error.getMessage());
+  }
+
+  @Test
+  void aHugePlanFileIsStoppedAtTheLimitSetInTheBuilder() throws IOException {
+    String planner = script("yes '(drive home work)' | head -c 3000000 > \"$3\"; sleep 30");
+    PlanningException error = assertThrows(PlanningException.class,
+        () -> CommandPlanner.builder(planner + " {domain} {problem} {plan}").name("fake")
+            .timeout(Duration.ofSeconds(60)).maxOutputBytes(1 << 20).temporaryDirectory(temporary).build()
+            .plan(Tasks.domain(), Tasks.solvable()));
+    assertTrue(error.getMessage().contains("more than 1 MiB"), error.getMessage());
+  }
 }

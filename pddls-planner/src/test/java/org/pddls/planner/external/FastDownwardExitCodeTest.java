@@ -133,7 +133,7 @@ class FastDownwardExitCodeTest {
   void passesTheAliasAndTheTaskFiles() throws IOException {
     String body = "echo \"$@\" > args.txt\n"
         + "case \"$*\" in *'--alias seq-opt-lmcut '*domain.pddl*problem.pddl) "
-        + "echo '; cost = 0' > sas_plan; exit 0;; esac\nexit 36";
+        + "printf '(drive home work)\\n; cost = 1\\n' > sas_plan; exit 0;; esac\nexit 36";
     assertInstanceOf(PlanningResult.Solved.class, runFakeOptimal(body));
   }
 

@@ -11,6 +11,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Predicate;
 import org.pddls.planner.PlanningException;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -19,7 +20,9 @@ import org.slf4j.LoggerFactory;
  * Runs one external command with a wall-clock limit. Output goes straight to files (the operating system
  * writes them, so a planner that prints megabytes can never block on a full pipe), and a run that
  * outlives its limit is killed with its whole process tree: Fast Downward's driver starts the
- * translator and the search as children, and killing only the driver would leave them running.
+ * translator and the search as children, and killing only the driver would leave them running. What
+ * will be read of the process's output (the files of its directory a filter names) is bounded too: past
+ * the limit the process tree is killed as at the time limit and the outcome says so.
  */
 public final class ProcessRunner {
 
@@ -27,6 +30,8 @@ public final class ProcessRunner {
   /** How long killed processes get to disappear before the workspace is deleted under them. */
   private static final Duration REAP_WAIT = Duration.ofSeconds(5);
   private static final long POLL_MILLIS = 5;
+  /** How often a running process's output is measured against its limit. */
+  private static final long OUTPUT_POLL_MILLIS = 20;
 
   private ProcessRunner() {}
 
@@ -39,6 +44,16 @@ public final class ProcessRunner {
    */
   public static ProcessOutcome run(List<String> command, Path directory, Duration timeout, String program,
       String installHint) {
+    return run(command, directory, timeout, Long.MAX_VALUE, name -> true, program, installHint);
+  }
+
+  /**
+   * As {@link #run(List, Path, Duration, String, String)}, killing the process tree once the files in
+   * {@code directory} whose names pass {@code counted} (what will be read afterwards) have grown by more
+   * than {@code maxOutputBytes} ({@link ProcessOutcome#outputExceeded}).
+   */
+  public static ProcessOutcome run(List<String> command, Path directory, Duration timeout, long maxOutputBytes,
+      Predicate<String> counted, String program, String installHint) {
     Path stdout = directory.resolve("stdout.txt");
     Path stderr = directory.resolve("stderr.txt");
     ProcessBuilder builder = new ProcessBuilder(command)
@@ -47,6 +62,7 @@ public final class ProcessRunner {
         .redirectOutput(stdout.toFile())
         .redirectError(stderr.toFile());
     LOG.debug("running {} in {}", command, directory);
+    long before = OutputSize.of(directory, counted);
     long start = System.nanoTime();
     Process process;
     try {
@@ -55,23 +71,35 @@ public final class ProcessRunner {
       throw new PlanningException("cannot start " + program + " (" + command.get(0) + "): " + e.getMessage()
           + "; " + installHint, e);
     }
-    boolean finished;
+    boolean finished = false;
+    boolean exceeded = false;
+    long deadline = start + timeout.toNanos();
     try {
-      finished = process.waitFor(timeout.toNanos(), TimeUnit.NANOSECONDS);
+      while (!finished && !exceeded) {
+        long left = deadline - System.nanoTime();
+        if (left <= 0) {
+          break;
+        }
+        finished = process.waitFor(Math.min(left, TimeUnit.MILLISECONDS.toNanos(OUTPUT_POLL_MILLIS)),
+            TimeUnit.NANOSECONDS);
+        exceeded = OutputSize.of(directory, counted) - before > maxOutputBytes;
+      }
     } catch (InterruptedException e) {
       killTree(process.toHandle());
       reap(process);
       Thread.currentThread().interrupt();
       throw new PlanningException(program + " was interrupted", e);
     }
-    if (!finished) {
-      LOG.debug("{} exceeded {}; killing its process tree", program, timeout);
+    if (!finished || exceeded) {
+      LOG.debug("{} exceeded {} or {} bytes of output; killing its process tree", program, timeout, maxOutputBytes);
       killTree(process.toHandle());
       reap(process);
     }
     Duration wall = Duration.ofNanos(System.nanoTime() - start);
     int exitCode = finished ? process.exitValue() : -1;
-    return new ProcessOutcome(exitCode, !finished, wall, stdout, stderr);
+    // A process that finished between two measurements may still have written too much.
+    exceeded = exceeded || OutputSize.of(directory, counted) - before > maxOutputBytes;
+    return new ProcessOutcome(exitCode, !finished && !exceeded, exceeded, wall, stdout, stderr);
   }
 
   /**

@@ -59,6 +59,7 @@ final class ActionInstantiator {
     reached.sort(Arrays::compare);
     List<ProtoAction> out = new ArrayList<>();
     for (int[] atom : reached) {
+      atoms.deadline().check();
       instantiate(schemas.get(atom[0] - actionBase), atom, out);
     }
     out = disjunctions.invalidating(out);

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import org.pddls.planner.internal.Deadline;
 
 /**
  * Interns ground atoms {@code [predicate, arg1, ...]} to ids and indexes the atoms marked as indexed by
@@ -14,43 +15,86 @@ final class AtomTable {
 
   private static final IntList EMPTY = new IntList();
 
-  private record Key(int[] atom, int hash) {
-    Key(int[] atom) {
-      this(atom, Arrays.hashCode(atom));
-    }
+  private static final int EMPTY_SLOT = -1;
 
-    @Override
-    public boolean equals(Object o) {
-      return o instanceof Key k && k.hash == hash && Arrays.equals(k.atom, atom);
-    }
-
-    @Override
-    public int hashCode() {
-      return hash;
-    }
-  }
-
-  private final Map<Key, Integer> ids = new HashMap<>();
+  private final Deadline deadline;
   private final List<int[]> atoms = new ArrayList<>();
+  /** Per id, the atom's {@link AtomHash}: compared before the arrays, and reused when the table grows. */
+  private int[] hashes = new int[1024];
+  /** Open addressing with linear probing: atom ids by hash, {@link #EMPTY_SLOT} where free; at most half full. */
+  private int[] slots = emptySlots(2048);
   private final List<IntList> byPredicate = new ArrayList<>();
   private final Map<Long, IntList> byArgument = new HashMap<>();
   private final java.util.BitSet indexed = new java.util.BitSet();
 
-  /** The atom's id, a new one if it was not there (compare {@link #size()} before and after). */
+  /** Every new atom is a step of grounding: the deadline is checked there. */
+  AtomTable(Deadline deadline) {
+    this.deadline = deadline;
+  }
+
+  /**
+   * The atom's id, a new one if it was not there (compare {@link #size()} before and after).
+   *
+   * @throws Deadline.Exceeded when the deadline has passed
+   */
   int intern(int[] atom) {
-    Key key = new Key(atom);
-    Integer id = ids.get(key);
-    if (id == null) {
-      id = atoms.size();
-      ids.put(key, id);
-      atoms.add(atom);
+    deadline.check();
+    int hash = AtomHash.of(atom);
+    int slot = slotOf(atom, hash);
+    if (slots[slot] != EMPTY_SLOT) {
+      return slots[slot];
+    }
+    int id = atoms.size();
+    atoms.add(atom);
+    if (id == hashes.length) {
+      hashes = Arrays.copyOf(hashes, id * 2);
+    }
+    hashes[id] = hash;
+    slots[slot] = id;
+    if (2 * atoms.size() > slots.length) {
+      rehash();
     }
     return id;
   }
 
+  /** The deadline of the grounding this table belongs to. */
+  Deadline deadline() {
+    return deadline;
+  }
+
   int find(int[] atom) {
-    Integer id = ids.get(new Key(atom));
-    return id == null ? -1 : id;
+    return slots[slotOf(atom, AtomHash.of(atom))];
+  }
+
+  /** The slot holding the atom, or the free slot where it would go. */
+  private int slotOf(int[] atom, int hash) {
+    int mask = slots.length - 1;
+    int slot = hash & mask;
+    while (true) {
+      int id = slots[slot];
+      if (id == EMPTY_SLOT || (hashes[id] == hash && Arrays.equals(atoms.get(id), atom))) {
+        return slot;
+      }
+      slot = (slot + 1) & mask;
+    }
+  }
+
+  private void rehash() {
+    slots = emptySlots(slots.length * 2);
+    int mask = slots.length - 1;
+    for (int id = 0; id < atoms.size(); id++) {
+      int slot = hashes[id] & mask;
+      while (slots[slot] != EMPTY_SLOT) {
+        slot = (slot + 1) & mask;
+      }
+      slots[slot] = id;
+    }
+  }
+
+  private static int[] emptySlots(int size) {
+    int[] table = new int[size];
+    Arrays.fill(table, EMPTY_SLOT);
+    return table;
   }
 
   int[] atom(int id) {

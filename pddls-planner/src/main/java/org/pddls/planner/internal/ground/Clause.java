@@ -87,6 +87,6 @@ record Clause(int[] positive, int[] negative, List<NumericCondition> numeric) {
 
   @Override
   public int hashCode() {
-    return Arrays.hashCode(positive) * 31 + Arrays.hashCode(negative);
+    return AtomHash.of(positive) * 31 + AtomHash.of(negative);
   }
 }

@@ -23,11 +23,32 @@ final class GroundExploration {
   final BitSet deletableFacts = new BitSet();
 
   private final double[] initialValues;
+  private final List<ProtoAction> actions;
 
-  GroundExploration(List<ProtoAction> actions, BitSet initialFacts, double[] initialValues) {
+  // Units 0..A-1 are the actions (their preconditions), then one per effect (its condition, and its
+  // action reached). A unit is ready when its counter of unmet conditions drops to zero.
+  private final List<int[]> unitOwner = new ArrayList<>();
+  private int[] remaining;
+  private final List<IntList> factWatchers = new ArrayList<>();
+  private final List<IntList> variableWatchers = new ArrayList<>();
+  private final List<NumericCondition> watched = new ArrayList<>();
+  private final IntList watchedUnit = new IntList();
+  private IntList[] effectUnitsOf;
+
+  /** Explores: the reached facts, actions and effects are in the fields once this returns. */
+  static GroundExploration explore(List<ProtoAction> actions, BitSet initialFacts, double[] initialValues) {
+    GroundExploration exploration = new GroundExploration(actions, initialFacts, initialValues);
+    exploration.propagate(initialFacts);
+    return exploration;
+  }
+
+  /**
+   * Builds the units and their counters: a positive fact or a numeric condition that is false
+   * initially is one unmet condition, watched by the fact or by the variables the condition reads.
+   */
+  private GroundExploration(List<ProtoAction> actions, BitSet initialFacts, double[] initialValues) {
     this.initialValues = initialValues;
-    // Units: 0..A-1 actions, then one per effect.
-    List<int[]> unitOwner = new ArrayList<>();
+    this.actions = actions;
     List<Clause> unitCondition = new ArrayList<>();
     for (int a = 0; a < actions.size(); a++) {
       unitOwner.add(new int[] {a, -1});
@@ -42,12 +63,8 @@ final class GroundExploration {
       }
     }
     int units = unitOwner.size();
-    int[] remaining = new int[units];
-    List<IntList> factWatchers = new ArrayList<>();
-    List<IntList> variableWatchers = new ArrayList<>();
-    List<NumericCondition> watched = new ArrayList<>();
-    IntList watchedUnit = new IntList();
-    IntList[] effectUnitsOf = new IntList[actions.size()];
+    remaining = new int[units];
+    effectUnitsOf = new IntList[actions.size()];
     for (int u = 0; u < units; u++) {
       Clause c = unitCondition.get(u);
       int[] owner = unitOwner.get(u);
@@ -79,10 +96,18 @@ final class GroundExploration {
         }
       }
     }
+  }
+
+  /**
+   * Fires ready units until none is left: an action unit makes its effect units one condition closer,
+   * an effect unit reaches its adds and modifies its numeric variables, which make the units watching
+   * them closer in turn. Each unit fires at most once, each fact and variable is queued at most once.
+   */
+  private void propagate(BitSet initialFacts) {
     boolean[] watchDone = new boolean[watched.size()];
     reachedFacts.or(initialFacts);
     IntList readyUnits = new IntList();
-    for (int u = 0; u < units; u++) {
+    for (int u = 0; u < remaining.length; u++) {
       if (remaining[u] == 0) {
         readyUnits.add(u);
       }
@@ -94,37 +119,7 @@ final class GroundExploration {
     int nextVariable = 0;
     while (nextUnit < readyUnits.size() || nextFact < factQueue.size() || nextVariable < variableQueue.size()) {
       while (nextUnit < readyUnits.size()) {
-        int u = readyUnits.get(nextUnit++);
-        int[] owner = unitOwner.get(u);
-        if (owner[1] < 0) {
-          reachableActions.set(owner[0]);
-          IntList effectUnits = effectUnitsOf[owner[0]];
-          if (effectUnits != null) {
-            for (int i = 0; i < effectUnits.size(); i++) {
-              if (--remaining[effectUnits.get(i)] == 0) {
-                readyUnits.add(effectUnits.get(i));
-              }
-            }
-          }
-        } else {
-          firingEffects.get(owner[0]).set(owner[1]);
-          ProtoAction.Effect effect = actions.get(owner[0]).effects().get(owner[1]);
-          for (int f : effect.add()) {
-            if (!reachedFacts.get(f)) {
-              reachedFacts.set(f);
-              factQueue.add(f);
-            }
-          }
-          for (int f : effect.delete()) {
-            deletableFacts.set(f);
-          }
-          for (NumericEffect n : effect.numeric()) {
-            if (!modifiedVariables.get(n.variable())) {
-              modifiedVariables.set(n.variable());
-              variableQueue.add(n.variable());
-            }
-          }
-        }
+        fire(readyUnits.get(nextUnit++), readyUnits, factQueue, variableQueue);
       }
       while (nextFact < factQueue.size()) {
         int f = factQueue.get(nextFact++);
@@ -152,6 +147,39 @@ final class GroundExploration {
             }
           }
         }
+      }
+    }
+  }
+
+  private void fire(int u, IntList readyUnits, IntList factQueue, IntList variableQueue) {
+    int[] owner = unitOwner.get(u);
+    if (owner[1] < 0) {
+      reachableActions.set(owner[0]);
+      IntList effectUnits = effectUnitsOf[owner[0]];
+      if (effectUnits != null) {
+        for (int i = 0; i < effectUnits.size(); i++) {
+          if (--remaining[effectUnits.get(i)] == 0) {
+            readyUnits.add(effectUnits.get(i));
+          }
+        }
+      }
+      return;
+    }
+    firingEffects.get(owner[0]).set(owner[1]);
+    ProtoAction.Effect effect = actions.get(owner[0]).effects().get(owner[1]);
+    for (int f : effect.add()) {
+      if (!reachedFacts.get(f)) {
+        reachedFacts.set(f);
+        factQueue.add(f);
+      }
+    }
+    for (int f : effect.delete()) {
+      deletableFacts.set(f);
+    }
+    for (NumericEffect n : effect.numeric()) {
+      if (!modifiedVariables.get(n.variable())) {
+        modifiedVariables.set(n.variable());
+        variableQueue.add(n.variable());
       }
     }
   }

@@ -14,6 +14,7 @@ import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.Term;
 import org.pddls.planner.PlanningException;
+import org.pddls.planner.internal.Deadline;
 import org.pddls.planner.internal.task.GroundTask;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -32,16 +33,25 @@ public final class Grounder {
   private Grounder() {}
 
   public static Grounding ground(Domain domain, Problem problem) {
+    return ground(domain, problem, Deadline.none());
+  }
+
+  /**
+   * Grounds within a deadline.
+   *
+   * @throws Deadline.Exceeded when the deadline passes first
+   */
+  public static Grounding ground(Domain domain, Problem problem, Deadline deadline) {
     try {
-      return run(domain, problem);
-    } catch (PlanningException e) {
+      return run(domain, problem, deadline);
+    } catch (PlanningException | Deadline.Exceeded e) {
       throw e;
     } catch (RuntimeException e) {
       throw new PlanningException("grounding " + problem.name() + " failed: " + e, e);
     }
   }
 
-  private static Grounding run(Domain domain, Problem problem) {
+  private static Grounding run(Domain domain, Problem problem, Deadline deadline) {
     long start = System.nanoTime();
     FeatureGuard.check(domain, problem);
     Universe universe = new Universe(domain, problem);
@@ -53,7 +63,7 @@ public final class Grounder {
     Scope goalScope = new Scope(universe);
     SchemaFormula goal = new FormulaNormalizer(universe).normalize(problem.goal(), goalScope);
 
-    AtomTable atoms = new AtomTable();
+    AtomTable atoms = new AtomTable(deadline);
     NumericTable numbers = new NumericTable();
     readInit(problem, universe, atoms, numbers);
     int initialAtoms = atoms.size();
@@ -92,7 +102,7 @@ public final class Grounder {
     for (int v = 0; v < initialValues.length; v++) {
       initialValues[v] = numbers.initialOf(v);
     }
-    GroundExploration exploration = new GroundExploration(protos, initialFacts, initialValues);
+    GroundExploration exploration = GroundExploration.explore(protos, initialFacts, initialValues);
     List<String> unreachable = new GoalAnalysis(
         formulas, new FormulaText(universe, goalScope.slotNames()), goalScope.slotTypes(), exploration, initialFacts)
         .unreachable(goal);

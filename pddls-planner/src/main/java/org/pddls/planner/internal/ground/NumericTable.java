@@ -17,7 +17,7 @@ final class NumericTable {
 
     @Override
     public int hashCode() {
-      return Arrays.hashCode(term);
+      return AtomHash.of(term);
     }
   }
 

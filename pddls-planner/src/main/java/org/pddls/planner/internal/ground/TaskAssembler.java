@@ -86,6 +86,7 @@ final class TaskAssembler {
   GroundTask assemble(List<ProtoAction> protos, GroundFormula goal, boolean unitCost) {
     List<GroundAction> actions = new ArrayList<>();
     for (int a = exploration.reachableActions.nextSetBit(0); a >= 0; a = exploration.reachableActions.nextSetBit(a + 1)) {
+      atoms.deadline().check();
       ProtoAction p = protos.get(a);
       Condition pre = condition(p.precondition());
       if (pre == null) {

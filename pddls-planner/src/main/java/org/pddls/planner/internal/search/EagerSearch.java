@@ -12,12 +12,12 @@ import org.pddls.planner.PlanningResult.NoPlanReason;
 final class EagerSearch {
 
   private final SearchSpace space;
-  private final RelaxedHeuristic heuristic;
+  private final Evaluator heuristic;
   private final double weight;
   private double[] h = new double[1024];
   private int[] version = new int[1024];
 
-  EagerSearch(SearchSpace space, RelaxedHeuristic heuristic, double weight) {
+  EagerSearch(SearchSpace space, Evaluator heuristic, double weight) {
     this.space = space;
     this.heuristic = heuristic;
     this.weight = weight;
@@ -32,7 +32,7 @@ final class EagerSearch {
     double[] nextValues = space.newValues();
     int init = registry.insert(task.initialWords, task.initialValues);
     double h0 = evaluate(init, task.initialWords, task.initialValues);
-    if (h0 == RelaxedHeuristic.INFINITE) {
+    if (h0 == Evaluator.INFINITE) {
       return space.initialDeadEnd();
     }
     OpenList open = new OpenList();
@@ -67,12 +67,17 @@ final class EagerSearch {
         if (found >= 0) {
           successor = found;
           registry.setParent(successor, id, a, successorG);
-          if (evaluate(successor, next, nextValues) == RelaxedHeuristic.INFINITE) {
+          if (evaluate(successor, next, nextValues) == Evaluator.INFINITE) {
             continue;
+          }
+          // A large task evaluates thousands of successors per expansion: the limits hold within one.
+          NoPlanReason within = space.limitReached();
+          if (within != null) {
+            return space.limit(within);
           }
         } else {
           successor = -found - 1;
-          if (successor == init || h[successor] == RelaxedHeuristic.INFINITE
+          if (successor == init || h[successor] == Evaluator.INFINITE
               || !(successorG < registry.g(successor))) {
             continue;
           }
@@ -93,7 +98,7 @@ final class EagerSearch {
       version = Arrays.copyOf(version, grown);
     }
     double value = heuristic.evaluate(state, values);
-    space.evaluated++;
+    space.evaluated();
     h[id] = value;
     version[id] = 0;
     return value;

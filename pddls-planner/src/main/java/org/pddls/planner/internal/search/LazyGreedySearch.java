@@ -5,108 +5,172 @@ import org.pddls.planner.PlanningResult.NoPlanReason;
 /**
  * Lazy greedy best-first search with h_FF and helpful actions, as Fast Downward's lazy_greedy in
  * lama-first: a successor enters the open lists with its parent's h and is evaluated only when it is
- * taken out. Two open lists alternate, all successors and only the helpful ones; each time h reaches a
- * new minimum the helpful list gets 1000 turns ahead (boosting), which is what makes helpful actions
- * pay off on large tasks. No state is expanded twice, so an empty open list proves unsolvability.
+ * taken out. Two open lists alternate, all successors and only the preferred ones; each time h reaches
+ * a new minimum the preferred list gets {@value #BOOST} turns ahead (boosting), which is what makes
+ * helpful actions pay off on large tasks.
+ *
+ * <p>The loop has two steps: {@link #generateSuccessors} queues (parent, action) entries for the
+ * current state, and {@link #fetchNext} takes entries out until one yields a new, not dead-end state,
+ * which becomes current. Invariants between the steps:
+ * <ul>
+ *   <li>{@code state}/{@code values} hold the current state, registered as {@code current}, evaluated
+ *       once with h = {@code currentH} (finite), and the evaluator's preferred operators are its own;
+ *   <li>every entry in the open lists names a registered, expanded parent; entries are keyed by the
+ *       parent's h, so the lists need no re-evaluation;
+ *   <li>no state is expanded twice (the registry refuses duplicates before evaluation), so empty open
+ *       lists prove unsolvability;
+ *   <li>{@code best} is the least h evaluated so far.
+ * </ul>
  */
 final class LazyGreedySearch {
 
   private static final int BOOST = 1000;
 
   private final SearchSpace space;
-  private final RelaxedHeuristic heuristic;
+  private final Evaluator heuristic;
+  private final CompiledTask task;
+  private final StateRegistry registry;
+  private final BucketOpenList all = new BucketOpenList();
+  private final BucketOpenList preferred = new BucketOpenList();
+  private final IntList applicable = new IntList(256);
+  private long[] state;
+  private double[] values;
+  private long[] next;
+  private double[] nextValues;
+  private int current;
+  private double currentH;
+  private double best;
+  private int allPriority;
+  private int preferredPriority;
+  /** The answer, once the search has one. */
+  private SearchResult result;
 
-  LazyGreedySearch(SearchSpace space, RelaxedHeuristic heuristic) {
+  LazyGreedySearch(SearchSpace space, Evaluator heuristic) {
     this.space = space;
     this.heuristic = heuristic;
+    this.task = space.task;
+    this.registry = space.registry;
   }
 
   SearchResult run() {
-    CompiledTask task = space.task;
-    StateRegistry registry = space.registry;
-    long[] state = space.newState();
-    double[] values = space.newValues();
-    long[] next = space.newState();
-    double[] nextValues = space.newValues();
+    if (!start()) {
+      return result;
+    }
+    while (true) {
+      generateSuccessors();
+      if (!fetchNext()) {
+        return result;
+      }
+    }
+  }
+
+  /** Registers and evaluates the initial state; false when that already answers (goal or dead end). */
+  private boolean start() {
+    state = space.newState();
+    values = space.newValues();
+    next = space.newState();
+    nextValues = space.newValues();
     System.arraycopy(task.initialWords, 0, state, 0, state.length);
     System.arraycopy(task.initialValues, 0, values, 0, values.length);
-    int current = registry.insert(state, values);
+    current = registry.insert(state, values);
     if (task.isGoal(state, values)) {
-      return space.found(current);
+      result = space.found(current);
+      return false;
     }
-    double currentH = heuristic.evaluate(state, values);
-    space.evaluated++;
-    if (currentH == RelaxedHeuristic.INFINITE) {
-      return space.initialDeadEnd();
+    currentH = heuristic.evaluate(state, values);
+    space.evaluated();
+    if (currentH == Evaluator.INFINITE) {
+      result = space.initialDeadEnd();
+      return false;
     }
-    double best = currentH;
-    BucketOpenList all = new BucketOpenList();
-    BucketOpenList helpful = new BucketOpenList();
-    int allPriority = 0;
-    int helpfulPriority = 0;
-    IntList applicable = new IntList(256);
+    best = currentH;
+    return true;
+  }
+
+  /** Expands the current state: one entry per applicable action, keyed by the current h. */
+  private void generateSuccessors() {
+    space.expanded++;
+    space.generator.applicable(state, values, applicable);
+    long parentBits = (long) current << 32;
+    for (int i = 0; i < applicable.size(); i++) {
+      int a = applicable.get(i);
+      long entry = parentBits | a;
+      all.push(currentH, entry);
+      if (heuristic.isPreferred(a)) {
+        preferred.push(currentH, entry);
+      }
+      space.generated++;
+    }
+  }
+
+  /**
+   * Takes entries until one gives a new state that is neither a goal nor a dead end, and makes it the
+   * current state (true); false with {@link #result} set when the search ends (goal, limit, exhausted).
+   */
+  private boolean fetchNext() {
     while (true) {
-      space.expanded++;
-      space.generator.applicable(state, values, applicable);
-      long parentBits = (long) current << 32;
-      for (int i = 0; i < applicable.size(); i++) {
-        int a = applicable.get(i);
-        long entry = parentBits | a;
-        all.push(currentH, entry);
-        if (heuristic.isPreferred(a)) {
-          helpful.push(currentH, entry);
-        }
-        space.generated++;
+      NoPlanReason limit = space.limitReached();
+      if (limit != null) {
+        result = space.limit(limit);
+        return false;
       }
-      while (true) {
-        NoPlanReason limit = space.limitReached();
-        if (limit != null) {
-          return space.limit(limit);
-        }
-        BucketOpenList from;
-        if (helpful.isEmpty() && all.isEmpty()) {
-          return space.exhausted();
-        } else if (helpful.isEmpty() || (!all.isEmpty() && allPriority <= helpfulPriority)) {
-          from = all;
-          allPriority++;
-        } else {
-          from = helpful;
-          helpfulPriority++;
-        }
-        long entry = from.pop();
-        int parent = (int) (entry >>> 32);
-        int action = (int) entry;
-        registry.load(parent, state, values);
-        if (!space.transition.apply(action, state, values, next, nextValues)) {
-          continue;
-        }
-        int id = registry.insert(next, nextValues);
-        if (id < 0) {
-          continue;
-        }
-        registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
-        long[] swap = state;
-        state = next;
-        next = swap;
-        double[] swapValues = values;
-        values = nextValues;
-        nextValues = swapValues;
-        if (task.isGoal(state, values)) {
-          return space.found(id);
-        }
-        double h = heuristic.evaluate(state, values);
-        space.evaluated++;
-        if (h == RelaxedHeuristic.INFINITE) {
-          continue;
-        }
-        if (h < best) {
-          best = h;
-          helpfulPriority -= BOOST;
-        }
-        current = id;
-        currentH = h;
-        break;
+      BucketOpenList from = nextList();
+      if (from == null) {
+        result = space.exhausted();
+        return false;
       }
+      long entry = from.pop();
+      int parent = (int) (entry >>> 32);
+      int action = (int) entry;
+      registry.load(parent, state, values);
+      if (!space.transition.apply(action, state, values, next, nextValues)) {
+        continue;
+      }
+      int id = registry.insert(next, nextValues);
+      if (id < 0) {
+        continue;
+      }
+      registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
+      swapBuffers();
+      if (task.isGoal(state, values)) {
+        result = space.found(id);
+        return false;
+      }
+      double h = heuristic.evaluate(state, values);
+      space.evaluated();
+      if (h == Evaluator.INFINITE) {
+        continue;
+      }
+      if (h < best) {
+        best = h;
+        preferredPriority -= BOOST;
+      }
+      current = id;
+      currentH = h;
+      return true;
     }
+  }
+
+  /** The open list whose turn it is (the lower priority count, ties to all), null when both are empty. */
+  private BucketOpenList nextList() {
+    if (preferred.isEmpty() && all.isEmpty()) {
+      return null;
+    }
+    if (preferred.isEmpty() || (!all.isEmpty() && allPriority <= preferredPriority)) {
+      allPriority++;
+      return all;
+    }
+    preferredPriority++;
+    return preferred;
+  }
+
+  /** The successor just built in {@code next} becomes {@code state}; the old buffers are reused. */
+  private void swapBuffers() {
+    long[] swap = state;
+    state = next;
+    next = swap;
+    double[] swapValues = values;
+    values = nextValues;
+    nextValues = swapValues;
   }
 }

@@ -2,6 +2,7 @@ package org.pddls.planner.internal.search;
 
 import org.pddls.planner.PlannerSettings;
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.internal.Deadline;
 import org.pddls.planner.internal.task.GroundTask;
 
 /**
@@ -15,19 +16,22 @@ public final class Search {
   private Search() {}
 
   public static SearchResult run(GroundTask task, PlannerSettings settings) {
+    return run(task, settings, Deadline.after(settings.timeout()));
+  }
+
+  /** Searches until a plan, a proof, {@code deadline} or the state limit; the settings' timeout is not read. */
+  public static SearchResult run(GroundTask task, PlannerSettings settings, Deadline deadline) {
     CompiledTask compiled = new CompiledTask(task);
-    SearchSpace space = new SearchSpace(compiled, settings.timeout().toNanos(), settings.maxStates());
+    RelaxedTask relaxed = new RelaxedTask(compiled);
+    SearchSpace space = new SearchSpace(compiled, deadline, settings.maxStates());
     try {
       return switch (settings.search()) {
         // Greedy search counts actions, not their costs, as lama-first does: cost-sensitive h_FF
         // (cost + 1) lost barman-1 (timeout after 60 s, solved in 2 s counting actions), the well-known
         // LAMA 2011 finding. Plans still report their real cost; weighted A* and A* use the costs.
-        case GREEDY -> new LazyGreedySearch(space, new RelaxedHeuristic(compiled, RelaxedHeuristic.Kind.FF,
-            RelaxedHeuristic.CostType.ONE)).run();
-        case WEIGHTED_ASTAR -> new EagerSearch(space, new RelaxedHeuristic(compiled, RelaxedHeuristic.Kind.FF,
-            RelaxedHeuristic.CostType.NORMAL), settings.weight()).run();
-        case ASTAR -> new EagerSearch(space, new RelaxedHeuristic(compiled, RelaxedHeuristic.Kind.MAX,
-            RelaxedHeuristic.CostType.NORMAL), 1.0).run();
+        case GREEDY -> new LazyGreedySearch(space, new FfHeuristic(relaxed, CostType.ONE)).run();
+        case WEIGHTED_ASTAR -> new EagerSearch(space, new FfHeuristic(relaxed, CostType.NORMAL), settings.weight()).run();
+        case ASTAR -> new EagerSearch(space, new MaxHeuristic(relaxed, CostType.NORMAL), 1.0).run();
       };
     } catch (OutOfMemoryError e) {
       // The arenas grow by doubling; when the JVM cannot give the next block, the memory limit is

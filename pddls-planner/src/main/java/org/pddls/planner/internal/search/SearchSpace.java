@@ -1,6 +1,7 @@
 package org.pddls.planner.internal.search;
 
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.internal.Deadline;
 
 /**
  * What every search algorithm shares: the compiled task, the state registry, successor generation,
@@ -8,14 +9,17 @@ import org.pddls.planner.PlanningResult.NoPlanReason;
  */
 final class SearchSpace {
 
-  /** How many expansions pass between two looks at the clock (System.nanoTime is not free). */
+  /**
+   * How many limit checks pass between two looks at the clock (System.nanoTime is not free); an
+   * evaluation, which on large tasks takes far longer than a clock reading, makes the next check look.
+   */
   private static final int CLOCK_INTERVAL = 256;
 
   final CompiledTask task;
   final StateRegistry registry;
   final SuccessorGenerator generator;
   final Transition transition;
-  private final long deadline;
+  private final Deadline deadline;
   private final long maxStates;
   private int untilClock = CLOCK_INTERVAL;
 
@@ -23,13 +27,12 @@ final class SearchSpace {
   long evaluated;
   long generated;
 
-  SearchSpace(CompiledTask task, long timeoutNanos, long maxStates) {
+  SearchSpace(CompiledTask task, Deadline deadline, long maxStates) {
     this.task = task;
     this.registry = new StateRegistry(task.words, task.numericCount);
     this.generator = new SuccessorGenerator(task);
     this.transition = new Transition(task);
-    long now = System.nanoTime();
-    this.deadline = timeoutNanos > Long.MAX_VALUE - now ? Long.MAX_VALUE : now + timeoutNanos;
+    this.deadline = deadline;
     this.maxStates = maxStates;
   }
 
@@ -48,11 +51,17 @@ final class SearchSpace {
     }
     if (--untilClock <= 0) {
       untilClock = CLOCK_INTERVAL;
-      if (System.nanoTime() - deadline > 0) {
+      if (deadline.passed()) {
         return NoPlanReason.TIME_LIMIT;
       }
     }
     return null;
+  }
+
+  /** Counts an evaluation; the next {@link #limitReached} reads the clock. */
+  void evaluated() {
+    evaluated++;
+    untilClock = 1;
   }
 
   SearchResult.Found found(int goalState) {

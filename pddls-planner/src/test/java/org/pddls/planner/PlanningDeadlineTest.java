@@ -1,0 +1,47 @@
+package org.pddls.planner;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertInstanceOf;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.time.Duration;
+import org.junit.jupiter.api.Test;
+import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.parser.PddlParser;
+
+/** The embedded planner's timeout is one deadline for grounding and search together. */
+class PlanningDeadlineTest {
+
+  private static final PddlParser PARSER = PddlParser.create();
+
+  private static PlanningResult plan(int things, Duration timeout) {
+    return EmbeddedPlanner.create(PlannerSettings.builder().timeout(timeout).build()).plan(
+        PARSER.parseDomain(Stacking.DOMAIN, "stacking.pddl", ErrorHandler.silent()),
+        PARSER.parseProblem(Stacking.problem(things), "stacking.pddl", ErrorHandler.silent()));
+  }
+
+  @Test
+  void aTinyDeadlineStopsGroundingWithTheTimeLimit() {
+    long start = System.nanoTime();
+    PlanningResult.NoPlan none = assertInstanceOf(PlanningResult.NoPlan.class, plan(300, Duration.ofMillis(50)));
+    Duration took = Duration.ofNanos(System.nanoTime() - start);
+    assertEquals(PlanningResult.NoPlanReason.TIME_LIMIT, none.reason(), none.explanation());
+    assertTrue(none.explanation().contains("while grounding"), none.explanation());
+    // Generous: grounding this task whole takes many times longer on a loaded machine.
+    assertTrue(took.compareTo(Duration.ofSeconds(20)) < 0, "answered after " + took);
+  }
+
+  @Test
+  void aDeadlinePassedInTheSearchIsTheTimeLimitToo() {
+    // Grounds in well under the limit on any machine, and no greedy search stacks 60 things in it.
+    PlanningResult result = plan(60, Duration.ofSeconds(3));
+    if (result instanceof PlanningResult.NoPlan none) {
+      assertEquals(PlanningResult.NoPlanReason.TIME_LIMIT, none.reason(), none.explanation());
+    }
+  }
+
+  @Test
+  void aSmallStackingTaskIsStillSolved() {
+    assertInstanceOf(PlanningResult.Solved.class, plan(6, Duration.ofSeconds(30)));
+  }
+}

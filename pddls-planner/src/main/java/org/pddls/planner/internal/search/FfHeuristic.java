@@ -16,10 +16,10 @@ final class FfHeuristic extends AdditiveHeuristic {
 
   FfHeuristic(RelaxedTask relaxed, CostType costType) {
     super(relaxed, costType);
-    markStamp = new int[task.factCount];
+    markStamp = new int[relaxed.factCount];
     actionStamp = new int[task.actionCount];
     preferredStamp = new int[task.actionCount];
-    stack = new int[task.factCount + 1];
+    stack = new int[relaxed.factCount + 1];
   }
 
   @Override
@@ -33,7 +33,7 @@ final class FfHeuristic extends AdditiveHeuristic {
     int top = 0;
     double h = 0;
     for (int g : relaxed.goal) {
-      if (!CompiledTask.has(state, g) && markStamp[g] != s) {
+      if (!relaxed.holds(state, g) && markStamp[g] != s) {
         markStamp[g] = s;
         stack[top++] = g;
       }
@@ -49,7 +49,7 @@ final class FfHeuristic extends AdditiveHeuristic {
       boolean applicableNow = true;
       for (int i = relaxed.preStart[o], end = relaxed.preStart[o + 1]; i < end; i++) {
         int p = relaxed.pre[i];
-        if (!CompiledTask.has(state, p)) {
+        if (!relaxed.holds(state, p)) {
           applicableNow = false;
           if (markStamp[p] != s) {
             markStamp[p] = s;

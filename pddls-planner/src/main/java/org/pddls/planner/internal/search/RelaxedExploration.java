@@ -9,8 +9,8 @@ import java.util.Arrays;
  * sum ({@link #additive()}) or the maximum of its preconditions' costs. Subclasses say how the goal
  * facts' costs make the estimate.
  *
- * <p>Because the relaxation only ever makes more true, an unreachable positive goal fact proves a dead
- * end ({@link Evaluator#INFINITE}), so pruning such states keeps every search complete. All arrays are
+ * <p>Because the relaxation only ever makes more true, an unreachable goal fact (a positive one, or a
+ * negated one no operator can reach) proves a dead end ({@link Evaluator#INFINITE}), so pruning such states keeps every search complete. All arrays are
  * allocated once: an evaluation allocates nothing, and "stamps" (the evaluation's number) replace
  * clearing per-fact arrays. One instance serves one search thread.
  */
@@ -62,10 +62,10 @@ abstract class RelaxedExploration implements Evaluator {
     queue = new FactQueue(integral);
     unreached = new int[ops];
     opCost = new double[ops];
-    factCost = new double[task.factCount];
-    factStamp = new int[task.factCount];
-    closedStamp = new int[task.factCount];
-    supporter = new int[task.factCount];
+    factCost = new double[relaxed.factCount];
+    factStamp = new int[relaxed.factCount];
+    closedStamp = new int[relaxed.factCount];
+    supporter = new int[relaxed.factCount];
   }
 
   /** True: an operator costs the sum of its preconditions' costs (h_add); false: their maximum (h_max). */
@@ -91,7 +91,7 @@ abstract class RelaxedExploration implements Evaluator {
     }
     int goalsLeft = 0;
     for (int g : relaxed.goal) {
-      if (!CompiledTask.has(state, g)) {
+      if (!relaxed.holds(state, g)) {
         goalsLeft++;
       }
     }
@@ -122,12 +122,25 @@ abstract class RelaxedExploration implements Evaluator {
         supporter[f] = -1;
       }
     }
+    int base = task.factCount;
+    for (int k = 0; k < relaxed.negated.length; k++) {
+      if (!CompiledTask.has(state, relaxed.negated[k])) {
+        factStamp[base + k] = s;
+        factCost[base + k] = 0.0;
+        supporter[base + k] = -1;
+      }
+    }
     for (int w = 0; w < state.length; w++) {
       long bits = state[w];
       while (bits != 0) {
         int f = (w << 6) + Long.numberOfTrailingZeros(bits);
         bits &= bits - 1;
         reach(f, 0.0);
+      }
+    }
+    for (int k = 0; k < relaxed.negated.length; k++) {
+      if (!CompiledTask.has(state, relaxed.negated[k])) {
+        reach(base + k, 0.0);
       }
     }
     while (goalsLeft > 0 && !queue.isEmpty()) {

@@ -6,9 +6,11 @@ import java.util.Arrays;
  * The delete relaxation of a compiled task, built once per search and shared by every relaxed
  * evaluator ({@link AdditiveHeuristic}, {@link MaxHeuristic}, {@link FfHeuristic}). Each relaxed
  * operator is one action's unconditional adds or one conditional effect's adds, whose preconditions are
- * the action's positive precondition facts together with the effect's positive condition facts;
- * negative and numeric conditions count as true (optimistic). Operators without adds are left out:
- * they reach nothing.
+ * the action's precondition facts together with the effect's condition facts, as Fast Downward's
+ * translation makes them. A negative condition {@code (not p)} is a fact of its own, "not p", as the
+ * translator's negated atoms: true in a state where p is false, reached by the operators that delete
+ * p; it exists only for the atoms some condition or goal negates, which is where it matters. Numeric
+ * conditions count as true (optimistic). Operators that reach nothing are left out.
  *
  * <p>All in compressed rows: operator {@code o}'s preconditions are {@code pre[preStart[o] ..
  * preStart[o + 1])}, its adds {@code add[addStart[o] .. addStart[o + 1])}, and the operators that need
@@ -17,6 +19,11 @@ import java.util.Arrays;
 final class RelaxedTask {
 
   final CompiledTask task;
+  /** The task's facts, then the negated ones: relaxed fact {@code task.factCount + k} is "not negated[k]". */
+  final int factCount;
+  final int[] negated;
+  /** Per task fact, its negated relaxed fact, or -1 when no condition negates it. */
+  private final int[] negation;
   final int operatorCount;
   /** The action each operator relaxes. */
   final int[] action;
@@ -36,26 +43,41 @@ final class RelaxedTask {
 
   RelaxedTask(CompiledTask task) {
     this.task = task;
+    negation = new int[task.factCount];
+    java.util.Arrays.fill(negation, -1);
+    IntList negatedFacts = new IntList();
+    for (int a = 0; a < task.actionCount; a++) {
+      negate(task.preNegative[a], negatedFacts);
+      for (CompiledTask.WhenEffect effect : task.whenEffects[a]) {
+        negate(effect.conditionNegative(), negatedFacts);
+      }
+    }
+    negate(task.goalNegative, negatedFacts);
+    negated = negatedFacts.toArray();
+    factCount = task.factCount + negated.length;
     IntList actions = new IntList();
     IntList preStarts = new IntList();
     IntList pres = new IntList();
     IntList addStarts = new IntList();
     IntList adds = new IntList();
     for (int a = 0; a < task.actionCount; a++) {
-      if (task.add[a].length > 0) {
+      int[] pre = facts(task.prePositive[a], task.preNegative[a]);
+      int[] reached = reached(task.add[a], task.delete[a]);
+      if (reached.length > 0) {
         actions.add(a);
         preStarts.add(pres.size());
-        pres.addAll(task.prePositive[a]);
+        pres.addAll(pre);
         addStarts.add(adds.size());
-        adds.addAll(task.add[a]);
+        adds.addAll(reached);
       }
       for (CompiledTask.WhenEffect effect : task.whenEffects[a]) {
-        if (effect.add().length > 0) {
+        int[] effectReached = reached(effect.add(), effect.delete());
+        if (effectReached.length > 0) {
           actions.add(a);
           preStarts.add(pres.size());
-          pres.addAll(union(task.prePositive[a], effect.conditionPositive()));
+          pres.addAll(union(pre, facts(effect.conditionPositive(), effect.conditionNegative())));
           addStarts.add(adds.size());
-          adds.addAll(effect.add());
+          adds.addAll(effectReached);
         }
       }
     }
@@ -69,7 +91,7 @@ final class RelaxedTask {
     add = adds.toArray();
 
     IntList zero = new IntList();
-    int[] needCount = new int[task.factCount + 1];
+    int[] needCount = new int[factCount + 1];
     for (int o = 0; o < operatorCount; o++) {
       if (preStart[o] == preStart[o + 1]) {
         zero.add(o);
@@ -79,18 +101,18 @@ final class RelaxedTask {
       }
     }
     withoutPreconditions = zero.toArray();
-    for (int f = 0; f < task.factCount; f++) {
+    for (int f = 0; f < factCount; f++) {
       needCount[f + 1] += needCount[f];
     }
     needStart = needCount.clone();
-    needOps = new int[needStart[task.factCount]];
+    needOps = new int[needStart[factCount]];
     for (int o = 0; o < operatorCount; o++) {
       for (int i = preStart[o]; i < preStart[o + 1]; i++) {
         needOps[needCount[pre[i]]++] = o;
       }
     }
-    goal = task.goalPositive;
-    goalFact = new boolean[task.factCount];
+    goal = facts(task.goalPositive, task.goalNegative);
+    goalFact = new boolean[factCount];
     for (int g : goal) {
       goalFact[g] = true;
     }
@@ -100,6 +122,49 @@ final class RelaxedTask {
     }
   }
 
+
+  /** Whether relaxed fact {@code f} holds in the state: a task fact that is true, or a negated one that is false. */
+  boolean holds(long[] state, int f) {
+    return f < task.factCount ? CompiledTask.has(state, f) : !CompiledTask.has(state, negated[f - task.factCount]);
+  }
+
+  private void negate(int[] facts, IntList negatedFacts) {
+    for (int f : facts) {
+      if (negation[f] < 0) {
+        negation[f] = task.factCount + negatedFacts.size();
+        negatedFacts.add(f);
+      }
+    }
+  }
+
+  /** The positive facts and the negated facts of the negative ones, sorted. */
+  private int[] facts(int[] positive, int[] negative) {
+    if (negative.length == 0) {
+      return positive;
+    }
+    int[] negatedOnes = new int[negative.length];
+    for (int i = 0; i < negative.length; i++) {
+      negatedOnes[i] = negation[negative[i]];
+    }
+    Arrays.sort(negatedOnes);
+    return union(positive, negatedOnes);
+  }
+
+  /** What an effect reaches: its adds, and "not p" for each deleted p that some condition negates. */
+  private int[] reached(int[] add, int[] delete) {
+    IntList negatedOnes = new IntList();
+    for (int f : delete) {
+      if (negation[f] >= 0) {
+        negatedOnes.add(negation[f]);
+      }
+    }
+    if (negatedOnes.size() == 0) {
+      return add;
+    }
+    int[] sorted = negatedOnes.toArray();
+    Arrays.sort(sorted);
+    return union(add, sorted);
+  }
 
   private static int[] union(int[] a, int[] b) {
     // Both sorted: merge without duplicates.

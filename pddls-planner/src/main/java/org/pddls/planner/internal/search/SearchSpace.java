@@ -81,7 +81,7 @@ final class SearchSpace {
 
   SearchResult.Failed initialDeadEnd() {
     return failed(NoPlanReason.UNSOLVABLE,
-        "no sequence of actions reaches the goal, even ignoring delete effects, negative and numeric conditions");
+        "no sequence of actions reaches the goal, even ignoring delete effects and numeric conditions");
   }
 
   SearchResult.Failed exhausted() {

@@ -47,9 +47,15 @@ final class PlannerOptions {
       description = "Embedded planner, --search wastar: f = g + W*h (default: ${DEFAULT-VALUE}).")
   double weight;
 
-  @Option(names = "--max-states", paramLabel = "N", defaultValue = "5000000",
-      description = "Embedded planner: the most states it stores before giving up (default: ${DEFAULT-VALUE}).")
-  long maxStates;
+  @Option(names = "--max-states", paramLabel = "N",
+      description = "Embedded planner: the most states it stores before giving up (default: no limit;"
+          + " --max-memory bounds the search).")
+  Long maxStates;
+
+  @Option(names = "--max-memory", paramLabel = "SIZE", defaultValue = "75%",
+      description = "Embedded planner: the heap its search may fill before giving up, a share of the JVM's"
+          + " heap (N%) or a size (512m, 2g) (default: ${DEFAULT-VALUE}).")
+  String maxMemory;
 
   /** --search, with --optimal meaning astar; null (an error reported) when they disagree or are unknown. */
   private SearchAlgorithm algorithm(Reporter reporter) {
@@ -77,8 +83,14 @@ final class PlannerOptions {
       reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
       return null;
     }
-    if (maxStates < 1) {
+    if (maxStates != null && maxStates < 1) {
       reporter.error("--max-states", "bad-max-states", "--max-states must be positive", "");
+      return null;
+    }
+    long memory = MemorySize.bytes(maxMemory);
+    if (memory < 1) {
+      reporter.error("--max-memory", "bad-max-memory", "cannot read --max-memory '" + maxMemory + "'",
+          "a share of the heap from 1% to 100% (75%) or a size (512m, 2g)");
       return null;
     }
     Duration timeout = Duration.ofMillis(Math.max(1, Math.round(timeoutSeconds * 1000)));
@@ -104,7 +116,10 @@ final class PlannerOptions {
       return null;
     }
     PlannerRequest.Builder request = PlannerRequest.builder().timeout(timeout).optimal(optimal).path(plannerPath)
-        .maxStates(maxStates);
+        .maxMemory(memory);
+    if (maxStates != null) {
+      request.maxStates(maxStates);
+    }
     if (accepts(provider, PlannerOption.SEARCH)) {
       SearchAlgorithm algorithm = algorithm(reporter);
       if (algorithm == null) {

@@ -163,6 +163,8 @@ class PlanCommandTest {
     "--search greedy --optimal              | --optimal is --search astar",
     "--search wastar --weight 0.5           | the weight must be at least 1",
     "--planner enhsp --search astar         | --search is an option of the embedded planner",
+    "--max-memory lots                      | cannot read --max-memory 'lots'",
+    "--max-memory 150%                      | cannot read --max-memory '150%'",
   })
   void badOptionsAreBadInput(String options, String message) {
     CliRun r = plan("pegs-and-holes", options.trim().split(" "));

@@ -8,7 +8,7 @@ import java.util.Optional;
 /**
  * What a front end asks of a planner, whichever it is: the limits and the choices of
  * {@link PlannerOption}. Immutable; built by {@link #builder()}, defaults: 60 s, not optimal, the
- * planner's own program and search, weight 2, 5,000,000 states.
+ * planner's own program and search, weight 2, no state limit, 75% of the heap.
  *
  * @param timeout the wall-clock limit of one planning call (grounding included)
  * @param optimal whether plans must be optimal (cost)
@@ -18,9 +18,10 @@ import java.util.Optional;
  *     when optimal
  * @param weight the weight of weighted A*
  * @param maxStates the most states the embedded search stores
+ * @param maxMemory the heap in bytes the embedded search may fill
  */
 public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> path, Optional<String> command,
-    Optional<SearchAlgorithm> search, double weight, long maxStates) {
+    Optional<SearchAlgorithm> search, double weight, long maxStates, long maxMemory) {
 
   public PlannerRequest {
     Objects.requireNonNull(timeout, "timeout");
@@ -42,6 +43,7 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
     private SearchAlgorithm search;
     private double weight = PlannerSettings.DEFAULT.weight();
     private long maxStates = PlannerSettings.DEFAULT.maxStates();
+    private long maxMemory = PlannerSettings.DEFAULT.maxMemory();
 
     private Builder() {}
 
@@ -83,9 +85,14 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
       return this;
     }
 
+    public Builder maxMemory(long maxMemory) {
+      this.maxMemory = maxMemory;
+      return this;
+    }
+
     public PlannerRequest build() {
       return new PlannerRequest(timeout, optimal, Optional.ofNullable(path), Optional.ofNullable(command),
-          Optional.ofNullable(search), weight, maxStates);
+          Optional.ofNullable(search), weight, maxStates, maxMemory);
     }
   }
 }

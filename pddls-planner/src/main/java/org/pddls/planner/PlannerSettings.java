@@ -5,9 +5,15 @@ import java.util.Objects;
 
 /**
  * Typed settings of the embedded planner, built by {@link #builder()}; the defaults suit a robot's
- * control loop: greedy search, 60 s, at most 5 million stored states.
+ * control loop: greedy search, 60 s, the search's memory at most {@value #DEFAULT_MEMORY_SHARE} of the
+ * heap, no limit on the number of stored states.
  */
 public final class PlannerSettings {
+
+  /** The share of the JVM's maximum heap the search may fill by default. */
+  public static final double DEFAULT_MEMORY_SHARE = 0.75;
+  /** No limit on the number of stored states. */
+  public static final long UNLIMITED_STATES = Long.MAX_VALUE;
 
   public static final PlannerSettings DEFAULT = builder().build();
 
@@ -15,12 +21,14 @@ public final class PlannerSettings {
   private final double weight;
   private final Duration timeout;
   private final long maxStates;
+  private final long maxMemory;
 
   private PlannerSettings(Builder builder) {
     this.search = builder.search;
     this.weight = builder.weight;
     this.timeout = builder.timeout;
     this.maxStates = builder.maxStates;
+    this.maxMemory = builder.maxMemory;
   }
 
   public static Builder builder() {
@@ -40,20 +48,41 @@ public final class PlannerSettings {
     return timeout;
   }
 
-  /** The most states the search stores before it answers {@link PlanningResult.NoPlanReason#MEMORY_LIMIT}. */
+  /**
+   * The most states the search stores before it answers {@link PlanningResult.NoPlanReason#MEMORY_LIMIT};
+   * {@link #UNLIMITED_STATES} by default (the memory budget bounds the search).
+   */
   public long maxStates() {
     return maxStates;
   }
 
+  /**
+   * The heap in bytes the search may fill (live after garbage collection) before it answers
+   * {@link PlanningResult.NoPlanReason#MEMORY_LIMIT}; by default {@value #DEFAULT_MEMORY_SHARE} of the
+   * JVM's maximum heap.
+   */
+  public long maxMemory() {
+    return maxMemory;
+  }
+
   public Builder toBuilder() {
-    return new Builder().search(search).weight(weight).timeout(timeout).maxStates(maxStates);
+    return new Builder().search(search).weight(weight).timeout(timeout).maxStates(maxStates).maxMemory(maxMemory);
+  }
+
+  /** {@code share} of the JVM's maximum heap, in bytes. */
+  public static long heapShare(double share) {
+    if (!(share > 0 && share <= 1)) {
+      throw new IllegalArgumentException("the share of the heap must be in (0, 1], got " + share);
+    }
+    return (long) (Runtime.getRuntime().maxMemory() * share);
   }
 
   public static final class Builder {
     private SearchAlgorithm search = SearchAlgorithm.GREEDY;
     private double weight = 2.0;
     private Duration timeout = Duration.ofSeconds(60);
-    private long maxStates = 5_000_000;
+    private long maxStates = UNLIMITED_STATES;
+    private long maxMemory = heapShare(DEFAULT_MEMORY_SHARE);
 
     private Builder() {}
 
@@ -83,6 +112,14 @@ public final class PlannerSettings {
         throw new IllegalArgumentException("maxStates must be positive, got " + maxStates);
       }
       this.maxStates = maxStates;
+      return this;
+    }
+
+    public Builder maxMemory(long bytes) {
+      if (bytes < 1) {
+        throw new IllegalArgumentException("maxMemory must be positive, got " + bytes);
+      }
+      this.maxMemory = bytes;
       return this;
     }
 

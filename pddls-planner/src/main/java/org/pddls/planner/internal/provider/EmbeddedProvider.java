@@ -37,6 +37,6 @@ public final class EmbeddedProvider implements PlannerProvider {
     SearchAlgorithm search = request.search()
         .orElse(request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY);
     return EmbeddedPlanner.create(PlannerSettings.builder().search(search).weight(request.weight())
-        .timeout(request.timeout()).maxStates(request.maxStates()).build());
+        .timeout(request.timeout()).maxStates(request.maxStates()).maxMemory(request.maxMemory()).build());
   }
 }

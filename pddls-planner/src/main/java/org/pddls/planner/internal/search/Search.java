@@ -23,7 +23,7 @@ public final class Search {
   public static SearchResult run(GroundTask task, PlannerSettings settings, Deadline deadline) {
     CompiledTask compiled = new CompiledTask(task);
     RelaxedTask relaxed = new RelaxedTask(compiled);
-    SearchSpace space = new SearchSpace(compiled, deadline, settings.maxStates());
+    SearchSpace space = new SearchSpace(compiled, deadline, settings.maxStates(), settings.maxMemory());
     try {
       return switch (settings.search()) {
         // Greedy search counts actions, not their costs, as lama-first does: cost-sensitive h_FF

@@ -21,19 +21,23 @@ final class SearchSpace {
   final Transition transition;
   private final Deadline deadline;
   private final long maxStates;
+  private final MemoryBudget memory;
+  /** Whether the memory budget, not the state count, was the limit reached. */
+  private boolean memoryExceeded;
   private int untilClock = CLOCK_INTERVAL;
 
   long expanded;
   long evaluated;
   long generated;
 
-  SearchSpace(CompiledTask task, Deadline deadline, long maxStates) {
+  SearchSpace(CompiledTask task, Deadline deadline, long maxStates, long maxMemory) {
     this.task = task;
     this.registry = new StateRegistry(task.words, task.numericCount);
     this.generator = new SuccessorGenerator(task);
     this.transition = new Transition(task);
     this.deadline = deadline;
     this.maxStates = maxStates;
+    this.memory = new MemoryBudget(maxMemory);
   }
 
   long[] newState() {
@@ -53,6 +57,10 @@ final class SearchSpace {
       untilClock = CLOCK_INTERVAL;
       if (deadline.passed()) {
         return NoPlanReason.TIME_LIMIT;
+      }
+      if (memory.exceeded()) {
+        memoryExceeded = true;
+        return NoPlanReason.MEMORY_LIMIT;
       }
     }
     return null;
@@ -74,6 +82,10 @@ final class SearchSpace {
   }
 
   SearchResult.Failed limit(NoPlanReason reason) {
+    if (reason == NoPlanReason.MEMORY_LIMIT && memoryExceeded) {
+      return failed(reason, "the search filled its memory budget (" + (memory.bytes() >> 20) + " MB of heap) with "
+          + registry.size() + " states without reaching the goal");
+    }
     return failed(reason, reason == NoPlanReason.MEMORY_LIMIT
         ? "the search stored " + registry.size() + " states, more than the limit, without reaching the goal"
         : "the time limit passed after " + expanded + " expansions without reaching the goal");

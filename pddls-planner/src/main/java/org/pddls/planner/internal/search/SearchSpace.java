@@ -1,6 +1,7 @@
 package org.pddls.planner.internal.search;
 
 import org.pddls.planner.PlanningResult.NoPlanReason;
+import org.pddls.planner.internal.Deadline;
 
 /**
  * What every search algorithm shares: the compiled task, the state registry, successor generation,
@@ -8,29 +9,35 @@ import org.pddls.planner.PlanningResult.NoPlanReason;
  */
 final class SearchSpace {
 
-  /** How many expansions pass between two looks at the clock (System.nanoTime is not free). */
+  /**
+   * How many limit checks pass between two looks at the clock (System.nanoTime is not free); an
+   * evaluation, which on large tasks takes far longer than a clock reading, makes the next check look.
+   */
   private static final int CLOCK_INTERVAL = 256;
 
   final CompiledTask task;
   final StateRegistry registry;
   final SuccessorGenerator generator;
   final Transition transition;
-  private final long deadline;
+  private final Deadline deadline;
   private final long maxStates;
+  private final MemoryBudget memory;
+  /** Whether the memory budget, not the state count, was the limit reached. */
+  private boolean memoryExceeded;
   private int untilClock = CLOCK_INTERVAL;
 
   long expanded;
   long evaluated;
   long generated;
 
-  SearchSpace(CompiledTask task, long timeoutNanos, long maxStates) {
+  SearchSpace(CompiledTask task, Deadline deadline, long maxStates, long maxMemory) {
     this.task = task;
     this.registry = new StateRegistry(task.words, task.numericCount);
     this.generator = new SuccessorGenerator(task);
     this.transition = new Transition(task);
-    long now = System.nanoTime();
-    this.deadline = timeoutNanos > Long.MAX_VALUE - now ? Long.MAX_VALUE : now + timeoutNanos;
+    this.deadline = deadline;
     this.maxStates = maxStates;
+    this.memory = new MemoryBudget(maxMemory);
   }
 
   long[] newState() {
@@ -48,11 +55,21 @@ final class SearchSpace {
     }
     if (--untilClock <= 0) {
       untilClock = CLOCK_INTERVAL;
-      if (System.nanoTime() - deadline > 0) {
+      if (deadline.passed()) {
         return NoPlanReason.TIME_LIMIT;
+      }
+      if (memory.exceeded()) {
+        memoryExceeded = true;
+        return NoPlanReason.MEMORY_LIMIT;
       }
     }
     return null;
+  }
+
+  /** Counts an evaluation; the next {@link #limitReached} reads the clock. */
+  void evaluated() {
+    evaluated++;
+    untilClock = 1;
   }
 
   SearchResult.Found found(int goalState) {
@@ -65,6 +82,10 @@ final class SearchSpace {
   }
 
   SearchResult.Failed limit(NoPlanReason reason) {
+    if (reason == NoPlanReason.MEMORY_LIMIT && memoryExceeded) {
+      return failed(reason, "the search filled its memory budget (" + (memory.bytes() >> 20) + " MB of heap) with "
+          + registry.size() + " states without reaching the goal");
+    }
     return failed(reason, reason == NoPlanReason.MEMORY_LIMIT
         ? "the search stored " + registry.size() + " states, more than the limit, without reaching the goal"
         : "the time limit passed after " + expanded + " expansions without reaching the goal");
@@ -72,7 +93,7 @@ final class SearchSpace {
 
   SearchResult.Failed initialDeadEnd() {
     return failed(NoPlanReason.UNSOLVABLE,
-        "no sequence of actions reaches the goal, even ignoring delete effects, negative and numeric conditions");
+        "no sequence of actions reaches the goal, even ignoring delete effects and numeric conditions");
   }
 
   SearchResult.Failed exhausted() {

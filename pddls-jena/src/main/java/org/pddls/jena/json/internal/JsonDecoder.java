@@ -40,6 +40,7 @@ public final class JsonDecoder {
   }
 
   private PddlDocument document(JsonValue root) {
+    cx.root(root);
     JsonNode n = node(root, "a PDDL-JSON document");
     if (n == null) {
       return null;
@@ -66,9 +67,9 @@ public final class JsonDecoder {
   }
 
   private Domain domain(JsonNode n) {
-    Domain.Builder b = Domain.builder(Objects.requireNonNullElse(n.string(DOMAIN, true), ""));
+    Domain.Builder b = Domain.builder(Objects.requireNonNullElse(n.token(DOMAIN, true, Tokens.Kind.NAME), ""));
     b.span(n.span());
-    b.requirements(strings(n, REQUIREMENTS));
+    b.requirements(strings(n, REQUIREMENTS, Tokens.Kind.REQUIREMENT));
     b.context(context(n));
     b.types(list(n, TYPES, v -> typed(v, Kind.TYPE, TYPE_NAME, SUPERTYPE)));
     b.constants(list(n, CONSTANTS, v -> typed(v, Kind.CONSTANT, OBJECT, OF_TYPE)));
@@ -82,10 +83,10 @@ public final class JsonDecoder {
   private Problem problem(JsonNode n) {
     Problem.Builder b =
         Problem.builder(
-            Objects.requireNonNullElse(n.string(PROBLEM, true), ""),
-            Objects.requireNonNullElse(n.string(DOMAIN, true), ""));
+            Objects.requireNonNullElse(n.token(PROBLEM, true, Tokens.Kind.NAME), ""),
+            Objects.requireNonNullElse(n.token(DOMAIN, true, Tokens.Kind.NAME), ""));
     b.span(n.span());
-    b.requirements(strings(n, REQUIREMENTS));
+    b.requirements(strings(n, REQUIREMENTS, Tokens.Kind.REQUIREMENT));
     b.context(context(n));
     b.objects(list(n, OBJECTS, v -> typed(v, Kind.OBJECT, OBJECT, OF_TYPE)));
     b.init(list(n, INIT, this::init));
@@ -117,7 +118,7 @@ public final class JsonDecoder {
                 IriRef iri = iri(n, DOCUMENT);
                 e = iri == null ? null : new ContextReference(iri, n.span());
               } else if (kind == null || kind.equals(Kind.TERM_MAPPING)) {
-                String term = n.string(TERM, true);
+                String term = n.token(TERM, true, Tokens.Kind.TERM);
                 IriRef iri = iri(n, IRI);
                 e = term == null || iri == null ? null : new TermMapping(term, iri, n.span());
               } else {
@@ -131,7 +132,7 @@ public final class JsonDecoder {
   }
 
   private IriRef iri(JsonNode n, String key) {
-    String text = n.string(key, true);
+    String text = n.token(key, true, Tokens.Kind.IRI);
     String form = n.string(FORM, false);
     IriRef.Form f = IriRef.Form.BARE;
     if (form != null) {
@@ -151,7 +152,7 @@ public final class JsonDecoder {
       return null;
     }
     optionalKind(n, kind);
-    String name = n.string(nameKey, true);
+    String name = n.token(nameKey, true, nameKey.equals(VARIABLE) ? Tokens.Kind.VARIABLE : Tokens.Kind.NAME);
     Type type = optional(n, typeKey, this::type);
     n.finish();
     return name == null ? null : new TypedName(name, type, n.span());
@@ -163,14 +164,15 @@ public final class JsonDecoder {
 
   private Type type(JsonValue v) {
     if (v instanceof JsonString s) {
-      return new Type.Primitive(s.getString());
+      String name = cx.checked(s.getString(), v, cx.span(v), Tokens.Kind.NAME);
+      return name == null ? null : new Type.Primitive(name);
     }
     JsonNode n = node(v, "a type (a string, or a pddl:Either)");
     if (n == null) {
       return null;
     }
     optionalKind(n, Kind.EITHER);
-    List<String> members = strings(n, EITHER);
+    List<String> members = strings(n, EITHER, Tokens.Kind.NAME);
     n.finish();
     return new Type.Either(members);
   }
@@ -181,7 +183,7 @@ public final class JsonDecoder {
       return null;
     }
     optionalKind(n, Kind.PREDICATE);
-    String name = n.string(PREDICATE, true);
+    String name = n.token(PREDICATE, true, Tokens.Kind.NAME);
     List<TypedName> params = list(n, PARAMETERS, this::parameter);
     n.finish();
     return name == null ? null : new PredicateDeclaration(name, params, n.span());
@@ -193,7 +195,7 @@ public final class JsonDecoder {
       return null;
     }
     optionalKind(n, Kind.FUNCTION);
-    String name = n.string(FUNCTION, true);
+    String name = n.token(FUNCTION, true, Tokens.Kind.NAME);
     List<TypedName> params = list(n, PARAMETERS, this::parameter);
     Type type = optional(n, OF_TYPE, this::type);
     n.finish();
@@ -208,20 +210,20 @@ public final class JsonDecoder {
     String kind = requiredKind(n);
     Structure s = null;
     if (Kind.ACTION.equals(kind)) {
-      String name = n.string(ACTION, true);
+      String name = n.token(ACTION, true, Tokens.Kind.NAME);
       List<TypedName> params = list(n, PARAMETERS, this::parameter);
       Formula pre = optional(n, PRECONDITION, this::formula);
       Effect eff = optional(n, EFFECT, this::effect);
       s = name == null ? null : new Action(name, params, pre, eff, n.span());
     } else if (Kind.DURATIVE_ACTION.equals(kind)) {
-      String name = n.string(ACTION, true);
+      String name = n.token(ACTION, true, Tokens.Kind.NAME);
       List<TypedName> params = list(n, PARAMETERS, this::parameter);
       Formula duration = optional(n, DURATION, this::formula);
       Formula condition = optional(n, CONDITION, this::formula);
       Effect eff = optional(n, EFFECT, this::effect);
       s = name == null ? null : new DurativeAction(name, params, duration, condition, eff, n.span());
     } else if (Kind.DERIVED_PREDICATE.equals(kind)) {
-      String name = n.string(PREDICATE, true);
+      String name = n.token(PREDICATE, true, Tokens.Kind.NAME);
       List<TypedName> params = list(n, PARAMETERS, this::parameter);
       Formula body = optional(n, BODY, this::formula);
       s = name == null ? null : new DerivedPredicate(name, params, body, n.span());
@@ -261,13 +263,13 @@ public final class JsonDecoder {
               n.span());
       case Kind.COMPARISON ->
           new Comparison(
-              n.string(OPERATOR, true), optional(n, LEFT, this::expression), optional(n, RIGHT, this::expression),
+              n.token(OPERATOR, true, Tokens.Kind.OPERATOR), optional(n, LEFT, this::expression), optional(n, RIGHT, this::expression),
               n.span());
-      case Kind.PREFERENCE -> new Preference(n.string(PREFERENCE, false), optional(n, BODY, this::formula), n.span());
+      case Kind.PREFERENCE -> new Preference(n.token(PREFERENCE, false, Tokens.Kind.NAME), optional(n, BODY, this::formula), n.span());
       case Kind.TIMED -> new Timed(when(n), optional(n, BODY, this::formula), n.span());
       case Kind.MODAL ->
           new Modal(
-              n.string(OPERATOR, true),
+              n.token(OPERATOR, true, Tokens.Kind.OPERATOR),
               list(n, NUMBERS, v -> decimal(v, NUMBERS)),
               list(n, OPERANDS, this::formula),
               n.span());
@@ -280,7 +282,7 @@ public final class JsonDecoder {
   }
 
   private Atom atom(JsonNode n) {
-    String predicate = n.string(PREDICATE, true);
+    String predicate = n.token(PREDICATE, true, Tokens.Kind.NAME);
     List<Term> args = list(n, ARGUMENTS, this::term);
     return new Atom(Objects.requireNonNullElse(predicate, ""), args, n.span());
   }
@@ -339,7 +341,7 @@ public final class JsonDecoder {
         return new TimedEffect(when(n), optional(n, EFFECT, this::effect), n.span());
       default:
         String operator =
-            kind.equals(Kind.FLUENT_UPDATE) ? n.string(OPERATOR, true) : Vocabulary.updateOperatorOf(kind).orElse(null);
+            kind.equals(Kind.FLUENT_UPDATE) ? n.token(OPERATOR, true, Tokens.Kind.OPERATOR) : Vocabulary.updateOperatorOf(kind).orElse(null);
         if (operator == null && !kind.equals(Kind.FLUENT_UPDATE)) {
           unknownKind(n, kind, "an effect", "pddl:Atom, pddl:Delete, pddl:AndEffect, pddl:ForallEffect, pddl:When, "
               + "pddl:Assign, pddl:Increase, pddl:Decrease, pddl:ScaleUp, pddl:ScaleDown or pddl:TimedEffect");
@@ -373,7 +375,8 @@ public final class JsonDecoder {
 
   private Expression expression(JsonValue v) {
     if (v instanceof JsonString s) {
-      return new ObjectName(s.getString(), cx.span(v));
+      String name = cx.checked(s.getString(), v, cx.span(v), Tokens.Kind.NAME);
+      return name == null ? null : new ObjectName(name, cx.span(v));
     }
     JsonNode n = node(v, "a term or expression");
     if (n == null) {
@@ -395,16 +398,16 @@ public final class JsonDecoder {
   private Expression expression(JsonNode n, String kind) {
     switch (kind) {
       case Kind.VARIABLE:
-        String name = n.string(VARIABLE, true);
+        String name = n.token(VARIABLE, true, Tokens.Kind.VARIABLE);
         return name == null ? null : new Variable(name, n.span());
       case Kind.FUNCTION_TERM:
-        String f = n.string(FUNCTION, true);
+        String f = n.token(FUNCTION, true, Tokens.Kind.NAME);
         List<Term> args = list(n, ARGUMENTS, this::term);
         return f == null ? null : new FunctionTerm(f, args, n.span());
       case Kind.ARITHMETIC:
-        return new Arithmetic(n.string(OPERATOR, true), list(n, OPERANDS, this::numeric), n.span());
+        return new Arithmetic(n.token(OPERATOR, true, Tokens.Kind.OPERATOR), list(n, OPERANDS, this::numeric), n.span());
       case Kind.IS_VIOLATED:
-        return new IsViolated(n.string(PREFERENCE, true), n.span());
+        return new IsViolated(n.token(PREFERENCE, true, Tokens.Kind.NAME), n.span());
       default:
         SpecialValue.Kind special = Vocabulary.specialOf(kind).orElse(null);
         if (special != null) {
@@ -517,11 +520,14 @@ public final class JsonDecoder {
     return null;
   }
 
-  private List<String> strings(JsonNode n, String key) {
+  private List<String> strings(JsonNode n, String key, Tokens.Kind kind) {
     List<String> out = new ArrayList<>();
     for (JsonValue v : n.array(key)) {
       if (v instanceof JsonString s) {
-        out.add(s.getString());
+        String checked = cx.checked(s.getString(), v, n.span(), kind);
+        if (checked != null) {
+          out.add(checked);
+        }
       } else {
         cx.error(cx.span(v, n.span()), "json-wrong-shape", "the items of \"" + key + "\" must be strings",
             "write JSON strings");

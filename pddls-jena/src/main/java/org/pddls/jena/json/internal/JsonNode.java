@@ -61,6 +61,12 @@ final class JsonNode {
     return null;
   }
 
+  /** The string member checked as a token of the kind: null when absent (reported when required) or bad. */
+  String token(String key, boolean required, Tokens.Kind kind) {
+    String s = string(key, required);
+    return s == null ? null : cx.checked(s, object.get(key), span(), kind);
+  }
+
   /** The array member as a list (empty when absent); a non-array is reported. */
   List<JsonValue> array(String key) {
     JsonValue v = get(key);

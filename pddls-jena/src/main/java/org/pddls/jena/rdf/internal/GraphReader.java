@@ -21,6 +21,7 @@ import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.*;
 import org.pddls.jena.json.internal.Keys;
+import org.pddls.jena.json.internal.Tokens;
 
 /**
  * RDF graph to model: a direct walk over the vocabulary, from the one node typed {@code pddl:Domain} or
@@ -50,6 +51,26 @@ public final class GraphReader {
     handler.report(Diagnostic.error(span, code, message, hint));
   }
 
+  /**
+   * The string if it is a token of the kind, else null after an {@code rdf-bad-name} error naming the node
+   * and the property it was read from.
+   */
+  String checked(String s, RDFNode node, String property, Tokens.Kind kind) {
+    if (s == null || Tokens.isValid(kind, s)) {
+      return s;
+    }
+    error("rdf-bad-name", "the " + property + " " + Tokens.quote(s) + " of " + describe(node) + " is not "
+        + kind.description(), "PDDL text would not keep it as one token; rename it");
+    return null;
+  }
+
+  private static String describe(RDFNode node) {
+    if (node.isURIResource()) {
+      return "<" + node.asResource().getURI() + ">";
+    }
+    return node.isAnon() ? "the blank node _:" + node.asResource().getId().getLabelString() : node.toString();
+  }
+
   // ---- document
 
   private PddlDocument document() {
@@ -71,7 +92,7 @@ public final class GraphReader {
   private Domain domain(RdfNode n) {
     Domain.Builder b = Domain.builder(Objects.requireNonNullElse(n.symbol(p(DOMAIN), true), ""));
     b.span(span);
-    b.requirements(strings(n, REQUIREMENTS));
+    b.requirements(strings(n, REQUIREMENTS, Tokens.Kind.REQUIREMENT));
     b.context(context(n));
     b.types(list(n, TYPES, v -> typed(v, "a type declaration", TYPE_NAME, SUPERTYPE)));
     b.constants(list(n, CONSTANTS, v -> typed(v, "a constant declaration", OBJECT, OF_TYPE)));
@@ -88,7 +109,7 @@ public final class GraphReader {
             Objects.requireNonNullElse(n.symbol(p(PROBLEM), true), ""),
             Objects.requireNonNullElse(n.symbol(p(DOMAIN), true), ""));
     b.span(span);
-    b.requirements(strings(n, REQUIREMENTS));
+    b.requirements(strings(n, REQUIREMENTS, Tokens.Kind.REQUIREMENT));
     b.context(context(n));
     b.objects(list(n, OBJECTS, v -> typed(v, "an object declaration", OBJECT, OF_TYPE)));
     b.init(list(n, INIT, this::init));
@@ -115,7 +136,7 @@ public final class GraphReader {
             IriRef iri = iri(n, DOCUMENT);
             return iri == null ? null : new ContextReference(iri, span);
           }
-          String term = n.string(p(TERM), true);
+          String term = n.token(p(TERM), TERM, true, Tokens.Kind.TERM);
           IriRef iri = iri(n, IRI);
           return term == null || iri == null ? null : new TermMapping(term, iri, span);
         });
@@ -123,7 +144,7 @@ public final class GraphReader {
   }
 
   private IriRef iri(RdfNode n, String key) {
-    String text = n.string(p(key), true);
+    String text = n.token(p(key), key, true, Tokens.Kind.IRI);
     String form = n.string(p(FORM), false);
     IriRef.Form f = IriRef.Form.BARE;
     if (form != null) {
@@ -141,7 +162,7 @@ public final class GraphReader {
     if (n == null) {
       return null;
     }
-    String name = nameKey.equals(VARIABLE) ? n.string(p(nameKey), true) : n.symbol(p(nameKey), true);
+    String name = nameKey.equals(VARIABLE) ? n.token(p(nameKey), nameKey, true, Tokens.Kind.VARIABLE) : n.symbol(p(nameKey), true);
     Type type = optional(n, typeKey, this::type);
     return name == null ? null : new TypedName(name, type, span);
   }
@@ -242,14 +263,14 @@ public final class GraphReader {
         return new Quantified(kind.equals(Kind.EXISTS) ? Quantifier.EXISTS : Quantifier.FORALL,
             list(n, VARIABLES, this::parameter), optional(n, BODY, this::formula), span);
       case Kind.COMPARISON:
-        return new Comparison(n.string(p(OPERATOR), true), optional(n, LEFT, this::expression),
+        return new Comparison(n.token(p(OPERATOR), OPERATOR, true, Tokens.Kind.OPERATOR), optional(n, LEFT, this::expression),
             optional(n, RIGHT, this::expression), span);
       case Kind.PREFERENCE:
-        return new Preference(n.string(p(PREFERENCE), false), optional(n, BODY, this::formula), span);
+        return new Preference(n.token(p(PREFERENCE), PREFERENCE, false, Tokens.Kind.NAME), optional(n, BODY, this::formula), span);
       case Kind.TIMED:
         return new Timed(when(n), optional(n, BODY, this::formula), span);
       case Kind.MODAL:
-        return new Modal(n.string(p(OPERATOR), true), list(n, NUMBERS, this::decimal), list(n, OPERANDS, this::formula),
+        return new Modal(n.token(p(OPERATOR), OPERATOR, true, Tokens.Kind.OPERATOR), list(n, NUMBERS, this::decimal), list(n, OPERANDS, this::formula),
             span);
       default:
         unknown(kind, "a formula");
@@ -309,7 +330,7 @@ public final class GraphReader {
       case Kind.TIMED_EFFECT:
         return new TimedEffect(when(n), optional(n, EFFECT, this::effect), span);
       default:
-        String op = kind.equals(Kind.FLUENT_UPDATE) ? n.string(p(OPERATOR), true) : UPDATES.get(kind);
+        String op = kind.equals(Kind.FLUENT_UPDATE) ? n.token(p(OPERATOR), OPERATOR, true, Tokens.Kind.OPERATOR) : UPDATES.get(kind);
         if (op == null && !kind.equals(Kind.FLUENT_UPDATE)) {
           unknown(kind, "an effect");
           return null;
@@ -363,16 +384,16 @@ public final class GraphReader {
     }
     switch (kind) {
       case Kind.VARIABLE:
-        String name = n.string(p(VARIABLE), true);
+        String name = n.token(p(VARIABLE), VARIABLE, true, Tokens.Kind.VARIABLE);
         return name == null ? null : new Variable(name, span);
       case Kind.FUNCTION_TERM:
         String f = n.symbol(p(FUNCTION), true);
         List<Term> args = list(n, ARGUMENTS, this::term);
         return f == null ? null : new FunctionTerm(f, args, span);
       case Kind.ARITHMETIC:
-        return new Arithmetic(n.string(p(OPERATOR), true), list(n, OPERANDS, this::numeric), span);
+        return new Arithmetic(n.token(p(OPERATOR), OPERATOR, true, Tokens.Kind.OPERATOR), list(n, OPERANDS, this::numeric), span);
       case Kind.IS_VIOLATED:
-        return new IsViolated(n.string(p(PREFERENCE), true), span);
+        return new IsViolated(n.token(p(PREFERENCE), PREFERENCE, true, Tokens.Kind.NAME), span);
       default:
         for (SpecialValue.Kind k : SpecialValue.Kind.values()) {
           if (kind.equals(specialKind(k))) {
@@ -450,7 +471,7 @@ public final class GraphReader {
     }
     List<Statement> names = v.asResource().listProperties(NAME_P).toList();
     if (names.size() == 1 && names.get(0).getObject().isLiteral()) {
-      return names.get(0).getObject().asLiteral().getLexicalForm();
+      return checked(names.get(0).getObject().asLiteral().getLexicalForm(), v, NAME, Tokens.Kind.NAME);
     }
     error(names.isEmpty() ? "rdf-unnamed-symbol" : "rdf-ambiguous-symbol",
         names.isEmpty() ? "the symbol " + v + " has no pddl:name"
@@ -510,11 +531,14 @@ public final class GraphReader {
     return null;
   }
 
-  private List<String> strings(RdfNode n, String key) {
+  private List<String> strings(RdfNode n, String key, Tokens.Kind kind) {
     List<String> out = new ArrayList<>();
     for (RDFNode v : n.list(p(key))) {
       if (v.isLiteral()) {
-        out.add(v.asLiteral().getLexicalForm());
+        String s = checked(v.asLiteral().getLexicalForm(), n.resource, key, kind);
+        if (s != null) {
+          out.add(s);
+        }
       } else {
         error("rdf-wrong-shape", "the items of " + key + " must be literals", "");
       }

@@ -56,6 +56,11 @@ final class RdfNode {
     return null;
   }
 
+  /** The string checked as a token of the kind (see {@link GraphReader#checked}). */
+  String token(Property p, String key, boolean required, org.pddls.jena.json.internal.Tokens.Kind kind) {
+    return reader.checked(string(p, required), resource, key, kind);
+  }
+
   /** The PDDL name of the symbol the property points to. */
   String symbol(Property p, boolean required) {
     RDFNode v = get(p);

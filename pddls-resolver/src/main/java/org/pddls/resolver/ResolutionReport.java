@@ -1,9 +1,7 @@
 package org.pddls.resolver;
 
-import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.ArrayList;
-import java.util.IdentityHashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -12,6 +10,7 @@ import org.pddls.core.model.Atom;
 import org.pddls.core.model.FunctionTerm;
 import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.Term;
+import org.pddls.jena.json.JsonWriter;
 import org.pddls.reasoning.pipeline.Provenance;
 
 /**
@@ -125,205 +124,165 @@ public final class ResolutionReport {
    * @throws UncheckedIOException when {@code out} fails
    */
   public void writeJsonLd(Appendable out) {
-    try {
-      new Json(out).report(resolution);
-    } catch (IOException e) {
-      throw new UncheckedIOException(e);
-    }
+    JsonWriter w = JsonWriter.to(out, 2);
+    new Json(w).report(resolution);
+    w.finish();
   }
 
-  /** A hand-written JSON emitter: fixed key order and layout, nothing buffered beyond a 64 KB chunk. */
+  /** The report through the JSON writer: fixed key order; the document and its lists one member a line. */
   private static final class Json {
+    private final JsonWriter w;
+
+    Json(JsonWriter w) {
+      this.w = w;
+    }
+
+    void report(Resolution r) {
+      w.beginObject();
+      context();
+      w.key("@type").value("Resolution");
+      w.key("domain").value(r.domain().name());
+      w.key("problem").value(r.problem().name());
+      w.key("addedFacts").beginArray();
+      r.addedFacts().forEach(this::fact);
+      w.end();
+      w.key("filledTypes").beginArray();
+      r.filledTypes().forEach(this::filledType);
+      w.end();
+      w.key("unifications").beginArray();
+      r.unifications().forEach(this::unification);
+      w.end();
+      w.key("importedObjects");
+      strings(r.importedObjects());
+      w.end();
+    }
 
     /**
      * The {@code @context}: every term of the report, with how its values are read (IRIs as {@code @id},
      * sequences as {@code @list} so their order survives in RDF, names as plain strings).
      */
-    private static final String CONTEXT = """
-          "@context": {
-            "@version": 1.1,
-            "pddl": "uri:pddl#",
-            "pddls": "uri:pddls#",
-            "xsd": "http://www.w3.org/2001/XMLSchema#",
-            "Resolution": "pddls:Resolution",
-            "AddedFact": "pddls:AddedFact",
-            "FilledType": "pddls:FilledType",
-            "Unification": "pddls:Unification",
-            "Asserted": "pddls:Asserted",
-            "Inferred": "pddls:Inferred",
-            "Established": "pddls:Established",
-            "domain": "pddls:domainName",
-            "problem": "pddls:problemName",
-            "addedFacts": {"@id": "pddls:addedFact", "@container": "@list"},
-            "filledTypes": {"@id": "pddls:filledType", "@container": "@list"},
-            "unifications": {"@id": "pddls:unification", "@container": "@list"},
-            "importedObjects": {"@id": "pddls:importedObject", "@container": "@list"},
-            "fact": "pddls:fact",
-            "predicate": {"@id": "pddls:predicate", "@type": "@id"},
-            "arguments": {"@id": "pddls:arguments", "@type": "@id", "@container": "@list"},
-            "dynamic": {"@id": "pddls:dynamic", "@type": "xsd:boolean"},
-            "provenance": "pddls:provenance",
-            "assertedIn": {"@id": "pddls:assertedIn", "@container": "@list"},
-            "inferredBy": "pddls:inferredBy",
-            "establishedBy": "pddls:establishedBy",
-            "establishedFor": {"@id": "pddls:establishedFor", "@type": "@id"},
-            "round": {"@id": "pddls:round", "@type": "xsd:integer"},
-            "object": "pddls:objectName",
-            "objectIri": {"@id": "pddls:objectIri", "@type": "@id"},
-            "filledType": "pddls:typeName",
-            "typeIri": {"@id": "pddls:typeIri", "@type": "@id"},
-            "kind": "pddls:kind",
-            "unifiedAs": "pddls:unifiedAs",
-            "names": {"@id": "pddls:unifiedName", "@container": "@list"},
-            "iris": {"@id": "pddls:unifiedIri", "@type": "@id", "@container": "@list"},
-            "reason": "pddls:reason"
-          },
-        """;
-
-    // Lines go to a buffer handed to out in chunks: out is usually a Writer whose every append passes its
-    // charset encoder and lock (177,665 facts, 64 MB at the scaled pegs and holes, N = 1000).
-    private static final int CHUNK = 1 << 16;
-
-    private final Appendable out;
-    private final StringBuilder buffer = new StringBuilder(CHUNK + 1024);
-    // Facts of one rule share one provenance object: its text is made once.
-    private final Map<Provenance, String> provenanceText = new IdentityHashMap<>();
-
-    Json(Appendable out) {
-      this.out = out;
+    private void context() {
+      w.key("@context").beginObject();
+      w.key("@version").value(1.1);
+      term("pddl", PDDL);
+      term("pddls", PDDLS);
+      term("xsd", "http://www.w3.org/2001/XMLSchema#");
+      for (String kind : List.of("Resolution", "AddedFact", "FilledType", "Unification", "Asserted", "Inferred",
+          "Established")) {
+        term(kind, "pddls:" + kind);
+      }
+      term("domain", "pddls:domainName");
+      term("problem", "pddls:problemName");
+      term("addedFacts", "pddls:addedFact", null, "@list");
+      term("filledTypes", "pddls:filledType", null, "@list");
+      term("unifications", "pddls:unification", null, "@list");
+      term("importedObjects", "pddls:importedObject", null, "@list");
+      term("fact", "pddls:fact");
+      term("predicate", "pddls:predicate", "@id", null);
+      term("arguments", "pddls:arguments", "@id", "@list");
+      term("dynamic", "pddls:dynamic", "xsd:boolean", null);
+      term("provenance", "pddls:provenance");
+      term("assertedIn", "pddls:assertedIn", null, "@list");
+      term("inferredBy", "pddls:inferredBy");
+      term("establishedBy", "pddls:establishedBy");
+      term("establishedFor", "pddls:establishedFor", "@id", null);
+      term("round", "pddls:round", "xsd:integer", null);
+      term("object", "pddls:objectName");
+      term("objectIri", "pddls:objectIri", "@id", null);
+      term("filledType", "pddls:typeName");
+      term("typeIri", "pddls:typeIri", "@id", null);
+      term("kind", "pddls:kind");
+      term("unifiedAs", "pddls:unifiedAs");
+      term("names", "pddls:unifiedName", null, "@list");
+      term("iris", "pddls:unifiedIri", "@id", "@list");
+      term("reason", "pddls:reason");
+      w.end();
     }
 
-    void report(Resolution r) throws IOException {
-      buffer.append("{\n").append(CONTEXT);
-      buffer.append("  \"@type\": \"Resolution\",\n");
-      buffer.append("  \"domain\": ").append(string(r.domain().name())).append(",\n");
-      buffer.append("  \"problem\": ").append(string(r.problem().name())).append(",\n");
-      buffer.append("  \"addedFacts\": [");
-      for (int i = 0; i < r.addedFacts().size(); i++) {
-        buffer.append(i == 0 ? "\n    " : ",\n    ");
-        fact(r.addedFacts().get(i));
-        flushIfFull();
-      }
-      buffer.append(r.addedFacts().isEmpty() ? "],\n" : "\n  ],\n");
-      buffer.append("  \"filledTypes\": [");
-      for (int i = 0; i < r.filledTypes().size(); i++) {
-        buffer.append(i == 0 ? "\n    " : ",\n    ").append(filledType(r.filledTypes().get(i)));
-        flushIfFull();
-      }
-      buffer.append(r.filledTypes().isEmpty() ? "],\n" : "\n  ],\n");
-      buffer.append("  \"unifications\": [");
-      for (int i = 0; i < r.unifications().size(); i++) {
-        buffer.append(i == 0 ? "\n    " : ",\n    ").append(unification(r.unifications().get(i)));
-        flushIfFull();
-      }
-      buffer.append(r.unifications().isEmpty() ? "],\n" : "\n  ],\n");
-      buffer.append("  \"importedObjects\": ").append(strings(r.importedObjects())).append("\n}\n");
-      out.append(buffer);
-      buffer.setLength(0);
+    private void term(String term, String iri) {
+      w.key(term).value(iri);
     }
 
-    private void flushIfFull() throws IOException {
-      if (buffer.length() >= CHUNK) {
-        out.append(buffer);
-        buffer.setLength(0);
+    private void term(String term, String iri, String type, String container) {
+      w.key(term).beginInlineObject().key("@id").value(iri);
+      if (type != null) {
+        w.key("@type").value(type);
       }
+      if (container != null) {
+        w.key("@container").value(container);
+      }
+      w.end();
     }
 
     private void fact(AddedFact f) {
-      buffer.append("{\"@type\": \"AddedFact\", \"fact\": ");
-      string(buffer, factText(f.atom()));
-      buffer.append(", \"predicate\": ");
-      string(buffer, f.predicateIri());
-      buffer.append(", \"arguments\": [");
-      List<String> iris = f.argumentIris();
-      for (int i = 0; i < iris.size(); i++) {
-        if (i > 0) {
-          buffer.append(", ");
-        }
-        string(buffer, iris.get(i));
+      w.beginInlineObject();
+      w.key("@type").value("AddedFact");
+      w.key("fact").value(factText(f.atom()));
+      w.key("predicate").value(f.predicateIri());
+      w.key("arguments");
+      strings(f.argumentIris());
+      w.key("dynamic").value(f.dynamic());
+      w.key("provenance");
+      provenance(f.provenance());
+      w.end();
+    }
+
+    private void filledType(FilledType t) {
+      w.beginInlineObject();
+      w.key("@type").value("FilledType");
+      w.key("object").value(t.object());
+      if (t.objectIri() != null) {
+        w.key("objectIri").value(t.objectIri());
       }
-      buffer.append("], \"dynamic\": ").append(f.dynamic()).append(", \"provenance\": ")
-          .append(provenanceText.computeIfAbsent(f.provenance(), Json::provenance)).append('}');
+      w.key("filledType").value(t.type());
+      if (t.typeIri() != null) {
+        w.key("typeIri").value(t.typeIri());
+      }
+      w.key("provenance");
+      provenance(t.provenance());
+      w.end();
     }
 
-    private String filledType(FilledType t) {
-      return "{\"@type\": \"FilledType\", \"object\": " + string(t.object())
-          + optional("objectIri", t.objectIri())
-          + ", \"filledType\": " + string(t.type())
-          + optional("typeIri", t.typeIri())
-          + ", \"provenance\": " + provenance(t.provenance()) + "}";
+    private void unification(Unification u) {
+      w.beginInlineObject();
+      w.key("@type").value("Unification");
+      w.key("kind").value(u.kind());
+      w.key("unifiedAs").value(u.unifiedName());
+      w.key("names");
+      strings(u.names());
+      w.key("iris");
+      strings(u.iris());
+      w.key("reason").value(u.reason());
+      w.end();
     }
 
-    private static String unification(Unification u) {
-      return "{\"@type\": \"Unification\", \"kind\": " + string(u.kind())
-          + ", \"unifiedAs\": " + string(u.unifiedName())
-          + ", \"names\": " + strings(u.names())
-          + ", \"iris\": " + strings(u.iris())
-          + ", \"reason\": " + string(u.reason()) + "}";
-    }
-
-    private static String provenance(Provenance p) {
+    private void provenance(Provenance p) {
       if (p == null) {
-        return "null";
-      }
-      if (p instanceof Provenance.Established e) {
-        return "{\"@type\": \"Established\", \"establishedBy\": " + string(e.rule())
-            + ", \"establishedFor\": " + string(e.predicate()) + ", \"round\": " + e.round() + "}";
-      }
-      if (p instanceof Provenance.Inferred i) {
-        return "{\"@type\": \"Inferred\", \"inferredBy\": " + string(i.reasoner())
-            + ", \"round\": " + i.round() + "}";
-      }
-      return "{\"@type\": \"Asserted\", \"assertedIn\": "
-          + strings(((Provenance.Asserted) p).sources()) + "}";
-    }
-
-    private static String optional(String key, String value) {
-      return value == null ? "" : ", \"" + key + "\": " + string(value);
-    }
-
-    private static String strings(List<String> values) {
-      StringBuilder sb = new StringBuilder("[");
-      for (int i = 0; i < values.size(); i++) {
-        sb.append(i == 0 ? "" : ", ").append(string(values.get(i)));
-      }
-      return sb.append(']').toString();
-    }
-
-    /** A JSON string literal (RFC 8259 escapes; non-ASCII is written as is, the file is UTF-8); null as null. */
-    private static String string(String s) {
-      if (s == null) {
-        return "null";
-      }
-      StringBuilder sb = new StringBuilder(s.length() + 2);
-      string(sb, s);
-      return sb.toString();
-    }
-
-    private static void string(StringBuilder sb, String s) {
-      if (s == null) {
-        sb.append("null");
+        w.nullValue();
         return;
       }
-      sb.append('"');
-      for (int i = 0; i < s.length(); i++) {
-        char c = s.charAt(i);
-        switch (c) {
-          case '"' -> sb.append("\\\"");
-          case '\\' -> sb.append("\\\\");
-          case '\n' -> sb.append("\\n");
-          case '\r' -> sb.append("\\r");
-          case '\t' -> sb.append("\\t");
-          default -> {
-            if (c < 0x20) {
-              sb.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
-            } else {
-              sb.append(c);
-            }
-          }
-        }
+      w.beginInlineObject();
+      if (p instanceof Provenance.Established e) {
+        w.key("@type").value("Established");
+        w.key("establishedBy").value(e.rule());
+        w.key("establishedFor").value(e.predicate());
+        w.key("round").value(e.round());
+      } else if (p instanceof Provenance.Inferred i) {
+        w.key("@type").value("Inferred");
+        w.key("inferredBy").value(i.reasoner());
+        w.key("round").value(i.round());
+      } else {
+        w.key("@type").value("Asserted");
+        w.key("assertedIn");
+        strings(((Provenance.Asserted) p).sources());
       }
-      sb.append('"');
+      w.end();
+    }
+
+    private void strings(List<String> values) {
+      w.beginInlineArray();
+      values.forEach(w::value);
+      w.end();
     }
   }
 }

@@ -1,15 +1,12 @@
 package org.pddls.jena.json;
 
-import org.pddls.jena.json.internal.Jsons;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonValue;
-import jakarta.json.stream.JsonGenerator;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.Reader;
 import java.io.StringReader;
-import java.io.StringWriter;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.nio.charset.CharacterCodingException;
@@ -17,7 +14,6 @@ import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Map;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.diag.ErrorHandler;
@@ -89,15 +85,9 @@ public final class PddlJson {
 
   // ---- shared by the JSON-LD format
 
-  /** JSON text of a value, pretty or on one line, ending in a newline. */
+  /** JSON text of a value ({@link JsonWriter}), one member a line or all on one line, ending in a newline. */
   public static String toText(JsonValue value, boolean pretty) {
-    StringWriter w = new StringWriter();
-    Map<String, ?> config = pretty ? Map.of(JsonGenerator.PRETTY_PRINTING, true) : Map.of();
-    try (JsonGenerator g = Jsons.PROVIDER.createGeneratorFactory(config).createGenerator(w)) {
-      g.write(value);
-    }
-    String s = w.toString().strip();
-    return s + "\n";
+    return JsonWriter.toText(value, pretty, 4);
   }
 
   public static void writeText(String text, OutputStream out) {

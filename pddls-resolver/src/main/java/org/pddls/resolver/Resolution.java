@@ -1,6 +1,5 @@
 package org.pddls.resolver;
 
-import jakarta.json.JsonValue;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
@@ -35,7 +34,7 @@ public record Resolution(
   public Resolution(Domain domain, Problem problem, List<AddedFact> addedFacts, List<FilledType> filledTypes,
       List<Unification> unifications, List<String> importedObjects) {
     this(domain, problem, addedFacts, filledTypes, unifications, importedObjects,
-        LinkedNames.of(Map.of(), JsonValue.EMPTY_JSON_OBJECT));
+        LinkedNames.of(Map.of()));
   }
 
   /** The added facts of predicates no action changes (true throughout any plan). */

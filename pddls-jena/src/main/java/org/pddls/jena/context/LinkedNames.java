@@ -1,6 +1,5 @@
 package org.pddls.jena.context;
 
-import jakarta.json.JsonValue;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Locale;
@@ -19,17 +18,25 @@ public final class LinkedNames {
 
   private final Map<NameKey, String> bindings;
   private final Map<NameKey, String> folded;
-  private final JsonValue jsonLdContext;
+  private final String jsonLdContext;
 
-  private LinkedNames(Map<NameKey, String> bindings, JsonValue jsonLdContext) {
+  private LinkedNames(Map<NameKey, String> bindings, String jsonLdContext) {
     this.bindings = Collections.unmodifiableMap(new LinkedHashMap<>(bindings));
     Map<NameKey, String> f = new LinkedHashMap<>();
     bindings.forEach((k, v) -> f.putIfAbsent(fold(k), v));
     this.folded = Collections.unmodifiableMap(f);
-    this.jsonLdContext = jsonLdContext;
+    this.jsonLdContext = jsonLdContext == null ? "{}" : jsonLdContext;
   }
 
-  public static LinkedNames of(Map<NameKey, String> bindings, JsonValue jsonLdContext) {
+  /** Names bound in code, from no context. */
+  public static LinkedNames of(Map<NameKey, String> bindings) {
+    return new LinkedNames(bindings, null);
+  }
+
+  /**
+   * Names and the JSON-LD {@code @context} that gave them, as JSON text (null: no context, {@code {}}).
+   */
+  public static LinkedNames of(Map<NameKey, String> bindings, String jsonLdContext) {
     return new LinkedNames(bindings, jsonLdContext);
   }
 
@@ -49,9 +56,9 @@ public final class LinkedNames {
 
   /**
    * The JSON-LD {@code @context} value that gave these IRIs: for a problem {@code [domain, problem]}, with
-   * context references made absolute. Empty object when there is no context.
+   * context references made absolute, as JSON text on one line. {@code {}} when there is no context.
    */
-  public JsonValue jsonLdContext() {
+  public String jsonLdContext() {
     return jsonLdContext;
   }
 
@@ -63,7 +70,7 @@ public final class LinkedNames {
   @Override
   public boolean equals(Object o) {
     return o instanceof LinkedNames other && bindings.equals(other.bindings)
-        && java.util.Objects.equals(jsonLdContext, other.jsonLdContext);
+        && jsonLdContext.equals(other.jsonLdContext);
   }
 
   @Override

@@ -1,6 +1,5 @@
 package org.pddls.resolver.internal;
 
-import jakarta.json.JsonValue;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
@@ -105,7 +104,7 @@ public final class ResolutionRun {
     Problem renamed = problem.toBuilder().context(null).objects(objects).init(init)
         .goal(primary.formula(problem.goal())).constraints(primary.formula(problem.constraints()))
         .metric(primary.metric(problem.metric())).build();
-    LinkedNames names = LinkedNames.of(bindings, null);
+    LinkedNames names = LinkedNames.of(bindings);
 
     PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
     String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
@@ -136,7 +135,7 @@ public final class ResolutionRun {
     LOG.debug("resolution: names and merge {} ms, pipeline {} ms, facts/types/renaming {} ms",
         (reasoning - start) / 1_000_000, (reasoned - reasoning) / 1_000_000, (System.nanoTime() - reasoned) / 1_000_000);
     return new Resolution(outDomain, out, added, filled, unifications, imported,
-        LinkedNames.of(outputBindings(bindings, objectRenaming), JsonValue.EMPTY_JSON_OBJECT));
+        LinkedNames.of(outputBindings(bindings, objectRenaming)));
   }
 
   /**

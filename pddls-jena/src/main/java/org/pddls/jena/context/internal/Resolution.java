@@ -29,6 +29,7 @@ import org.pddls.jena.context.ContextSettings;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.NameKey;
 import org.pddls.jena.context.SymbolKind.Rule;
+import org.pddls.jena.json.PddlJson;
 
 /**
  * One resolution: checks the PDDLS contexts, loads their references, translates them to one JSON-LD
@@ -112,7 +113,7 @@ public final class Resolution {
       }
     }
     diagnostics.throwIfErrors();
-    return LinkedNames.of(bindings, jsonContext);
+    return LinkedNames.of(bindings, jsonContext == null ? null : PddlJson.toText(jsonContext, false).strip());
   }
 
   /** The context without the references that could not be loaded, so the rest can still be checked. */

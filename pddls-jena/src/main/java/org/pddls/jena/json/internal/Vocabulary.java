@@ -4,8 +4,11 @@ import java.util.Map;
 import java.util.Optional;
 import org.pddls.core.model.SpecialValue;
 
-/** The fixed correspondences between model enums/operators and PDDL-JSON kinds. */
-final class Vocabulary {
+/**
+ * The fixed correspondences between model enums/operators and PDDL-JSON kinds, for the encoder and both
+ * decoders (JSON and RDF).
+ */
+public final class Vocabulary {
   private Vocabulary() {}
 
   /** Fluent update operators as PDDL writes them, and their classes. */
@@ -24,12 +27,12 @@ final class Vocabulary {
           SpecialValue.Kind.CONTINUOUS_TIME, "pddl:ContinuousTime",
           SpecialValue.Kind.UNDEFINED, "pddl:Undefined");
 
-  static Optional<String> updateOperatorOf(String kind) {
+  public static Optional<String> updateOperatorOf(String kind) {
     return UPDATE_KINDS.entrySet().stream().filter(e -> e.getValue().equals(kind)).map(Map.Entry::getKey)
         .findFirst();
   }
 
-  static Optional<SpecialValue.Kind> specialOf(String kind) {
+  public static Optional<SpecialValue.Kind> specialOf(String kind) {
     return SPECIAL_KINDS.entrySet().stream().filter(e -> e.getValue().equals(kind)).map(Map.Entry::getKey)
         .findFirst();
   }

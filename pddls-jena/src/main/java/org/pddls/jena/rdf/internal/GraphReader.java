@@ -7,7 +7,6 @@ import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import java.util.function.Function;
@@ -22,6 +21,7 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.*;
 import org.pddls.jena.json.internal.Keys;
 import org.pddls.jena.json.internal.Tokens;
+import org.pddls.jena.json.internal.Vocabulary;
 
 /**
  * RDF graph to model: a direct walk over the vocabulary, from the one node typed {@code pddl:Domain} or
@@ -303,10 +303,6 @@ public final class GraphReader {
 
   // ---- effects
 
-  private static final Map<String, String> UPDATES =
-      Map.of("pddl:Assign", "assign", "pddl:Increase", "increase", "pddl:Decrease", "decrease",
-          "pddl:ScaleUp", "scale-up", "pddl:ScaleDown", "scale-down");
-
   private Effect effect(RDFNode v) {
     RdfNode n = node(v, "an effect");
     if (n == null) {
@@ -330,7 +326,9 @@ public final class GraphReader {
       case Kind.TIMED_EFFECT:
         return new TimedEffect(when(n), optional(n, EFFECT, this::effect), span);
       default:
-        String op = kind.equals(Kind.FLUENT_UPDATE) ? n.token(p(OPERATOR), OPERATOR, true, Tokens.Kind.OPERATOR) : UPDATES.get(kind);
+        String op = kind.equals(Kind.FLUENT_UPDATE)
+            ? n.token(p(OPERATOR), OPERATOR, true, Tokens.Kind.OPERATOR)
+            : Vocabulary.updateOperatorOf(kind).orElse(null);
         if (op == null && !kind.equals(Kind.FLUENT_UPDATE)) {
           unknown(kind, "an effect");
           return null;
@@ -395,23 +393,13 @@ public final class GraphReader {
       case Kind.IS_VIOLATED:
         return new IsViolated(n.token(p(PREFERENCE), PREFERENCE, true, Tokens.Kind.NAME), span);
       default:
-        for (SpecialValue.Kind k : SpecialValue.Kind.values()) {
-          if (kind.equals(specialKind(k))) {
-            return new SpecialValue(k, span);
-          }
+        SpecialValue.Kind special = Vocabulary.specialOf(kind).orElse(null);
+        if (special != null) {
+          return new SpecialValue(special, span);
         }
         unknown(kind, "a term or expression");
         return null;
     }
-  }
-
-  private static String specialKind(SpecialValue.Kind k) {
-    return switch (k) {
-      case TOTAL_TIME -> "pddl:TotalTime";
-      case DURATION -> "pddl:Duration";
-      case CONTINUOUS_TIME -> "pddl:ContinuousTime";
-      case UNDEFINED -> "pddl:Undefined";
-    };
   }
 
   // ---- problems

@@ -56,6 +56,7 @@
           <include>pddl.ttl</include>
           <include>pddls.ttl</include>
           <include>pddl-context.jsonld</include>
+          <include>plan-context.jsonld</include>
         </includes>
       </resource>
     </resources>

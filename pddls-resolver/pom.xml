@@ -44,6 +44,13 @@
       <artifactId>slf4j-simple</artifactId>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- The JSON-LD processors of the conformance test (Titanium, pyld, rdflib, jsonld.js). -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-jena</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
   <build>
     <plugins>

@@ -2,6 +2,7 @@ package org.pddls.cli;
 
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
@@ -10,7 +11,10 @@ import java.nio.file.Path;
 import org.pddls.core.io.DocumentFormat;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.parser.ParserSettings;
+import org.pddls.jena.rdf.JsonLdContextForm;
+import org.pddls.jena.rdf.PddlRdf;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -49,28 +53,42 @@ final class ConvertCommand extends CliCommand {
   @Option(names = {"-o", "--output"}, paramLabel = "OUT", description = "Output file (default: stdout).")
   Path output;
 
+  @Mixin JsonLdContextOption contextOption = new JsonLdContextOption();
+
   @Override
   protected int run(Reporter reporter) {
     Formats formats = Formats.load();
     DocumentFormat target = formats.writable(to);
+    JsonLdContextForm contextForm = contextOption.form(target.name().equals("jsonld"), reporter);
+    if (contextForm == null) {
+      return ExitCodes.BAD_INPUT;
+    }
     DocumentFormat source = formats.forInput(file, from);
     PddlDocument document =
         new InputFiles(formats, ParserSettings.DEFAULT).read(file, source, reporter);
+    DocumentWriter writer = contextForm == JsonLdContextForm.REFERENCE
+        ? out -> PddlRdf.create().writeJsonLd(document, contextForm, out)
+        : out -> target.write(document, out);
     if (output == null) {
       // Rendered in full before printing, so that a failure leaves no partial document on stdout.
       ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-      target.write(document, buffer);
+      writer.write(buffer);
       out().print(buffer.toString(StandardCharsets.UTF_8));
       return ExitCodes.OK;
     }
     try {
-      AtomicOutput.write(output, out -> target.write(document, out));
+      AtomicOutput.write(output, writer::write);
     } catch (IOException | UncheckedIOException e) {
       IOException cause = e instanceof UncheckedIOException u ? u.getCause() : (IOException) e;
       reporter.error(output.toString(), "cannot-write", "cannot write: " + describe(cause), "check the path");
       return ExitCodes.BAD_INPUT;
     }
     return ExitCodes.OK;
+  }
+
+  /** Writes the converted document. */
+  private interface DocumentWriter {
+    void write(OutputStream out);
   }
 
   private static String describe(IOException e) {

@@ -11,6 +11,7 @@ import org.pddls.core.plan.Plan;
 import org.pddls.core.plan.PlanText;
 import org.pddls.jena.plan.LinkedPlan;
 import org.pddls.jena.plan.PlanDocuments;
+import org.pddls.jena.rdf.JsonLdContextForm;
 import org.pddls.planner.Planner;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.PlanningResult;
@@ -66,6 +67,8 @@ final class PlanCommand extends CliCommand {
 
   @Mixin ProgressOption progressOption = new ProgressOption();
 
+  @Mixin JsonLdContextOption contextOption = new JsonLdContextOption();
+
   @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
   boolean quiet;
 
@@ -74,6 +77,10 @@ final class PlanCommand extends CliCommand {
     String chosenFormat = format.toLowerCase(Locale.ROOT);
     if (!List.of("text", "json", "jsonld").contains(chosenFormat)) {
       reporter.error("--format", "bad-format", "unknown format '" + format + "'", "use text, json or jsonld");
+      return ExitCodes.BAD_INPUT;
+    }
+    JsonLdContextForm contextForm = contextOption.form(chosenFormat.equals("jsonld"), reporter);
+    if (contextForm == null) {
       return ExitCodes.BAD_INPUT;
     }
     Progress progress = progressOption.progress("pddls plan", quiet, err());
@@ -115,7 +122,7 @@ final class PlanCommand extends CliCommand {
     progress.done();
     Plan plan = ((PlanningResult.Solved) result).plan();
     LinkedPlan linked = LinkedPlan.of(plan, task.names());
-    String text = render(linked, chosenFormat, task, chosen.name());
+    String text = render(linked, chosenFormat, contextForm, task, chosen.name());
     if (outFile == null) {
       out().print(text);
     } else {
@@ -133,7 +140,8 @@ final class PlanCommand extends CliCommand {
     return ExitCodes.OK;
   }
 
-  private static String render(LinkedPlan plan, String format, ResolutionInputs.Planned task, String planner) {
+  private static String render(LinkedPlan plan, String format, JsonLdContextForm contextForm,
+      ResolutionInputs.Planned task, String planner) {
     if (format.equals("text")) {
       return PlanText.write(plan.plan());
     }
@@ -143,7 +151,7 @@ final class PlanCommand extends CliCommand {
     if (format.equals("json")) {
       PlanDocuments.writeJson(plan, header, w);
     } else {
-      PlanDocuments.writeJsonLd(plan, header, w);
+      PlanDocuments.writeJsonLd(plan, header, contextForm, w);
     }
     return w.toString();
   }

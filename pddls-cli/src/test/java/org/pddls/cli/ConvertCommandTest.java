@@ -120,6 +120,37 @@ class ConvertCommandTest {
     CheckCommandTest.assertNoStackTrace(r);
   }
 
+  @Test
+  void jsonLdEmbedsItsContextUnlessTheReferenceFormIsAsked() {
+    String input = fixture("stacking/problem.pddls");
+    CliRun embedded = CliRun.run("convert", input, "--to", "jsonld");
+    assertEquals(0, embedded.exitCode(), embedded::toString);
+    assertFalse(embedded.out().contains("uri:pddls/pddl-context.jsonld"), embedded.out());
+    assertTrue(embedded.out().contains("\"book\": \"http://example.org/stacking#book\""), embedded.out());
+    CliRun reference = CliRun.run("convert", input, "--to", "jsonld", "--context", "reference");
+    assertEquals(0, reference.exitCode(), reference::toString);
+    assertTrue(reference.out().contains("\"uri:pddls/pddl-context.jsonld\""), reference.out());
+    CliRun wrongFormat = CliRun.run("convert", input, "--to", "turtle", "--context", "reference");
+    assertEquals(2, wrongFormat.exitCode(), wrongFormat::toString);
+    assertTrue(wrongFormat.err().contains("[bad-option]"), wrongFormat::toString);
+  }
+
+  @ParameterizedTest
+  @ValueSource(strings = {"json", "jsonld"})
+  void aJsonNameThatIsNoPddlNameIsRefusedAndNothingIsWritten(String format) throws IOException {
+    String json = CliRun.run("convert", fixture("stacking/problem.pddls"), "--to", format).out();
+    String evil = json.replaceFirst("\"pddl:object\": \"book\"",
+        "\"pddl:object\": \"book)\\\\n  (:init (evil))\\\\n  (:goal (and\"");
+    assertFalse(evil.equals(json), "the declaration was found");
+    Path input = Files.writeString(dir.resolve("evil." + format), evil);
+    Path out = dir.resolve("out.pddl");
+    CliRun r = CliRun.run("convert", input.toString(), "--to", "pddl", "-o", out.toString());
+    assertEquals(2, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("/pddl:objects/0/pddl:object") && r.err().contains("[json-bad-name]"), r::toString);
+    assertFalse(Files.exists(out), "nothing written");
+    CheckCommandTest.assertNoStackTrace(r);
+  }
+
   /** What the writer produced parses and checks again, with the other file of its scenario. */
   private void assertWrittenTextChecks(String scenarioFile, String text, String extension) throws IOException {
     String scenario = scenarioFile.substring(0, scenarioFile.indexOf('/'));

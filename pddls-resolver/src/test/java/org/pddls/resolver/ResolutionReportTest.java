@@ -3,10 +3,13 @@ package org.pddls.resolver;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.stream.Stream;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
@@ -19,6 +22,7 @@ import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFDataMgr;
 import org.apache.jena.riot.RDFParser;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.pddls.core.diag.ErrorHandler;
@@ -28,6 +32,7 @@ import org.pddls.core.model.InitElement;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.ParserSettings;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.jena.conformance.GraphConformance;
 import org.pddls.jena.context.ContextResolver;
 import org.pddls.reasoning.pipeline.Provenance;
 
@@ -103,6 +108,20 @@ class ResolutionReportTest {
     assertTrue(m.contains(null, m.createProperty(P, "dynamic"), m.createTypedLiteral(true)));
     assertTrue(m.contains(null, m.createProperty(P, "typeIri"), m.createResource("uri:cril/shapes#Hole")));
     assertTrue(m.contains(null, m.createProperty(P, "unifiedAs"), "insertable"));
+  }
+
+  /** Titanium, pyld, rdflib and jsonld.js read one graph from resolution.jsonld (absent ones are skipped). */
+  @Test
+  void jsonLdIsReadAlikeByEveryProcessor(@TempDir Path dir) throws java.io.IOException {
+    Map<Path, Model> expected = new LinkedHashMap<>();
+    for (boolean own : List.of(true, false)) {
+      Path file = dir.resolve("resolution-" + own + ".jsonld");
+      Files.writeString(file, ResolutionReport.of(pegs(own)).jsonLd());
+      expected.put(file, parse(Files.readString(file)));
+    }
+    GraphConformance.Result result = GraphConformance.check(expected, dir);
+    System.out.println(result.summary(expected.size() + " resolution reports"));
+    assertTrue(result.failures().isEmpty(), String.join("\n", result.failures()));
   }
 
   @Test

@@ -3,13 +3,17 @@ package org.pddls.jena.plan;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonObjectBuilder;
+import jakarta.json.JsonValue;
 import java.io.IOException;
+import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.util.Optional;
 import org.pddls.core.plan.PlanStep;
 import org.pddls.jena.json.PddlJson;
 import org.pddls.jena.json.internal.Jsons;
+import org.pddls.jena.rdf.JsonLdContextForm;
+import org.pddls.jena.rdf.PddlVocabulary;
 
 /**
  * A {@link LinkedPlan} as JSON, and as JSON-LD: the same document plus an {@code @context} that maps its
@@ -26,17 +30,29 @@ public final class PlanDocuments {
   public record Header(String domain, String problem, String planner) {}
 
   public static void writeJson(LinkedPlan plan, Header header, Writer out) {
-    write(document(plan, header, false), out);
+    write(document(plan, header, null), out);
   }
 
+  /** The plan as JSON-LD with its context embedded, which every JSON-LD processor reads alike. */
   public static void writeJsonLd(LinkedPlan plan, Header header, Writer out) {
-    write(document(plan, header, true), out);
+    writeJsonLd(plan, header, JsonLdContextForm.EMBEDDED, out);
   }
 
-  static JsonObject document(LinkedPlan plan, Header header, boolean linked) {
+  /**
+   * The plan as JSON-LD; {@link JsonLdContextForm#REFERENCE} names the context by its IRI
+   * ({@link PddlVocabulary#PLAN_CONTEXT_IRI}) instead of embedding it.
+   */
+  public static void writeJsonLd(LinkedPlan plan, Header header, JsonLdContextForm form, Writer out) {
+    JsonValue context = form == JsonLdContextForm.REFERENCE
+        ? Jsons.PROVIDER.createValue(PddlVocabulary.PLAN_CONTEXT_IRI)
+        : CONTEXT;
+    write(document(plan, header, context), out);
+  }
+
+  static JsonObject document(LinkedPlan plan, Header header, JsonValue context) {
     JsonObjectBuilder doc = Jsons.PROVIDER.createObjectBuilder();
-    if (linked) {
-      doc.add("@context", context());
+    if (context != null) {
+      doc.add("@context", context);
     }
     doc.add("@type", "pddls:Plan")
         .add("domain", header.domain())
@@ -74,26 +90,18 @@ public final class PlanDocuments {
     return a;
   }
 
-  private static JsonObject context() {
-    return Jsons.PROVIDER.createObjectBuilder()
-        .add("pddls", "uri:pddls#")
-        .add("domain", "pddls:domainName")
-        .add("problem", "pddls:problemName")
-        .add("planner", "pddls:planner")
-        .add("length", "pddls:planLength")
-        .add("cost", "pddls:planCost")
-        .add("steps", container("pddls:step"))
-        .add("index", "pddls:stepIndex")
-        .add("action", "pddls:actionName")
-        .add("actionIri", Jsons.PROVIDER.createObjectBuilder().add("@id", "pddls:action").add("@type", "@id"))
-        .add("arguments", container("pddls:argument"))
-        .add("name", "pddls:objectName")
-        .add("iri", Jsons.PROVIDER.createObjectBuilder().add("@id", "pddls:objectIri").add("@type", "@id"))
-        .build();
-  }
+  /** The plan context, {@code ontologies/plan-context.jsonld}: one copy, served and embedded alike. */
+  private static final JsonObject CONTEXT = readContext();
 
-  private static JsonObjectBuilder container(String id) {
-    return Jsons.PROVIDER.createObjectBuilder().add("@id", id).add("@container", "@list");
+  private static JsonObject readContext() {
+    try (InputStream in = PlanDocuments.class.getResourceAsStream(PddlVocabulary.PLAN_CONTEXT_RESOURCE)) {
+      if (in == null) {
+        throw new IllegalStateException("missing class path resource " + PddlVocabulary.PLAN_CONTEXT_RESOURCE);
+      }
+      return Jsons.PROVIDER.createReader(in).readObject().getJsonObject("@context");
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
+    }
   }
 
   private static void write(JsonObject document, Writer out) {

@@ -19,7 +19,10 @@ import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.jena.json.PddlJson;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.model.SourceSpan;
 import org.pddls.jena.rdf.internal.ClasspathContextLoader;
+import org.pddls.jena.rdf.internal.EmbeddedJsonLd;
 import org.pddls.jena.rdf.internal.GraphReader;
 import org.pddls.jena.rdf.internal.JsonLdDocuments;
 import org.pddls.jena.rdf.internal.RiotDiagnostics;
@@ -45,18 +48,50 @@ public final class PddlRdf {
     return new PddlRdf(settings);
   }
 
-  /** The PDDL-JSON-LD document. */
+  /** The PDDL-JSON-LD document with its context embedded ({@link JsonLdContextForm#EMBEDDED}). */
   public JsonObject toJsonLd(PddlDocument document) {
-    return JsonLdDocuments.of(document);
+    return toJsonLd(document, JsonLdContextForm.EMBEDDED);
+  }
+
+  /**
+   * The PDDL-JSON-LD document with its context in the given form. Both give the graph {@link #toRdf}
+   * gives.
+   *
+   * @throws PddlRdfException ({@code context-unavailable}) when the context is to be embedded and a context
+   *     document it references cannot be loaded
+   */
+  public JsonObject toJsonLd(PddlDocument document, JsonLdContextForm form) {
+    if (form == JsonLdContextForm.REFERENCE) {
+      return JsonLdDocuments.of(document);
+    }
+    try {
+      return EmbeddedJsonLd.of(document, jsonLdOptions());
+    } catch (EmbeddedJsonLd.ExpansionException e) {
+      DiagnosticCollector collector = collector(ErrorHandler.silent());
+      collector.report(Diagnostic.error(SourceSpan.at(document.span().file(), 0, 0), "context-unavailable",
+          "cannot embed the JSON-LD context: " + e.getMessage(),
+          "give the context documents it references (a catalog), or write the reference form (--context reference)"));
+      collector.throwIfErrors();
+      throw new IllegalStateException("unreachable: an error was reported");
+    }
   }
 
   public String toJsonLdText(PddlDocument document) {
-    return PddlJson.toText(toJsonLd(document), true);
+    return toJsonLdText(document, JsonLdContextForm.EMBEDDED);
   }
 
-  /** The RDF graph of a document: its JSON-LD, expanded by the JSON-LD processor. */
+  public String toJsonLdText(PddlDocument document, JsonLdContextForm form) {
+    return PddlJson.toText(toJsonLd(document, form), true);
+  }
+
+  /** Writes the PDDL-JSON-LD text of the document (UTF-8) with its context in the given form. */
+  public void writeJsonLd(PddlDocument document, JsonLdContextForm form, OutputStream out) {
+    PddlJson.writeText(toJsonLdText(document, form), out);
+  }
+
+  /** The RDF graph of a document: its JSON-LD (reference form), expanded by the JSON-LD processor. */
   public Model toRdf(PddlDocument document) {
-    return jsonLdToRdf(PddlJson.toText(toJsonLd(document), false), "<document>", ErrorHandler.silent());
+    return jsonLdToRdf(PddlJson.toText(JsonLdDocuments.of(document), false), "<document>", ErrorHandler.silent());
   }
 
   /** JSON-LD text to RDF; syntax and JSON-LD errors go to the handler and end in a {@link PddlRdfException}. */
@@ -119,11 +154,14 @@ public final class PddlRdf {
   }
 
   private Context jsonLdContext() {
-    // Not new JsonLdOptions(): that initialises Titanium's default loader and its https client (~0.5 s).
-    JsonLdOptions options = new JsonLdOptions(new ClasspathContextLoader(settings.contextLoader()));
     Context context = new Context();
-    context.set(LangJSONLD11.JSONLD_OPTIONS, options);
+    context.set(LangJSONLD11.JSONLD_OPTIONS, jsonLdOptions());
     return context;
+  }
+
+  private JsonLdOptions jsonLdOptions() {
+    // Not new JsonLdOptions(): that initialises Titanium's default loader and its https client.
+    return new JsonLdOptions(new ClasspathContextLoader(settings.contextLoader()));
   }
 
   private DiagnosticCollector collector(ErrorHandler handler) {

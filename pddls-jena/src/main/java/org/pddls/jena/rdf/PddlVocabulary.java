@@ -23,6 +23,14 @@ public final class PddlVocabulary {
   public static final String CONTEXT_IRI = "uri:pddls/pddl-context.jsonld";
 
   public static final String CONTEXT_RESOURCE = "/org/pddls/jena/rdf/vocab/pddl-context.jsonld";
+
+  /**
+   * The IRI by which plans as JSON-LD in the reference form name their context (served from the class path
+   * like {@link #CONTEXT_IRI}, from {@link #PLAN_CONTEXT_RESOURCE}).
+   */
+  public static final String PLAN_CONTEXT_IRI = "uri:pddls/plan-context.jsonld";
+
+  public static final String PLAN_CONTEXT_RESOURCE = "/org/pddls/jena/rdf/vocab/plan-context.jsonld";
   public static final String PDDL_ONTOLOGY_RESOURCE = "/org/pddls/jena/rdf/vocab/pddl.ttl";
   public static final String PDDLS_ONTOLOGY_RESOURCE = "/org/pddls/jena/rdf/vocab/pddls.ttl";
 

@@ -17,6 +17,7 @@ import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.pddls.jena.rdf.JsonLdContextForm;
 import org.pddls.jena.rdf.PddlRdf;
 
 /** The JSON Schema (draft 2020-12) describes what the encoder writes, JSON and JSON-LD, and rejects what it must. */
@@ -38,6 +39,8 @@ class PddlJsonSchemaTest {
       var d = Examples.parse(f);
       assertEquals(List.of(), validate(PddlJson.create().toJson(d)), "PDDL-JSON");
       assertEquals(List.of(), validate(PddlRdf.create().toJsonLdText(d)), "PDDL-JSON-LD");
+      assertEquals(List.of(), validate(PddlRdf.create().toJsonLdText(d, JsonLdContextForm.REFERENCE)),
+          "PDDL-JSON-LD, reference form");
     }));
   }
 

@@ -19,16 +19,23 @@ import org.pddls.jena.rdf.PddlVocabulary;
 public final class ClasspathContextLoader implements DocumentLoader {
   private final DocumentLoader delegate;
   private final Document vocabulary;
+  private Document plan;
 
   public ClasspathContextLoader(DocumentLoader delegate) {
     this.delegate = delegate;
-    this.vocabulary = load();
+    this.vocabulary = load(PddlVocabulary.CONTEXT_RESOURCE);
   }
 
   @Override
   public Document loadDocument(URI url, DocumentLoaderOptions options) throws JsonLdError {
     if (PddlVocabulary.CONTEXT_IRI.equals(url.toString())) {
       return vocabulary;
+    }
+    if (PddlVocabulary.PLAN_CONTEXT_IRI.equals(url.toString())) {
+      if (plan == null) {
+        plan = load(PddlVocabulary.PLAN_CONTEXT_RESOURCE);
+      }
+      return plan;
     }
     if (delegate == null) {
       throw new JsonLdError(JsonLdErrorCode.LOADING_REMOTE_CONTEXT_FAILED,
@@ -37,14 +44,14 @@ public final class ClasspathContextLoader implements DocumentLoader {
     return delegate.loadDocument(url, options);
   }
 
-  private static Document load() {
-    try (InputStream in = ClasspathContextLoader.class.getResourceAsStream(PddlVocabulary.CONTEXT_RESOURCE)) {
+  private static Document load(String resource) {
+    try (InputStream in = ClasspathContextLoader.class.getResourceAsStream(resource)) {
       if (in == null) {
-        throw new IllegalStateException("missing class path resource " + PddlVocabulary.CONTEXT_RESOURCE);
+        throw new IllegalStateException("missing class path resource " + resource);
       }
       return JsonDocument.of(in);
     } catch (IOException | JsonLdError e) {
-      throw new IllegalStateException("cannot read " + PddlVocabulary.CONTEXT_RESOURCE, e);
+      throw new IllegalStateException("cannot read " + resource, e);
     }
   }
 }

@@ -3,6 +3,7 @@ package org.pddls.jena.rdf.internal;
 import org.pddls.jena.json.internal.Jsons;
 import static org.pddls.jena.json.internal.Keys.*;
 
+import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonObjectBuilder;
@@ -32,16 +33,21 @@ public final class JsonLdDocuments {
 
   public static JsonObject of(PddlDocument document) {
     JsonObject json = JsonEncoder.encode(document);
-    JsonArrayBuilder context = Jsons.PROVIDER.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext());
-    if (document.context() != null) {
-      context.add(JsonLdContexts.toJsonLd(document.context()));
-    }
     SymbolTables symbols = SymbolTables.of(json);
-    JsonObjectBuilder b = Jsons.PROVIDER.createObjectBuilder().add(CONTEXT, context);
+    JsonObjectBuilder b = Jsons.PROVIDER.createObjectBuilder().add(CONTEXT, context(document));
     json.forEach(b::add);
     b.add(INSTANCE_SYMBOLS, table(symbols.instance));
     b.add(VOCABULARY_SYMBOLS, table(symbols.vocabulary));
     return b.build();
+  }
+
+  /** The {@code @context} of the reference form. */
+  static JsonArray context(PddlDocument document) {
+    JsonArrayBuilder context = Jsons.PROVIDER.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext());
+    if (document.context() != null) {
+      context.add(JsonLdContexts.toJsonLd(document.context()));
+    }
+    return context.build();
   }
 
   private static JsonObject localContext() {

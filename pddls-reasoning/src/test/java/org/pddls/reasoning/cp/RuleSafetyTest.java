@@ -47,6 +47,11 @@ class RuleSafetyTest {
       SELECT ?x ?y WHERE { SERVICE <http://example.org/sparql> { ?x ?q ?y } }    | 2 | cp-service-refused | SERVICE <http://example.org/sparql>
       SELECT ?x ?y WHERE { ?x ?q ?y FILTER EXISTS { SERVICE <urn:s> { ?x ?q ?y } } } | 2 | cp-service-refused | SERVICE
       SELECT ?x ?y WHERE { ?x ?q ?y FILTER (<http://jena.apache.org/ARQ/jsFunction#f>(?x)) } | 2 | cp-script-refused | script function
+      SELECT ?x ?y WHERE { ?x ?q ?y FILTER (<java:org.apache.jena.sparql.function.library.sha1sum>(?x)) } | 2 | cp-java-refused | <java:org.apache.jena.sparql.function.library.sha1sum>
+      PREFIX j: <java:org.apache.jena.sparql.function.library.> SELECT ?x ?y WHERE { ?x ?q ?y BIND (j:sha1sum(?x) AS ?h) } | 2 | cp-java-refused | java: extension functions
+      SELECT ?x ?y WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.listMember> ?y } | 2 | cp-java-refused | listMember
+      SELECT ?x ?y WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.listMember>/<urn:ex:near> ?y } | 2 | cp-java-refused | listMember
+      SELECT ?x ?y WHERE { ?x ?q ?y FILTER NOT EXISTS { ?x <java:Evil> ?y } } | 2 | cp-java-refused | java:Evil
       SELECT ?x ?y WHERE { ?x ?q ?y                                              | 2 | cp-sparql-syntax   | line 1, column
       SELECT ?x WHERE { ?x ?q ?y }                                               | 2 | cp-arity           | SELECT of 1 variable, but the predicate has 2 arguments
       SELECT * WHERE { ?x ?q ?y }                                                | 2 | cp-arity           | SELECT *
@@ -60,6 +65,28 @@ class RuleSafetyTest {
     assertEquals(code, d.code(), d::format);
     assertTrue(d.message().contains(message), d::format);
     assertTrue(d.message().contains("<urn:ex:p>"), "names the predicate: " + d.format());
+  }
+
+  /** TopBraid runs a shape's SPARQL itself: a java: IRI anywhere in the shape refuses the rule before. */
+  @ParameterizedTest(name = "SHACL: {0}")
+  @CsvSource(delimiter = '|', textBlock = """
+      sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x FILTER (<java:org.apache.jena.sparql.function.library.sha1sum>(?x) != '') }"
+      sh:prefixes ex:javaPrefixes ; sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x BIND (j:sha1sum(?x) AS ?h) }"
+      """)
+  void shaclSparqlRefusesJavaFunctions(String rule) {
+    Graph data = TestKnowledge.turtle("""
+        @prefix sh: <http://www.w3.org/ns/shacl#> .
+        @prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+        @prefix ex: <urn:ex:> .
+        ex:a a ex:Thing ; ex:near ex:b .
+        ex:p <uri:pddls#establishedWith> ex:Shape .
+        ex:javaPrefixes sh:declare [ sh:prefix "j" ;
+            sh:namespace "java:org.apache.jena.sparql.function.library."^^xsd:anyURI ] .
+        ex:Shape a sh:NodeShape ; sh:targetClass ex:Thing ; sh:rule [ a sh:SPARQLRule ; RULE ] .
+        """.replace("RULE", rule));
+    CpException e = assertThrows(CpException.class, () -> ConditionalPredicates.create()
+        .evaluate(data, List.of(PredicateSignature.of("urn:ex:p", 2)), ErrorHandler.silent()));
+    assertEquals("cp-java-refused", e.errors().get(0).code(), e::getMessage);
   }
 
   @Test

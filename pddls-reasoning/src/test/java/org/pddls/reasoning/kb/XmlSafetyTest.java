@@ -6,11 +6,13 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
 import java.io.IOException;
+import java.nio.charset.Charset;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.EnumSource;
 import org.pddls.core.diag.ErrorHandler;
 
@@ -27,6 +29,33 @@ class XmlSafetyTest {
     Path secret = Files.writeString(dir.resolve("secret.txt"), SECRET);
     String doctype = "<!DOCTYPE r [<!ENTITY xxe SYSTEM \"" + secret.toUri() + "\">]>\n";
     Path file = Files.writeString(dir.resolve("xxe." + format.extensions().get(0)), document(format, doctype, "&xxe;"));
+    KnowledgeException e = assertThrows(KnowledgeException.class, () -> load(file));
+    assertEquals("xml-unsafe", e.errors().get(0).code());
+    assertFalse(e.getMessage().contains(SECRET));
+  }
+
+  /** The same refusal whatever the encoding: the guard reads the text the XML parser would read. */
+  @ParameterizedTest(name = "{0} in {1}, byte order mark {2}: refused")
+  @CsvSource({
+      "RDF_XML, UTF-8, false", "RDF_XML, UTF-8, true", "RDF_XML, UTF-16LE, true", "RDF_XML, UTF-16LE, false",
+      "RDF_XML, UTF-16BE, true", "RDF_XML, UTF-16BE, false", "RDF_XML, IBM037, false",
+      "OWL_XML, UTF-16LE, true", "OWL_XML, UTF-16BE, false", "OWL_XML, IBM037, false"})
+  void externalEntityIsRefusedInEveryEncoding(KnowledgeFormat format, String encoding, boolean bom)
+      throws IOException {
+    Path secret = Files.writeString(dir.resolve("secret.txt"), SECRET);
+    String doctype = "<!DOCTYPE r [<!ENTITY xxe SYSTEM \"" + secret.toUri() + "\">]>\n";
+    String text = document(format, doctype, "&xxe;")
+        .replace("<?xml version=\"1.0\"?>", "<?xml version=\"1.0\" encoding=\"" + encoding + "\"?>");
+    byte[] body = text.getBytes(Charset.forName(encoding));
+    byte[] mark = !bom ? new byte[0] : switch (encoding) {
+      case "UTF-8" -> new byte[] {(byte) 0xEF, (byte) 0xBB, (byte) 0xBF};
+      case "UTF-16LE" -> new byte[] {(byte) 0xFF, (byte) 0xFE};
+      default -> new byte[] {(byte) 0xFE, (byte) 0xFF};
+    };
+    byte[] content = new byte[mark.length + body.length];
+    System.arraycopy(mark, 0, content, 0, mark.length);
+    System.arraycopy(body, 0, content, mark.length, body.length);
+    Path file = Files.write(dir.resolve("xxe-" + encoding + bom + "." + format.extensions().get(0)), content);
     KnowledgeException e = assertThrows(KnowledgeException.class, () -> load(file));
     assertEquals("xml-unsafe", e.errors().get(0).code());
     assertFalse(e.getMessage().contains(SECRET));

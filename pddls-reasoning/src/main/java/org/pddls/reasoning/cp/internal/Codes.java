@@ -9,6 +9,7 @@ final class Codes {
   static final String FORM_REFUSED = "cp-form-refused";
   static final String SERVICE_REFUSED = "cp-service-refused";
   static final String SCRIPT_REFUSED = "cp-script-refused";
+  static final String JAVA_REFUSED = "cp-java-refused";
   static final String ARITY = "cp-arity";
   static final String TIMEOUT = "cp-timeout";
   static final String RESULT_CAP = "cp-result-cap";

@@ -95,6 +95,13 @@ public final class RuleEvaluation {
           "rules run over the local knowledge base only");
       return List.of();
     }
+    String java = ShapeClosure.firstJavaReference(closure);
+    if (java != null) {
+      reporter.error(Codes.JAVA_REFUSED,
+          rule.describe() + " refers to " + java + ": java: extension functions load classes by name and are"
+              + " refused", "use the SPARQL 1.1 built-in functions");
+      return List.of();
+    }
     if (ShapeClosure.hasRules(closure, shape)) {
       if (signature.hasArity() && signature.arity() != 2) {
         reporter.error(Codes.ARITY,

@@ -5,6 +5,7 @@ import java.util.Deque;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.GraphMemFactory;
@@ -24,6 +25,7 @@ final class ShapeClosure {
       SH + "not", SH + "qualifiedValueShape", SH + "prefixes", SH + "sparql", SH + "declare",
       "http://www.w3.org/1999/02/22-rdf-syntax-ns#first", "http://www.w3.org/1999/02/22-rdf-syntax-ns#rest");
   private static final Pattern SERVICE = Pattern.compile("(?i)\\bSERVICE\\b");
+  private static final Pattern JAVA = Pattern.compile("(?i)(?:^|[<\"'\\s])java:");
   private static final Set<String> QUERY_PROPERTIES =
       Set.of(SH + "construct", SH + "select", SH + "ask");
 
@@ -61,6 +63,24 @@ final class ShapeClosure {
           .toList()) {
         if (t.getObject().isLiteral() && SERVICE.matcher(t.getObject().getLiteralLexicalForm()).find()) {
           return t.getObject().getLiteralLexicalForm();
+        }
+      }
+    }
+    return null;
+  }
+
+  /**
+   * A {@code java:} IRI anywhere in the shape (a query's text, an {@code sh:declare} namespace, a node), or
+   * null: ARQ loads the class such a function or property function names. Textual and conservative, like
+   * {@link #firstServiceQuery}, since TopBraid expands the prefixes itself.
+   */
+  static String firstJavaReference(Graph closure) {
+    for (Triple t : closure.find().toList()) {
+      for (Node n : List.of(t.getPredicate(), t.getObject())) {
+        String text = n.isURI() ? n.getURI() : n.isLiteral() ? n.getLiteralLexicalForm() : "";
+        Matcher m = JAVA.matcher(text);
+        if (m.find()) {
+          return text.substring(m.start(), Math.min(text.length(), m.start() + 80)).replace('\n', ' ');
         }
       }
     }

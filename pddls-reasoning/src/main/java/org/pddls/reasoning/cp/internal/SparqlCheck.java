@@ -13,7 +13,11 @@ import org.apache.jena.query.Syntax;
 import org.apache.jena.sparql.algebra.Algebra;
 import org.apache.jena.sparql.algebra.Op;
 import org.apache.jena.sparql.algebra.OpVisitorBase;
+import org.apache.jena.sparql.algebra.op.OpBGP;
+import org.apache.jena.sparql.algebra.op.OpPath;
 import org.apache.jena.sparql.algebra.op.OpService;
+import org.apache.jena.sparql.algebra.op.OpTriple;
+import org.apache.jena.sparql.path.P_Link;
 import org.apache.jena.sparql.algebra.walker.Walker;
 import org.apache.jena.sparql.expr.E_Function;
 import org.apache.jena.sparql.expr.ExprFunctionN;
@@ -25,8 +29,8 @@ import org.apache.jena.sparql.syntax.ElementWalker;
 import org.apache.jena.update.UpdateFactory;
 
 /**
- * Parses a rule's SPARQL text and refuses what a rule must not do: update, describe, call remote services or
- * script functions. Nothing is executed here; an UPDATE is only parsed, to say what it is.
+ * Parses a rule's SPARQL text and refuses what a rule must not do: update, describe, call remote services,
+ * script functions or {@code java:} extension functions. Nothing is executed here; an UPDATE is only parsed, to say what it is.
  */
 final class SparqlCheck {
 
@@ -104,6 +108,7 @@ final class SparqlCheck {
     }
     List<String> services = new ArrayList<>();
     List<String> scripts = new ArrayList<>();
+    List<String> javaCalls = new ArrayList<>();
     ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
       @Override
       public void visit(ElementService el) {
@@ -117,12 +122,36 @@ final class SparqlCheck {
       public void visit(OpService s) {
         services.add(name(s.getService()));
       }
+
+      // ARQ loads a property function named <java:CLASS> by class name.
+      @Override
+      public void visit(OpBGP bgp) {
+        bgp.getPattern().forEach(t -> addIfJava(t.getPredicate(), javaCalls));
+      }
+
+      @Override
+      public void visit(OpTriple triple) {
+        addIfJava(triple.getTriple().getPredicate(), javaCalls);
+      }
+
+      @Override
+      public void visit(OpPath path) {
+        org.apache.jena.sparql.path.Path p = path.getTriplePath().getPath();
+        if (p instanceof P_Link link) {
+          addIfJava(link.getNode(), javaCalls);
+        } else if (path.getTriplePath().getPath().toString().contains("<java:")) {
+          javaCalls.add(path.getTriplePath().getPath().toString());
+        }
+      }
     }, new ExprVisitorBase() {
       @Override
       public void visit(ExprFunctionN f) {
-        if (f instanceof E_Function fn && fn.getFunctionIRI() != null
-            && ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
-          scripts.add(fn.getFunctionIRI());
+        if (f instanceof E_Function fn && fn.getFunctionIRI() != null) {
+          if (ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
+            scripts.add(fn.getFunctionIRI());
+          } else if (isJava(fn.getFunctionIRI())) {
+            javaCalls.add(fn.getFunctionIRI());
+          }
         }
       }
     });
@@ -134,6 +163,11 @@ final class SparqlCheck {
     if (!scripts.isEmpty()) {
       return refused(Codes.SCRIPT_REFUSED,
           ruleName + " calls the script function <" + scripts.get(0) + ">: script functions are refused", "");
+    }
+    if (!javaCalls.isEmpty()) {
+      return refused(Codes.JAVA_REFUSED,
+          ruleName + " calls <" + javaCalls.get(0) + ">: java: extension functions load classes by name and"
+              + " are refused", "use the SPARQL 1.1 built-in functions");
     }
     Query withoutDistinct = null;
     if (query.isSelectType() && query.isDistinct() && !query.hasLimit() && !query.hasOffset()) {
@@ -149,6 +183,17 @@ final class SparqlCheck {
 
   private static String name(org.apache.jena.graph.Node n) {
     return n.isURI() ? "<" + n.getURI() + ">" : n.toString();
+  }
+
+  /** Whether ARQ would load a class for this function or property IRI. */
+  static boolean isJava(String iri) {
+    return iri.regionMatches(true, 0, "java:", 0, 5);
+  }
+
+  private static void addIfJava(org.apache.jena.graph.Node n, List<String> into) {
+    if (n.isURI() && isJava(n.getURI())) {
+      into.add(n.getURI());
+    }
   }
 
   private static boolean parsesAsUpdate(String text) {

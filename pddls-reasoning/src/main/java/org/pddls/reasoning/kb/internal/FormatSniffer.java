@@ -1,6 +1,5 @@
 package org.pddls.reasoning.kb.internal;
 
-import java.nio.charset.StandardCharsets;
 import java.util.Optional;
 import java.util.regex.Pattern;
 import org.pddls.reasoning.kb.KnowledgeFormat;
@@ -19,7 +18,7 @@ public final class FormatSniffer {
   private FormatSniffer() {}
 
   public static Optional<KnowledgeFormat> sniff(byte[] content) {
-    String head = new String(content, 0, Math.min(content.length, WINDOW), StandardCharsets.UTF_8);
+    String head = XmlText.head(content, WINDOW);
     if (!head.isEmpty() && head.charAt(0) == '\uFEFF') {
       head = head.substring(1);
     }

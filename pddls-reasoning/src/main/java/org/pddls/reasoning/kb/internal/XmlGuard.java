@@ -1,6 +1,5 @@
 package org.pddls.reasoning.kb.internal;
 
-import java.nio.charset.StandardCharsets;
 import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
@@ -11,7 +10,8 @@ import java.util.regex.Pattern;
  * internal entities than a hand-written ontology has. Internal general entities ({@code <!ENTITY owl
  * "http://www.w3.org/2002/07/owl#">}, as Protégé writes) pass. The parsers are configured safely as well
  * (JDK secure processing, OWL API entity limit); this check does not depend on which parser the classpath
- * brings.
+ * brings. The check reads the text decoded as the parser decodes it ({@link XmlText}), so that re-encoding
+ * a document (UTF-16, EBCDIC, ...) cannot hide its DOCTYPE.
  */
 public final class XmlGuard {
 
@@ -27,7 +27,7 @@ public final class XmlGuard {
 
   /** Why the document is refused, or empty when it may be parsed. */
   public static Optional<String> check(byte[] content) {
-    String head = new String(content, 0, Math.min(content.length, 1 << 20), StandardCharsets.UTF_8);
+    String head = XmlText.head(content, 1 << 20);
     Matcher doctype = DOCTYPE_START.matcher(head);
     if (!doctype.find()) {
       return Optional.empty();

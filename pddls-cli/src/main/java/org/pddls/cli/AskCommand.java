@@ -10,12 +10,12 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
 import java.util.stream.Stream;
-import org.apache.jena.graph.Graph;
-import org.apache.jena.graph.GraphMemFactory;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.NodeFactory;
 import org.apache.jena.graph.Triple;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
@@ -32,24 +32,18 @@ import org.pddls.core.parser.ParserSettings;
 import org.pddls.core.parser.PddlParser;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.SymbolKind;
-import org.pddls.reasoning.cp.CpSettings;
-import org.pddls.reasoning.cp.CpVocabulary;
+import org.pddls.reasoning.KnowledgeReasoner;
+import org.pddls.reasoning.PddlTriples;
+import org.pddls.reasoning.ReasoningRequest;
+import org.pddls.reasoning.ReasoningResult;
+import org.pddls.reasoning.ReasoningSettings;
+import org.pddls.reasoning.cp.CpException;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeSettings;
 import org.pddls.reasoning.owl.Entailment;
-import org.pddls.reasoning.owl.OwlInferences;
-import org.pddls.reasoning.owl.OwlReasoner;
-import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
-import org.pddls.reasoning.pipeline.KnowledgeSource;
-import org.pddls.reasoning.pipeline.Materializer;
-import org.pddls.reasoning.pipeline.Materializers;
-import org.pddls.reasoning.pipeline.PddlKnowledge;
-import org.pddls.reasoning.pipeline.PipelineResult;
-import org.pddls.reasoning.pipeline.PipelineSettings;
 import org.pddls.reasoning.pipeline.Provenance;
-import org.pddls.reasoning.pipeline.ReasoningPipeline;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -109,7 +103,7 @@ final class AskCommand extends CliCommand {
       names = "--timeout",
       paramLabel = "SECONDS",
       defaultValue = "60",
-      description = "Bound of each reasoning task and each rule (default: ${DEFAULT-VALUE}).")
+      description = "Bound of the whole command: reading the knowledge, OWL reasoning and rules (default: ${DEFAULT-VALUE}).")
   long timeoutSeconds;
 
   @Mixin ContextOptions contextOptions = new ContextOptions();
@@ -127,6 +121,7 @@ final class AskCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     Duration timeout = Duration.ofSeconds(timeoutSeconds);
+    Deadline deadline = Deadline.after(timeout);
     InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
     Domain domain = read(input, domainFile, Domain.class, reporter);
     Problem problem = read(input, problemFile, Problem.class, reporter);
@@ -156,10 +151,9 @@ final class AskCommand extends CliCommand {
 
     List<String> answers;
     try {
-      answers = reason(questions, domain, problem, names, timeout, reporter);
-    } catch (ReasoningTimeoutException e) {
-      e.diagnostics().forEach(d -> reporter.error("--timeout", d.code(), d.message(),
-          "raise --timeout (now " + timeoutSeconds + " s) or simplify the knowledge"));
+      answers = reason(questions, domain, problem, names, timeout, deadline, reporter);
+    } catch (ReasoningTimeoutException | CpException e) {
+      new TimeoutReports(reporter, "--timeout", timeoutSeconds).report(e);
       return ExitCodes.BAD_INPUT;
     }
     answers.forEach(out()::println);
@@ -168,41 +162,30 @@ final class AskCommand extends CliCommand {
 
   /** OWL (HermiT) -> CP -> OWL (HermiT), then one answer line per question. */
   private List<String> reason(List<Question> questions, Domain domain, Problem problem, LinkedNames names,
-      Duration timeout, Reporter reporter) {
+      Duration timeout, Deadline deadline, Reporter cli) {
+    ErrorHandler reporter = new TimeoutReports(cli, "--timeout", timeoutSeconds);
     KnowledgeSettings.Builder ks = KnowledgeSettings.builder();
     if (contextOptions.catalog != null) {
       ks.catalog(contextOptions.catalog);
     }
-    KnowledgeBase kb = KnowledgeBase.builder().settings(ks.build()).addAll(kbFiles).build(reporter);
-    OwlInferences owl = OwlReasoner.create(ReasonerSettings.builder().timeout(timeout).build()).prepare(kb, reporter);
-    PddlKnowledge pddl = domain == null ? null : PddlKnowledge.of(domain, problem, names);
-    List<KnowledgeSource> more = problem == null || pddl == null
-        ? List.of()
-        : List.of(new KnowledgeSource(problemFile.toString(), pddl.facts()));
-    PipelineSettings settings = PipelineSettings.builder()
-        .cp(CpSettings.builder().timeout(timeout).build())
-        .build();
-    // A conditional predicate's rule may need any inferred fact, about any individual (the pegs' section
-    // shapes come from owl:hasValue): with rules, the first OWL step materializes everything. Without
-    // them, only the individuals and predicates asked matter, decided pair by pair.
-    boolean hasRules = kb.graph().contains(
-        Node.ANY, NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH), Node.ANY);
-    Materializer hermit = hasRules
-        ? Materializers.hermit(owl)
-        : Materializers.hermit(owl, individualsAsked(questions, problem, domain, names), propertiesAsked(questions));
-    PipelineResult result = ReasoningPipeline.create(hermit, settings)
-        .run(kb, more, pddl == null ? List.of() : pddl.signatures(), reporter);
-
-    Graph beyondKb = GraphMemFactory.createGraphMem2Basic();
-    result.graph().find().forEach(t -> {
-      if (!kb.graph().contains(t)) {
-        beyondKb.add(t);
-      }
-    });
+    KnowledgeBase kb = KnowledgeBase.builder().settings(ks.build()).deadline(deadline).addAll(kbFiles).build(reporter);
+    KnowledgeReasoner reasoner = KnowledgeReasoner.builder().knowledge(kb)
+        .settings(ReasoningSettings.builder().bounds(timeout, deadline).build())
+        .build(reporter);
+    ReasoningRequest.Builder request = ReasoningRequest.builder();
+    if (domain != null && problem != null) {
+      request.problem(domain, problem, names, problemFile.toString());
+    } else if (domain != null) {
+      request.domain(domain, names);
+    }
+    // Only the individuals and predicates asked matter to the OWL steps (with rules, the knowledge's
+    // reasoner materializes everything for them first: a rule may need any inferred fact).
+    request.focus(individualsAsked(questions, problem, domain, names), propertiesAsked(questions));
+    ReasoningResult result = reasoner.reason(request.build(), reporter);
     // Answers are printed only once all are known: a timeout half-way prints none.
     List<String> answers = new ArrayList<>();
     for (Question q : questions) {
-      answers.add(answer(q, result, owl, beyondKb));
+      answers.add(answer(q, result));
     }
     return answers;
   }
@@ -218,7 +201,7 @@ final class AskCommand extends CliCommand {
     questions.forEach(q -> q.arguments().forEach(a -> iris.add(a.getURI())));
     if (problem != null) {
       Stream.concat(problem.objects().stream(), domain.constants().stream())
-          .forEach(o -> PddlKnowledge.objectIri(names, o.name()).ifPresent(iris::add));
+          .forEach(o -> PddlTriples.objectIri(names, o.name()).ifPresent(iris::add));
     }
     return iris;
   }
@@ -295,7 +278,7 @@ final class AskCommand extends CliCommand {
             "neither an object of the problem nor a constant of the domain");
         continue;
       }
-      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      Optional<String> iri = PddlTriples.objectIri(names, o.name());
       if (iri.isEmpty()) {
         reporter.error(where, "no-iri", "object '" + o.name() + "' has no IRI", "map it in a :context");
       } else {
@@ -305,7 +288,7 @@ final class AskCommand extends CliCommand {
     if (reporter.errorCount() > before) {
       return null;
     }
-    Triple triple = PddlKnowledge.tripleOf(atom, names).orElse(null);
+    Triple triple = PddlTriples.tripleOf(atom, names).orElse(null);
     return new Question(text, negated, predicate.get(), arguments, triple);
   }
 
@@ -343,12 +326,10 @@ final class AskCommand extends CliCommand {
 
   // --- answers --------------------------------------------------------------------------------------
 
-  private static String answer(Question q, PipelineResult result, OwlInferences owl, Graph beyondKb) {
+  private static String answer(Question q, ReasoningResult result) {
     if (q.triple() == null) {
       // 0-ary and n-ary facts: only a rule can establish them, OWL has no assertion for them.
-      Optional<EstablishedFact> fact = result.facts().stream()
-          .filter(f -> f.predicate().equals(q.predicate()) && f.arguments().equals(q.arguments()))
-          .findFirst();
+      Optional<EstablishedFact> fact = result.established(q.predicate(), q.arguments());
       return fact.map(f -> line(q, Entailment.ENTAILED, "established by rule " + f.rule().id()))
           .orElseGet(() -> line(q, Entailment.NOT_ENTAILED,
               "no rule establishes it (OWL cannot state facts of this arity)"));
@@ -357,9 +338,9 @@ final class AskCommand extends CliCommand {
     if (known.isPresent()) {
       return line(q, Entailment.ENTAILED, describe(known.get()));
     }
-    return switch (owl.entailment(beyondKb, q.triple())) {
-      case ENTAILED -> line(q, Entailment.ENTAILED, "inferred by " + Materializers.HERMIT);
-      case CONTRADICTED -> line(q, Entailment.CONTRADICTED, "its negation is inferred by " + Materializers.HERMIT);
+    return switch (result.entailment(q.triple())) {
+      case ENTAILED -> line(q, Entailment.ENTAILED, "inferred by " + KnowledgeReasoner.OWL_REASONER);
+      case CONTRADICTED -> line(q, Entailment.CONTRADICTED, "its negation is inferred by " + KnowledgeReasoner.OWL_REASONER);
       case NOT_ENTAILED -> line(q, Entailment.NOT_ENTAILED,
           "neither it nor its negation follows from the knowledge (open world: unknown, not false)");
     };

@@ -6,6 +6,8 @@ import java.util.ArrayList;
 import java.util.List;
 import org.pddls.core.check.CheckSettings;
 import org.pddls.core.check.ModelChecker;
+import org.pddls.core.diag.Deadline;
+import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.PddlDocument;
@@ -13,6 +15,7 @@ import org.pddls.core.model.Problem;
 import org.pddls.core.parser.ParserSettings;
 import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.LinkedNames;
+import org.pddls.reasoning.cp.CpException;
 import org.pddls.reasoning.cp.CpSettings;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeSettings;
@@ -74,7 +77,7 @@ final class ResolutionInputs {
     return reporter.hasErrors() ? null : new Read(domains, problem);
   }
 
-  KnowledgeBase knowledge(Reporter reporter) {
+  KnowledgeBase knowledge(Deadline deadline, ErrorHandler reporter) {
     if (kbFiles.isEmpty()) {
       return KnowledgeBase.empty();
     }
@@ -82,36 +85,37 @@ final class ResolutionInputs {
     if (contextOptions.catalog != null) {
       ks.catalog(contextOptions.catalog);
     }
-    return KnowledgeBase.builder().settings(ks.build()).addAll(kbFiles).build(reporter);
+    return KnowledgeBase.builder().settings(ks.build()).deadline(deadline).addAll(kbFiles).build(reporter);
   }
 
-  ResolverSettings settings(Duration timeout) {
+  ResolverSettings settings(Duration timeout, Deadline deadline) {
     return ResolverSettings.builder()
         .importObjects(importObjects)
-        .reasoner(ReasonerSettings.builder().timeout(timeout).build())
+        .reasoner(ReasonerSettings.builder().timeout(timeout).deadline(deadline).build())
         .pipeline(PipelineSettings.builder()
-            .cp(CpSettings.builder().timeout(timeout).maxResults(maxRuleResults).build()).build())
+            .cp(CpSettings.builder().timeout(timeout).deadline(deadline).maxResults(maxRuleResults).build()).build())
         .contexts(contextOptions.settings())
         .build();
   }
 
   /**
-   * Resolves against the knowledge; null (errors reported) on bad input or a reasoning timeout, which is
-   * reported against {@code timeoutOption}, the option that sets {@code timeout}.
+   * Resolves against the knowledge; null (errors reported) on bad input or a timeout, which is reported
+   * against {@code timeoutOption}, the option that sets {@code timeout}. Every stage (reading the knowledge,
+   * OWL reasoning, rules) ends by {@code deadline}, the whole command's.
    */
-  Resolution resolve(Read read, Duration timeout, String timeoutOption, Reporter reporter) {
+  Resolution resolve(Read read, Duration timeout, Deadline deadline, String timeoutOption, Reporter reporter) {
     if (maxRuleResults < 1) {
       reporter.error("--max-rule-results", "bad-max-rule-results", "--max-rule-results must be positive", "");
       return null;
     }
+    TimeoutReports handler = new TimeoutReports(reporter, timeoutOption, timeout.toSeconds());
     try {
-      KnowledgeBase kb = knowledge(reporter);
-      Resolver resolver = Resolver.builder().knowledge(kb).settings(settings(timeout)).build(reporter);
-      Resolution resolution = resolver.resolve(read.domains(), read.problem(), reporter);
+      KnowledgeBase kb = knowledge(deadline, handler);
+      Resolver resolver = Resolver.builder().knowledge(kb).settings(settings(timeout, deadline)).build(handler);
+      Resolution resolution = resolver.resolve(read.domains(), read.problem(), handler);
       return reporter.hasErrors() ? null : resolution;
-    } catch (ReasoningTimeoutException e) {
-      e.diagnostics().forEach(d -> reporter.error(timeoutOption, d.code(), d.message(),
-          "raise " + timeoutOption + " (now " + timeout.toSeconds() + " s) or simplify the knowledge"));
+    } catch (ReasoningTimeoutException | CpException e) {
+      handler.report(e);
       return null;
     }
   }
@@ -124,7 +128,8 @@ final class ResolutionInputs {
    */
   Planned toPlainPddl(Read read, Duration reasoningTimeout, Reporter reporter) {
     if (!kbFiles.isEmpty() || read.domains().size() > 1) {
-      Resolution resolution = resolve(read, reasoningTimeout, "--reasoning-timeout", reporter);
+      Resolution resolution =
+          resolve(read, reasoningTimeout, Deadline.after(reasoningTimeout), "--reasoning-timeout", reporter);
       return resolution == null ? null
           : new Planned(resolution.domain(), resolution.problem(), List.of(resolution.names()));
     }

@@ -7,6 +7,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.write.PddlWriter;
 import org.pddls.core.write.WriterSettings;
 import org.pddls.resolver.Resolution;
@@ -59,7 +60,7 @@ final class ResolveCommand extends CliCommand {
   boolean quiet;
 
   @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
-      description = "Bound of each reasoning task and each rule (default: ${DEFAULT-VALUE}).")
+      description = "Bound of the whole command: reading the knowledge, OWL reasoning, rules and writing (default: ${DEFAULT-VALUE}).")
   long timeoutSeconds;
 
   @Override
@@ -72,6 +73,7 @@ final class ResolveCommand extends CliCommand {
       reporter.error(outDir.toString(), "out-not-a-folder", "exists and is not a folder", "give a folder for --out");
       return ExitCodes.BAD_INPUT;
     }
+    Deadline deadline = Deadline.after(Duration.ofSeconds(timeoutSeconds));
     Progress progress = progressOption.progress("pddls resolve", quiet, err());
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.Read read = inputs.read(reporter);
@@ -80,8 +82,14 @@ final class ResolveCommand extends CliCommand {
     }
     int kbCount = inputs.kbFiles.size();
     progress.step("loading knowledge (" + kbCount + " file" + (kbCount == 1 ? "" : "s") + "), classifying and resolving");
-    Resolution resolution = inputs.resolve(read, Duration.ofSeconds(timeoutSeconds), "--timeout", reporter);
+    Resolution resolution =
+        inputs.resolve(read, Duration.ofSeconds(timeoutSeconds), deadline, "--timeout", reporter);
     if (resolution == null) {
+      return ExitCodes.BAD_INPUT;
+    }
+    if (deadline.expired()) {
+      reporter.error("--timeout", "reasoning-timeout", "pddls resolve did not finish within " + timeoutSeconds
+          + " s: nothing written", "raise --timeout (now " + timeoutSeconds + " s) or simplify the knowledge");
       return ExitCodes.BAD_INPUT;
     }
     progress.step("writing");

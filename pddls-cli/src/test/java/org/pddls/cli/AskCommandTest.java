@@ -162,6 +162,45 @@ class AskCommandTest {
     assertTrue(seconds < 30, () -> "the watchdog stops HermiT: " + seconds + " s\n" + r);
   }
 
+  /** A rule's error and an inconsistency are placed at the knowledge file, with a hint naming the option. */
+  @Test
+  void ruleAndInconsistencyErrorsNameTheKnowledgeFile() throws IOException {
+    Path domain = write("animals.pddls", ANIMALS_DOMAIN);
+    Path rules = write("rules.ttl", ANIMALS + "<urn:ex:likes> <uri:pddls#establishedWith> \"SELECT ?x WHERE {\"@sparql .\n");
+    CliRun bad = CliRun.run("ask", "--kb", rules.toString(), "--domain", domain.toString(), "(cat tom)");
+    assertEquals(2, bad.exitCode(), bad::toString);
+    assertTrue(bad.err().contains(rules + ": error: SPARQL rule #1 of <urn:ex:likes>"), bad::toString);
+    assertTrue(!bad.err().contains("<input>"), bad::toString);
+
+    Path inconsistent = write("inconsistent.ttl", ANIMALS + "<urn:ex:tom> a <urn:ex:Dog> .\n");
+    CliRun r = CliRun.run("ask", "--kb", inconsistent.toString(), "--domain", domain.toString(), "(cat tom)");
+    assertEquals(2, r.exitCode(), r::toString);
+    assertTrue(r.err().contains(inconsistent + ": error: the knowledge is inconsistent"), r::toString);
+    assertTrue(!r.err().contains("<input>"), r::toString);
+  }
+
+  /** One deadline for the command: a SHACL-AF rule whose one query is a cross product stops at it. */
+  @Test
+  void theTimeoutBoundsASlowShaclRule() throws IOException {
+    StringBuilder kb = new StringBuilder(ANIMALS).append("""
+        @prefix sh: <http://www.w3.org/ns/shacl#> .
+        <urn:ex:likes> <uri:pddls#establishedWith> <urn:ex:Slow> .
+        <urn:ex:Slow> a sh:NodeShape ; sh:targetNode <urn:ex:tom> ; sh:rule [ a sh:SPARQLRule ;
+          sh:construct "CONSTRUCT { $this <urn:ex:likes> ?z } WHERE { ?a ?b ?c . ?d ?e ?f . ?g ?h ?i . ?j ?k ?z }" ] .
+        """);
+    for (int i = 0; i < 300; i++) {
+      kb.append("<urn:ex:n").append(i).append("> <urn:ex:near> <urn:ex:m").append(i).append("> .\n");
+    }
+    Path file = write("slow.ttl", kb.toString());
+    Path domain = write("animals.pddls", ANIMALS_DOMAIN);
+    CliRun r = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(java.time.Duration.ofSeconds(40),
+        () -> CliRun.run("ask", "--kb", file.toString(), "--domain", domain.toString(), "--timeout", "8",
+            "(likes tom rex)"));
+    assertEquals(2, r.exitCode(), r::toString);
+    assertEquals("", r.out(), r::toString);
+    assertTrue(r.err().contains("[cp-timeout]") && r.err().contains("raise --timeout (now 8 s)"), r::toString);
+  }
+
   /**
    * The "hard ontology" of pddls-reasoning's ReasoningFailuresTest ({@code Generated.hardTBox}, test code of
    * another module, hence repeated here): every class has an existential successor that is a disjunction of

@@ -3,16 +3,14 @@ package org.pddls.resolver;
 import java.util.List;
 import java.util.Objects;
 import org.apache.jena.graph.GraphMemFactory;
-import org.apache.jena.graph.Node;
-import org.apache.jena.graph.NodeFactory;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.jena.context.ContextResolver;
-import org.pddls.reasoning.cp.CpVocabulary;
+import org.pddls.reasoning.KnowledgeReasoner;
+import org.pddls.reasoning.ReasoningSettings;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.owl.OwlInferences;
-import org.pddls.reasoning.owl.OwlReasoner;
 import org.pddls.resolver.internal.Equivalences;
 import org.pddls.resolver.internal.ResolutionRun;
 
@@ -74,11 +72,11 @@ public final class Resolver {
 
   /** The warm HermiT reasoner (for questions beyond resolution, e.g. the CLI's summary). */
   public OwlInferences inferences() {
-    return warm.owl();
+    return warm.reasoner().inferences();
   }
 
   public KnowledgeBase knowledge() {
-    return warm.kb();
+    return warm.reasoner().knowledge();
   }
 
   /**
@@ -118,7 +116,10 @@ public final class Resolver {
      */
     public Resolver build(ErrorHandler handler) {
       long start = System.nanoTime();
-      OwlInferences owl = OwlReasoner.create(settings.reasoner()).prepare(knowledge, handler);
+      KnowledgeReasoner reasoner = KnowledgeReasoner.builder().knowledge(knowledge)
+          .settings(ReasoningSettings.builder().owl(settings.reasoner()).pipeline(settings.pipeline()).build())
+          .build(handler);
+      OwlInferences owl = reasoner.inferences();
       long prepared = System.nanoTime();
       // The hierarchies only (no individuals asked): the equivalences the merge aligns names by.
       Equivalences tbox = new Equivalences()
@@ -126,10 +127,7 @@ public final class Resolver {
           .addAll(owl.infer(GraphMemFactory.createGraphMem2Basic(), List.of(), List.of()));
       LOG.debug("resolver: HermiT prepared in {} ms, hierarchies for the merge in {} ms",
           (prepared - start) / 1_000_000, (System.nanoTime() - prepared) / 1_000_000);
-      boolean hasRules = knowledge.graph().contains(
-          Node.ANY, NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH), Node.ANY);
-      return new Resolver(new ResolutionRun.Warm(knowledge, owl, tbox, hasRules, settings,
-          ContextResolver.create(settings.contexts())));
+      return new Resolver(new ResolutionRun.Warm(reasoner, tbox, settings, ContextResolver.create(settings.contexts())));
     }
   }
 }

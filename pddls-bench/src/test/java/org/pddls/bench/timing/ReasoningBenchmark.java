@@ -1,5 +1,9 @@
 package org.pddls.bench.timing;
 
+import org.pddls.reasoning.KnowledgeReasoner;
+import org.pddls.reasoning.ReasoningRequest;
+import org.pddls.reasoning.ReasoningResult;
+import org.pddls.reasoning.ReasoningSettings;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -25,9 +29,6 @@ import org.pddls.reasoning.kb.KnowledgeFormat;
 import org.pddls.reasoning.owl.OwlInferences;
 import org.pddls.reasoning.owl.OwlReasoner;
 import org.pddls.reasoning.owl.ReasonerSettings;
-import org.pddls.reasoning.pipeline.Materializers;
-import org.pddls.reasoning.pipeline.PipelineResult;
-import org.pddls.reasoning.pipeline.ReasoningPipeline;
 
 /**
  * The figures of pddls-reasoning/README.md "Figures": HermiT load + classify + realize for 1k and 10k
@@ -79,17 +80,19 @@ class ReasoningBenchmark {
             .add("pegs-" + n + ".nt", ntriples(gen.knowledge(rule)), KnowledgeFormat.N_TRIPLES, null)
             .build(ErrorHandler.silent());
         long t1 = System.nanoTime();
-        OwlInferences owl = OwlReasoner.create(ReasonerSettings.builder()
-            .timeout(Duration.ofMinutes(10)).checkProfile(false).build()).prepare(kb);
+        KnowledgeReasoner reasoner = KnowledgeReasoner.builder().knowledge(kb)
+            .settings(ReasoningSettings.builder().owl(ReasonerSettings.builder()
+                .timeout(Duration.ofMinutes(10)).checkProfile(false).build()).build())
+            .build(ErrorHandler.silent());
         long t2 = System.nanoTime();
-        PipelineResult r = ReasoningPipeline.create(Materializers.hermit(owl))
-            .run(kb, List.of(), List.of(PredicateSignature.of(PegsAndHolesGenerator.INSERTABLE, 2)),
-                ErrorHandler.silent());
+        ReasoningResult r = reasoner.reason(ReasoningRequest.builder()
+            .signatures(List.of(PredicateSignature.of(PegsAndHolesGenerator.INSERTABLE, 2))).build(),
+            ErrorHandler.silent());
         long t3 = System.nanoTime();
-        assertEquals(gen.expectedInsertable(), r.established().size(), rule + " N=" + n);
+        assertEquals(gen.expectedInsertable(), r.facts().size(), rule + " N=" + n);
         ROWS.add(String.format(Locale.ROOT,
             "| CP %s | N = %,d (%,d facts) | load %s | prepare HermiT %s | OWL → CP → OWL %s (%,d triples added) |",
-            rule, n, r.established().size(), s(t1 - t0), s(t2 - t1), s(t3 - t2), r.added().size()));
+            rule, n, r.facts().size(), s(t1 - t0), s(t2 - t1), s(t3 - t2), r.added().size()));
       }
     }
   }

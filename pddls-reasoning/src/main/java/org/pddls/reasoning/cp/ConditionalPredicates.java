@@ -64,6 +64,18 @@ public final class ConditionalPredicates {
     return evaluate(data, discover(data, reporter), signatures, reporter);
   }
 
+  /**
+   * As {@link #evaluate(Graph, Collection, ErrorHandler)}, with each rule's errors placed at the file that
+   * states it.
+   *
+   * @param ruleSource a predicate IRI → the name of the document stating its rules (null: not known)
+   */
+  public CpResult evaluate(Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler,
+      java.util.function.Function<String, String> ruleSource) {
+    Reporter reporter = new Reporter(handler);
+    return new RuleEvaluation(settings, data, signatures, reporter, ruleSource).run(discover(data, reporter));
+  }
+
   /** Evaluates the given rules over {@code data} (shapes are read from {@code data}). */
   public CpResult evaluate(
       Graph data,

@@ -1,6 +1,7 @@
 package org.pddls.reasoning.cp;
 
 import java.time.Duration;
+import org.pddls.core.diag.Deadline;
 import java.util.Objects;
 
 /**
@@ -13,10 +14,13 @@ import java.util.Objects;
  * @param maxPairCandidates the most argument tuples a pair shape may validate (the product of the candidate
  *     counts, e.g. N x M)
  * @param parametersClass the class of the reified argument tuple a pair shape validates
+ * @param deadline the run's overall deadline: each rule gets {@code timeout} or what is left, the smaller
+ *     ({@link #ruleTimeout()}); {@link Deadline#NONE} by default
  * @param paramPrefix argument property prefix of the reified tuple ({@code prefix + 1}, {@code prefix + 2})
  */
 public record CpSettings(
-    Duration timeout, long maxResults, long maxPairCandidates, String parametersClass, String paramPrefix) {
+    Duration timeout, long maxResults, long maxPairCandidates, String parametersClass, String paramPrefix,
+    Deadline deadline) {
 
   public static final CpSettings DEFAULT = builder().build();
 
@@ -30,6 +34,12 @@ public record CpSettings(
     }
     Objects.requireNonNull(parametersClass, "parametersClass");
     Objects.requireNonNull(paramPrefix, "paramPrefix");
+    Objects.requireNonNull(deadline, "deadline");
+  }
+
+  /** The bound of the rule starting now: {@link #timeout()} cut to what is left before {@link #deadline()}. */
+  public Duration ruleTimeout() {
+    return deadline.bound(timeout);
   }
 
   public static Builder builder() {
@@ -42,12 +52,14 @@ public record CpSettings(
         .maxResults(maxResults)
         .maxPairCandidates(maxPairCandidates)
         .parametersClass(parametersClass)
-        .paramPrefix(paramPrefix);
+        .paramPrefix(paramPrefix)
+        .deadline(deadline);
   }
 
   /** Builds {@link CpSettings}; not thread-safe. */
   public static final class Builder {
     private Duration timeout = Duration.ofSeconds(60);
+    private Deadline deadline = Deadline.NONE;
     private long maxResults = 1_000_000;
     private long maxPairCandidates = 4_000_000;
     private String parametersClass = CpVocabulary.PARAMETERS_CLASS;
@@ -80,8 +92,13 @@ public record CpSettings(
       return this;
     }
 
+    public Builder deadline(Deadline value) {
+      this.deadline = value;
+      return this;
+    }
+
     public CpSettings build() {
-      return new CpSettings(timeout, maxResults, maxPairCandidates, parametersClass, paramPrefix);
+      return new CpSettings(timeout, maxResults, maxPairCandidates, parametersClass, paramPrefix, deadline);
     }
   }
 }

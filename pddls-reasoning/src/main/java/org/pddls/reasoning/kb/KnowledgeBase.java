@@ -1,5 +1,6 @@
 package org.pddls.reasoning.kb;
 
+import org.pddls.core.diag.Deadline;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -99,8 +100,19 @@ public final class KnowledgeBase {
   public static final class Builder {
     private KnowledgeSettings settings = KnowledgeSettings.DEFAULT;
     private final List<Object> documents = new ArrayList<>();
+    private Deadline deadline = Deadline.NONE;
 
     private Builder() {}
+
+    /**
+     * The run's deadline: reading stops once it has passed, with a {@link
+     * org.pddls.reasoning.owl.ReasoningTimeoutException} ({@code reasoning-timeout}); {@link Deadline#NONE}
+     * by default.
+     */
+    public Builder deadline(Deadline value) {
+      this.deadline = Objects.requireNonNull(value, "deadline");
+      return this;
+    }
 
     public Builder settings(KnowledgeSettings value) {
       this.settings = Objects.requireNonNull(value, "settings");
@@ -162,7 +174,7 @@ public final class KnowledgeBase {
           }
         }
       }
-      List<KnowledgeLoader.Loaded> loaded = new KnowledgeLoader(settings).load(inputs, collector);
+      List<KnowledgeLoader.Loaded> loaded = new KnowledgeLoader(settings, deadline).load(inputs, collector);
       collector.throwIfErrors();
       Graph union = Graphs.newGraph();
       Map<KnowledgeSource, Graph> bySource = new LinkedHashMap<>();

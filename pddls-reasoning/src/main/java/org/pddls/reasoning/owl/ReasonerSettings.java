@@ -2,6 +2,7 @@ package org.pddls.reasoning.owl;
 
 import java.time.Duration;
 import java.util.Objects;
+import org.pddls.core.diag.Deadline;
 
 /**
  * How HermiT is run and what is materialized. Immutable; build with {@link #builder()}.
@@ -21,6 +22,8 @@ import java.util.Objects;
  *     object property; beyond it HermiT enumerates the property's instances over the whole ABox instead
  * @param enumerationShare when S holds at least this share (0..1] of the knowledge's named individuals,
  *     the property is enumerated even below {@code maxPairQuestions} (the whole ABox is asked for anyway)
+ * @param deadline the run's overall deadline: each task gets {@code timeout} or what is left, the smaller
+ *     ({@link #taskTimeout()}); {@link Deadline#NONE} by default
  */
 public record ReasonerSettings(
     Duration timeout,
@@ -31,13 +34,15 @@ public record ReasonerSettings(
     boolean propertyHierarchy,
     boolean propertyAssertions,
     long maxPairQuestions,
-    double enumerationShare) {
+    double enumerationShare,
+    Deadline deadline) {
 
   public static final ReasonerSettings DEFAULT = builder().build();
 
   public ReasonerSettings {
     Objects.requireNonNull(timeout, "timeout");
     Objects.requireNonNull(explanationTimeout, "explanationTimeout");
+    Objects.requireNonNull(deadline, "deadline");
     if (timeout.isNegative() || timeout.isZero()) {
       throw new IllegalArgumentException("timeout must be positive: " + timeout);
     }
@@ -53,6 +58,18 @@ public record ReasonerSettings(
     return new Builder();
   }
 
+  /** The bound of the task starting now: {@link #timeout()} cut to what is left before {@link #deadline()}. */
+  public Duration taskTimeout() {
+    return deadline.bound(timeout);
+  }
+
+  public Builder toBuilder() {
+    return new Builder().timeout(timeout).explanationTimeout(explanationTimeout).checkProfile(checkProfile)
+        .maxProfileWarnings(maxProfileWarnings).classHierarchy(classHierarchy).propertyHierarchy(propertyHierarchy)
+        .propertyAssertions(propertyAssertions).maxPairQuestions(maxPairQuestions).enumerationShare(enumerationShare)
+        .deadline(deadline);
+  }
+
   /** Builds {@link ReasonerSettings}; not thread-safe. */
   public static final class Builder {
     private Duration timeout = Duration.ofSeconds(60);
@@ -64,6 +81,7 @@ public record ReasonerSettings(
     private boolean propertyAssertions = true;
     private long maxPairQuestions = 10_000;
     private double enumerationShare = 0.9;
+    private Deadline deadline = Deadline.NONE;
 
     private Builder() {}
 
@@ -113,10 +131,15 @@ public record ReasonerSettings(
       return this;
     }
 
+    public Builder deadline(Deadline value) {
+      this.deadline = value;
+      return this;
+    }
+
     public ReasonerSettings build() {
       return new ReasonerSettings(
           timeout, explanationTimeout, checkProfile, maxProfileWarnings, classHierarchy,
-          propertyHierarchy, propertyAssertions, maxPairQuestions, enumerationShare);
+          propertyHierarchy, propertyAssertions, maxPairQuestions, enumerationShare, deadline);
     }
   }
 }

@@ -9,7 +9,7 @@ import org.apache.jena.graph.GraphUtil;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.pddls.core.diag.ErrorHandler;
-import org.pddls.reasoning.pipeline.Materializers;
+import org.pddls.reasoning.pipeline.internal.Materializers;
 
 /** The example knowledge of ontologies/examples: each rule variant establishes exactly the paper's fact. */
 class PegsAndHolesRulesTest {

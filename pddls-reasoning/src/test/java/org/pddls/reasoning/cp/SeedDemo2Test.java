@@ -36,7 +36,7 @@ class SeedDemo2Test {
   @Test
   void sameFactsOverOwlInferredTriples() {
     Graph data = TestKnowledge.load(TestKnowledge.seed("hole_onto.ttl"), TestKnowledge.seed("objects.ttl"));
-    Graph all = org.pddls.reasoning.pipeline.Materializers.jenaOwlMicro().infer(data);
+    Graph all = org.pddls.reasoning.pipeline.internal.Materializers.jenaOwlMicro().infer(data);
     org.apache.jena.graph.GraphUtil.addInto(all, data);
     CpResult result = ConditionalPredicates.create()
         .evaluate(all, List.of(PredicateSignature.of(TestKnowledge.INSERTABLE, 2)), ErrorHandler.silent());

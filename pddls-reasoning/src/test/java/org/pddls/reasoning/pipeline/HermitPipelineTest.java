@@ -1,5 +1,9 @@
 package org.pddls.reasoning.pipeline;
 
+import org.pddls.reasoning.pipeline.internal.Materializers;
+import org.pddls.reasoning.pipeline.internal.PipelineResult;
+import org.pddls.reasoning.pipeline.internal.ReasoningPipeline;
+import org.pddls.reasoning.pipeline.internal.AssertedGraph;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.pddls.reasoning.cp.TestKnowledge.demo2;
 import static org.pddls.reasoning.cp.TestKnowledge.iri;
@@ -58,7 +62,7 @@ class HermitPipelineTest {
         """, null, null).build(ErrorHandler.silent());
   }
 
-  private static PipelineResult runOverBoxes(List<KnowledgeSource> sources) {
+  private static PipelineResult runOverBoxes(List<AssertedGraph> sources) {
     KnowledgeBase kb = boxes();
     return ReasoningPipeline.create(Materializers.hermit(OwlReasoner.create().prepare(kb)))
         .run(kb, sources, List.of(PredicateSignature.of("urn:ex:near", 2)), ErrorHandler.silent());
@@ -88,7 +92,7 @@ class HermitPipelineTest {
         iri("urn:ex:close")));
     data.add(Triple.create(iri("urn:ex:close"), RDF.type.asNode(), iri("http://www.w3.org/2002/07/owl#ObjectProperty")));
     data.add(Triple.create(iri("urn:ex:near"), RDF.type.asNode(), iri("http://www.w3.org/2002/07/owl#ObjectProperty")));
-    PipelineResult r = runOverBoxes(List.of(new KnowledgeSource("problem", data)));
+    PipelineResult r = runOverBoxes(List.of(new AssertedGraph("problem", data)));
     Triple close = Triple.create(iri("urn:ex:a"), iri("urn:ex:close"), iri("urn:ex:b"));
     assertEquals(new Provenance.Inferred(Materializers.HERMIT, 1), r.provenanceOf(close).orElse(null),
         () -> r.graph().find().toList().toString());

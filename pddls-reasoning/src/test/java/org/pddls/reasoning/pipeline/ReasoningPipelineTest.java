@@ -1,5 +1,9 @@
 package org.pddls.reasoning.pipeline;
 
+import org.pddls.reasoning.pipeline.internal.Materializers;
+import org.pddls.reasoning.pipeline.internal.PipelineResult;
+import org.pddls.reasoning.pipeline.internal.ReasoningPipeline;
+import org.pddls.reasoning.pipeline.internal.AssertedGraph;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.pddls.reasoning.cp.TestKnowledge.demo2;
@@ -21,8 +25,8 @@ class ReasoningPipelineTest {
 
   private static PipelineResult pegsAndHoles() {
     return ReasoningPipeline.create(Materializers.jenaOwlMicro()).run(List.of(
-            new KnowledgeSource("pegs-and-holes.ttl", TestKnowledge.load(TestKnowledge.example("pegs-and-holes.ttl"))),
-            new KnowledgeSource("objects.ttl", TestKnowledge.load(TestKnowledge.example("pegs-and-holes-objects.ttl")))),
+            new AssertedGraph("pegs-and-holes.ttl", TestKnowledge.load(TestKnowledge.example("pegs-and-holes.ttl"))),
+            new AssertedGraph("objects.ttl", TestKnowledge.load(TestKnowledge.example("pegs-and-holes-objects.ttl")))),
         List.of(PredicateSignature.of(TestKnowledge.INSERTABLE, 2)), ErrorHandler.silent());
   }
 
@@ -55,7 +59,7 @@ class ReasoningPipelineTest {
 
   @Test
   void iteratesToAFixpointWhenAsked() {
-    KnowledgeSource kb = new KnowledgeSource("two-rounds.ttl",
+    AssertedGraph kb = new AssertedGraph("two-rounds.ttl",
         TestKnowledge.load(TestKnowledge.resource("pipeline/two-rounds.ttl")));
     Triple reachable = Triple.create(iri("urn:ex:a"), iri("urn:ex:reachable"), iri("urn:ex:b"));
     PipelineResult once = ReasoningPipeline.create(Materializers.jenaRdfs())
@@ -71,7 +75,7 @@ class ReasoningPipelineTest {
 
   @Test
   void theRoundBoundStopsRulesThatMintNodes() {
-    KnowledgeSource kb = new KnowledgeSource("minting.ttl",
+    AssertedGraph kb = new AssertedGraph("minting.ttl",
         TestKnowledge.load(TestKnowledge.resource("pipeline/minting.ttl")));
     PipelineResult r = ReasoningPipeline.create(Materializers.none(),
         PipelineSettings.builder().untilFixpoint(true).maxRounds(4).build()).run(List.of(kb), List.of(),

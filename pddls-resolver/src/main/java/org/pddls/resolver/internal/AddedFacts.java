@@ -24,7 +24,7 @@ import org.pddls.core.model.Term;
 import org.pddls.jena.context.SymbolKind;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.kb.KnowledgeBase;
-import org.pddls.reasoning.pipeline.PipelineResult;
+import org.pddls.reasoning.ReasoningResult;
 import org.pddls.reasoning.pipeline.Provenance;
 import org.pddls.resolver.AddedFact;
 
@@ -56,7 +56,7 @@ final class AddedFacts {
     this.objectRenaming = objectRenaming;
   }
 
-  List<AddedFact> collect(Domain domain, List<InitElement> init, PipelineResult result, KnowledgeBase kb) {
+  List<AddedFact> collect(Domain domain, List<InitElement> init, ReasoningResult result, KnowledgeBase kb) {
     Map<String, Set<Long>> present = new HashMap<>();
     for (InitElement e : init) {
       if (e instanceof Atom a && a.arguments().size() <= 2) {
@@ -122,7 +122,7 @@ final class AddedFacts {
    * text. The round in their provenance is the first CP round, which is the only one whose rules can read
    * no such fact (they are not in the graph either).
    */
-  private List<AddedFact> otherArities(Domain domain, Set<String> present, Set<String> changed, PipelineResult result) {
+  private List<AddedFact> otherArities(Domain domain, Set<String> present, Set<String> changed, ReasoningResult result) {
     Map<String, PredicateDeclaration> byIri = new HashMap<>();
     for (PredicateDeclaration p : domain.predicates()) {
       if (p.arity() == 0 || p.arity() > 2) {

@@ -16,7 +16,7 @@ import org.pddls.core.model.Problem;
 import org.pddls.core.model.TypedName;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.SymbolKind;
-import org.pddls.reasoning.pipeline.PddlKnowledge;
+import org.pddls.reasoning.PddlTriples;
 import org.pddls.resolver.Unification;
 
 /**
@@ -40,7 +40,7 @@ final class ObjectTable {
     List<TypedName> all = new ArrayList<>(domain.constants());
     all.addAll(problem.objects());
     for (TypedName o : all) {
-      PddlKnowledge.objectIri(names, o.name()).ifPresent(i -> {
+      PddlTriples.objectIri(names, o.name()).ifPresent(i -> {
         t.iriOf.putIfAbsent(o.name(), i);
         t.nameOf.putIfAbsent(i, o.name());
       });

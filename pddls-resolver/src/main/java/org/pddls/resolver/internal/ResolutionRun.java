@@ -34,17 +34,15 @@ import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.NameKey;
 import org.pddls.jena.context.SymbolKind;
+import org.pddls.reasoning.KnowledgeReasoner;
+import org.pddls.reasoning.PddlTriples;
+import org.pddls.reasoning.ReasoningRequest;
+import org.pddls.reasoning.ReasoningResult;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.InconsistentKnowledgeException;
 import org.pddls.reasoning.owl.OwlInferences;
-import org.pddls.reasoning.pipeline.KnowledgeSource;
-import org.pddls.reasoning.pipeline.Materializer;
-import org.pddls.reasoning.pipeline.Materializers;
-import org.pddls.reasoning.pipeline.PddlKnowledge;
-import org.pddls.reasoning.pipeline.PipelineResult;
 import org.pddls.reasoning.pipeline.Provenance;
-import org.pddls.reasoning.pipeline.ReasoningPipeline;
 import org.pddls.resolver.AddedFact;
 import org.pddls.resolver.FilledType;
 import org.pddls.resolver.Resolution;
@@ -63,8 +61,16 @@ public final class ResolutionRun {
   private static final Logger LOG = LoggerFactory.getLogger(ResolutionRun.class);
 
   /** What a {@code Resolver} keeps warm between calls. */
-  public record Warm(KnowledgeBase kb, OwlInferences owl, Equivalences tbox, boolean hasRules,
-      ResolverSettings settings, ContextResolver contexts) {}
+  public record Warm(KnowledgeReasoner reasoner, Equivalences tbox, ResolverSettings settings,
+      ContextResolver contexts) {
+    KnowledgeBase kb() {
+      return reasoner.knowledge();
+    }
+
+    OwlInferences owl() {
+      return reasoner.inferences();
+    }
+  }
 
   private final Warm warm;
   private final DiagnosticCollector diags;
@@ -97,7 +103,7 @@ public final class ResolutionRun {
     List<TypedName> objects = new ArrayList<>();
     for (TypedName o : problem.objects()) {
       objects.add(primary.object(o));
-      PddlKnowledge.objectIri(problemNames, o.name()).ifPresent(i -> bindings.put(new NameKey(SymbolKind.OBJECT, o.name()), i));
+      PddlTriples.objectIri(problemNames, o.name()).ifPresent(i -> bindings.put(new NameKey(SymbolKind.OBJECT, o.name()), i));
     }
     List<String> imported = warm.settings().importObjects()
         ? importObjects(domain, objects, bindings) : List.of();
@@ -107,10 +113,9 @@ public final class ResolutionRun {
         .metric(primary.metric(problem.metric())).build();
     LinkedNames names = LinkedNames.of(bindings, null);
 
-    PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
     String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
     long reasoning = System.nanoTime();
-    PipelineResult result = reason(domain, renamed, names, pddl, source);
+    ReasoningResult result = reason(domain, renamed, names, source);
     long reasoned = System.nanoTime();
 
     ObjectTable table = ObjectTable.of(domain, renamed, names);
@@ -183,31 +188,17 @@ public final class ResolutionRun {
 
   // --- reasoning ------------------------------------------------------------------------------------
 
-  private PipelineResult reason(Domain domain, Problem problem, LinkedNames names, PddlKnowledge pddl, String source) {
-    // A conditional predicate may need any inferred fact about any individual (the pegs' section shapes come
-    // from owl:hasValue, about shape individuals the problem does not list): with rules, the first OWL step
-    // materializes everything. Without them, only the problem's individuals and bound binary predicates
-    // matter, decided pair by pair (never every pair of the ABox). After the rules, only those in any case.
-    Materializer hermit = warm.hasRules()
-        ? new StagedHermit(warm.owl(), pddl.individuals(), boundProperties(domain, names))
-        : Materializers.hermit(warm.owl(), pddl.individuals(), boundProperties(domain, names));
+  private ReasoningResult reason(Domain domain, Problem problem, LinkedNames names, String source) {
+    // With rules, the first OWL step materializes everything (a rule may need any inferred fact); the steps
+    // after the rules, and all of them without rules, only what the output can hold: the problem's
+    // individuals and the bound binary predicates.
     try {
-      return ReasoningPipeline.create(hermit, warm.settings().pipeline())
-          .run(warm.kb(), List.of(new KnowledgeSource(source, pddl.facts())), pddl.signatures(), diags);
+      return warm.reasoner().reason(
+          ReasoningRequest.builder().problem(domain, problem, names, source).focusOnProblem().build(), diags);
     } catch (InconsistentKnowledgeException e) {
       explainContradiction(domain, problem, names, e);
       throw e;
     }
-  }
-
-  private static Set<String> boundProperties(Domain domain, LinkedNames names) {
-    Set<String> iris = new LinkedHashSet<>();
-    for (PredicateDeclaration p : domain.predicates()) {
-      if (p.arity() == 2) {
-        names.iriOf(SymbolKind.PREDICATE, p.name()).ifPresent(iris::add);
-      }
-    }
-    return iris;
   }
 
   /**
@@ -220,7 +211,7 @@ public final class ResolutionRun {
     int found = 0;
     for (InitElement el : problem.init()) {
       if (el instanceof Atom a) {
-        Optional<Triple> t = PddlKnowledge.tripleOf(a, names);
+        Optional<Triple> t = PddlTriples.tripleOf(a, names);
         if (t.isPresent() && ask(none, t.get()) == Entailment.CONTRADICTED) {
           diags.report(Diagnostic.error(a.span(), "resolve-contradicted-init",
               "the knowledge entails the negation of init fact " + text(a),
@@ -230,7 +221,7 @@ public final class ResolutionRun {
       }
     }
     for (TypedName o : problem.objects()) {
-      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      Optional<String> iri = PddlTriples.objectIri(names, o.name());
       if (iri.isEmpty() || !o.hasType()) {
         continue;
       }
@@ -328,14 +319,14 @@ public final class ResolutionRun {
     return out;
   }
 
-  private List<TypedName> fillTypes(Domain domain, List<TypedName> objects, LinkedNames names, PipelineResult result,
+  private List<TypedName> fillTypes(Domain domain, List<TypedName> objects, LinkedNames names, ReasoningResult result,
       List<FilledType> filled, Renaming objectRenaming) {
     Map<String, String> boundTypes = boundTypes(domain, names.bindings());
     Map<String, TypedName> out = new LinkedHashMap<>();
     for (TypedName o : objects) {
       TypedName r = objectRenaming.object(o);
       boolean untyped = !o.hasType() || o.type().names().stream().allMatch(n -> n.equalsIgnoreCase("object"));
-      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      Optional<String> iri = PddlTriples.objectIri(names, o.name());
       if (untyped && iri.isPresent() && !boundTypes.isEmpty()) {
         List<String> fitting = new ArrayList<>();
         Map<String, Triple> why = new HashMap<>();

@@ -5,15 +5,22 @@ import org.topbraid.jenax.progress.ProgressMonitor;
 
 /**
  * Bounds a TopBraid run in time: TopBraid polls {@link #isCanceled()} between rules and focus nodes, so a run
- * stops at the next check after the deadline (one long SPARQL query inside a rule is not interrupted).
+ * stops at the next check after the deadline; {@link DeadlineGraph} asks it too, so that one long SPARQL
+ * query inside a rule stops as well.
  */
 final class DeadlineMonitor implements ProgressMonitor {
 
+  private final Duration timeout;
   private final long deadlineNanos;
   private volatile boolean canceled;
 
   DeadlineMonitor(Duration timeout) {
+    this.timeout = timeout;
     this.deadlineNanos = System.nanoTime() + timeout.toNanos();
+  }
+
+  Duration timeout() {
+    return timeout;
   }
 
   boolean expired() {

@@ -72,7 +72,8 @@ final class PairShapeRunner {
     }
     Node parametersClass = NodeFactory.createURI(settings.parametersClass());
     Model shapesModel = ModelFactory.createModelForGraph(closure);
-    DeadlineMonitor monitor = new DeadlineMonitor(settings.timeout());
+    DeadlineMonitor monitor = new DeadlineMonitor(settings.ruleTimeout());
+    Graph watched = new DeadlineGraph(data, monitor);
     FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
     TupleIterator tuples = new TupleIterator(candidates);
     try {
@@ -90,9 +91,9 @@ final class PairShapeRunner {
           focus.add(t);
           batchTuples.add(tuple);
         }
-        Set<Node> failed = validate(batch, data, shapesModel, shape, focus, monitor);
+        Set<Node> failed = validate(batch, watched, shapesModel, shape, focus, monitor);
         if (monitor.isCanceled()) {
-          ShaclRuleRunner.timeout(rule, settings, reporter);
+          ShaclRuleRunner.timeout(rule, monitor, reporter);
           return List.of();
         }
         for (int i = 0; i < focus.size(); i++) {
@@ -107,7 +108,7 @@ final class PairShapeRunner {
       return List.of();
     } catch (RuntimeException e) {
       if (monitor.expired()) {
-        ShaclRuleRunner.timeout(rule, settings, reporter);
+        ShaclRuleRunner.timeout(rule, monitor, reporter);
       } else {
         reporter.error(Codes.SHACL_FAILED,
             rule.describe() + ": SHACL validation failed: " + SparqlCheck.firstLine(e.getMessage()), "");

@@ -15,6 +15,7 @@ public final class Reporter implements ErrorHandler {
 
   private final ErrorHandler downstream;
   private final List<Diagnostic> all = new ArrayList<>();
+  private SourceSpan where = SourceSpan.NONE;
 
   public Reporter(ErrorHandler downstream) {
     this.downstream = downstream == null ? ErrorHandler.silent() : downstream;
@@ -26,12 +27,17 @@ public final class Reporter implements ErrorHandler {
     downstream.report(diagnostic);
   }
 
+  /** Where the next {@link #warning} and {@link #error} are placed: the file of the rule being evaluated. */
+  public void at(SourceSpan span) {
+    this.where = span == null ? SourceSpan.NONE : span;
+  }
+
   public void warning(String code, String message, String hint) {
-    report(Diagnostic.warning(SourceSpan.NONE, code, message, hint));
+    report(Diagnostic.warning(where, code, message, hint));
   }
 
   public void error(String code, String message, String hint) {
-    report(Diagnostic.error(SourceSpan.NONE, code, message, hint));
+    report(Diagnostic.error(where, code, message, hint));
   }
 
   public List<Diagnostic> warnings() {

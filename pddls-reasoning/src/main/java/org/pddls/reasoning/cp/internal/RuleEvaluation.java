@@ -1,5 +1,7 @@
 package org.pddls.reasoning.cp.internal;
 
+import java.util.function.Function;
+import org.pddls.core.model.SourceSpan;
 import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.ArrayList;
@@ -33,8 +35,17 @@ public final class RuleEvaluation {
   /** Whether the last rule evaluated gave distinct facts (known for SELECT DISTINCT rules). */
   private boolean distinct;
 
+  private final Function<String, String> ruleSource;
+
   public RuleEvaluation(
       CpSettings settings, Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler) {
+    this(settings, data, signatures, handler, p -> null);
+  }
+
+  /** @param ruleSource a predicate IRI → the name of the file stating its rules, or null when not known */
+  public RuleEvaluation(CpSettings settings, Graph data, Collection<PredicateSignature> signatures,
+      ErrorHandler handler, Function<String, String> ruleSource) {
+    this.ruleSource = ruleSource;
     this.settings = settings;
     this.data = data;
     for (PredicateSignature s : signatures) {
@@ -53,7 +64,14 @@ public final class RuleEvaluation {
     for (ConditionalRule rule : rules) {
       long start = System.nanoTime();
       distinct = false;
-      List<EstablishedFact> found = evaluate(rule);
+      String source = ruleSource.apply(rule.predicate());
+      reporter.at(source == null ? SourceSpan.NONE : SourceSpan.at(source, 0, 0));
+      List<EstablishedFact> found;
+      try {
+        found = evaluate(rule);
+      } finally {
+        reporter.at(SourceSpan.NONE);
+      }
       long ms = (System.nanoTime() - start) / 1_000_000;
       millis.merge(rule.id(), ms, Long::sum);
       LOG.debug("{}: {} facts in {} ms", rule.describe(), found.size(), ms);

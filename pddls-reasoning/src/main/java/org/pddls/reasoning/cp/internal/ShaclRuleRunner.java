@@ -37,15 +37,16 @@ final class ShaclRuleRunner {
     Model inferencesModel = ModelFactory.createModelForGraph(Graphs.newGraph());
     inferencesModel.setNsPrefixes(readOnly.getPrefixMapping());
     inferencesModel.withDefaultMappings(shapesModel);
-    Model dataModel = ModelFactory.createModelForGraph(new MultiUnion(new Graph[] {readOnly, inferencesModel.getGraph()}));
-    DeadlineMonitor monitor = new DeadlineMonitor(settings.timeout());
+    DeadlineMonitor monitor = new DeadlineMonitor(settings.ruleTimeout());
+    Model dataModel = ModelFactory.createModelForGraph(
+        new DeadlineGraph(new MultiUnion(new Graph[] {readOnly, inferencesModel.getGraph()}), monitor));
     Model inferred;
     try {
       RuleUtil.executeRules(dataModel, shapesModel, inferencesModel, monitor);
       inferred = inferencesModel;
     } catch (RuntimeException e) {
       if (monitor.expired()) {
-        timeout(rule, settings, reporter);
+        timeout(rule, monitor, reporter);
       } else {
         reporter.error(Codes.SHACL_FAILED,
             rule.describe() + ": the SHACL rule engine failed: " + SparqlCheck.firstLine(e.getMessage()), "");
@@ -53,7 +54,7 @@ final class ShaclRuleRunner {
       return List.of();
     }
     if (monitor.expired()) {
-      timeout(rule, settings, reporter);
+      timeout(rule, monitor, reporter);
       return List.of();
     }
     FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
@@ -81,9 +82,9 @@ final class ShaclRuleRunner {
     return sink.facts();
   }
 
-  static void timeout(ConditionalRule rule, CpSettings settings, Reporter reporter) {
+  static void timeout(ConditionalRule rule, DeadlineMonitor monitor, Reporter reporter) {
     reporter.error(Codes.TIMEOUT,
-        rule.describe() + " timed out after " + settings.timeout().toMillis() + " ms: nothing established",
-        "raise CpSettings.timeout or simplify the shape");
+        rule.describe() + " timed out after " + monitor.timeout().toMillis() + " ms: nothing established",
+        "raise the timeout or simplify the shape");
   }
 }

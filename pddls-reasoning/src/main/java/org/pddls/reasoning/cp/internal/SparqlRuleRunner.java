@@ -1,5 +1,6 @@
 package org.pddls.reasoning.cp.internal;
 
+import java.time.Duration;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.List;
@@ -46,9 +47,10 @@ final class SparqlRuleRunner {
     // ARQ must apply it before cutting.
     boolean ownDistinct = outcome.withoutDistinct() != null;
     Query executed = ownDistinct ? outcome.withoutDistinct() : query;
+    Duration timeout = settings.ruleTimeout();
     try (QueryExec exec = QueryExec.graph(data)
         .query(executed)
-        .timeout(settings.timeout().toMillis(), TimeUnit.MILLISECONDS)
+        .timeout(timeout.toMillis(), TimeUnit.MILLISECONDS)
         .set(ARQ.httpServiceAllowed, false)
         .set(ARQConstants.sysOptimizerFactory, RuleOptimizer.INSTANCE)
         .build()) {
@@ -66,8 +68,8 @@ final class SparqlRuleRunner {
       return Facts.NONE;
     } catch (QueryCancelledException e) {
       reporter.error(Codes.TIMEOUT,
-          rule.describe() + " timed out after " + settings.timeout().toMillis() + " ms: nothing established",
-          "raise CpSettings.timeout or simplify the query");
+          rule.describe() + " timed out after " + timeout.toMillis() + " ms: nothing established",
+          "raise the timeout or simplify the query");
       return Facts.NONE;
     } catch (RuntimeException e) {
       reporter.error(Codes.FORM_REFUSED,

@@ -1,5 +1,6 @@
 package org.pddls.reasoning.kb.internal;
 
+import org.pddls.core.diag.Deadline;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
@@ -34,10 +35,13 @@ public final class KnowledgeLoader {
   private final RdfReader rdf;
   private final OwlApiReader owl;
 
-  public KnowledgeLoader(KnowledgeSettings settings) {
+  private final Deadline deadline;
+
+  public KnowledgeLoader(KnowledgeSettings settings, Deadline deadline) {
     this.settings = settings;
-    this.rdf = new RdfReader(settings);
-    this.owl = new OwlApiReader(settings);
+    this.deadline = deadline;
+    this.rdf = new RdfReader(settings, deadline);
+    this.owl = new OwlApiReader(settings, deadline);
   }
 
   public List<Loaded> load(List<DocumentInput> inputs, DiagnosticCollector collector) {
@@ -45,6 +49,9 @@ public final class KnowledgeLoader {
     Set<String> ontologies = new HashSet<>();
     Map<String, String> wanted = new LinkedHashMap<>(); // import IRI -> the document that asked for it
     for (DocumentInput in : inputs) {
+      if (deadline.expired()) {
+        throw DeadlineInput.timedOut(in.name(), deadline);
+      }
       read(in, collector).ifPresent(l -> record(l, loaded, ontologies, wanted));
     }
     if (!settings.followImports()) {
@@ -85,6 +92,11 @@ public final class KnowledgeLoader {
               "unknown-format",
               "cannot tell the syntax of this file",
               "name it .ttl, .nt, .rdf, .jsonld, .ofn, .omn or .owx"));
+      return Optional.empty();
+    }
+    Optional<Diagnostic> tooDeep = NestingDepth.check(in, format);
+    if (tooDeep.isPresent()) {
+      collector.report(tooDeep.get());
       return Optional.empty();
     }
     Graph g = format.readByOwlApi() ? owl.read(in, format, collector) : rdf.read(in, format, collector);

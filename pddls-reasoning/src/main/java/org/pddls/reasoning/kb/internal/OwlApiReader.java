@@ -1,6 +1,7 @@
 package org.pddls.reasoning.kb.internal;
 
 import java.io.ByteArrayInputStream;
+import org.pddls.core.diag.Deadline;
 import java.io.ByteArrayOutputStream;
 import java.util.Map;
 import org.apache.jena.graph.Graph;
@@ -37,8 +38,11 @@ final class OwlApiReader {
 
   private final KnowledgeSettings settings;
 
-  OwlApiReader(KnowledgeSettings settings) {
+  private final Deadline deadline;
+
+  OwlApiReader(KnowledgeSettings settings, Deadline deadline) {
     this.settings = settings;
+    this.deadline = deadline;
   }
 
   Graph read(DocumentInput in, KnowledgeFormat format, DiagnosticCollector collector) {
@@ -51,9 +55,12 @@ final class OwlApiReader {
       ontology =
           manager.loadOntologyFromOntologyDocument(
               new StreamDocumentSource(
-                  new ByteArrayInputStream(in.content()), IRI.create(in.base()), owlFormat(format), null),
+                  DeadlineInput.of(in.content(), deadline), IRI.create(in.base()), owlFormat(format), null),
               OfflineOwlApi.loaderConfiguration(settings.entityExpansionLimit()));
     } catch (OWLOntologyCreationException | RuntimeException e) {
+      if (DeadlineInput.isExpiry(e, deadline)) {
+        throw DeadlineInput.timedOut(in.name(), deadline);
+      }
       // OWLParserException and the OWL API's other runtime exceptions are bad input as well
       collector.report(diagnostic(in.name(), format, e));
       return null;

@@ -1,10 +1,9 @@
 package org.pddls.reasoning.kb.internal;
 
-import java.io.ByteArrayInputStream;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFParser;
-import org.apache.jena.riot.RiotException;
+import org.pddls.core.diag.Deadline;
 import org.apache.jena.riot.system.StreamRDFLib;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.DiagnosticCollector;
@@ -23,8 +22,11 @@ final class RdfReader {
   private final KnowledgeSettings settings;
   private final ContextResolver jsonLd;
 
-  RdfReader(KnowledgeSettings settings) {
+  private final Deadline deadline;
+
+  RdfReader(KnowledgeSettings settings, Deadline deadline) {
     this.settings = settings;
+    this.deadline = deadline;
     this.jsonLd = ContextResolver.create(settings.jsonLd());
   }
 
@@ -37,7 +39,7 @@ final class RdfReader {
     RiotReporter reporter = new RiotReporter(collector, in.name());
     org.apache.jena.riot.RDFParserBuilder parser =
         RDFParser.create()
-            .source(new ByteArrayInputStream(in.content()))
+            .source(DeadlineInput.of(in.content(), deadline))
             .lang(lang(format))
             .base(in.base())
             .errorHandler(reporter);
@@ -47,10 +49,10 @@ final class RdfReader {
     try {
       parser.parse(StreamRDFLib.graph(graph));
       return graph;
-    } catch (RiotException e) {
-      reporter.failed(e);
-      return null;
     } catch (RuntimeException e) {
+      if (DeadlineInput.isExpiry(e, deadline)) {
+        throw DeadlineInput.timedOut(in.name(), deadline);
+      }
       // Titanium and the XML stack throw their own exceptions: still bad input, never a stack trace.
       reporter.failed(e);
       return null;

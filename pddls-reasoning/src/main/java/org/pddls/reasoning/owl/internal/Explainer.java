@@ -46,11 +46,14 @@ final class Explainer {
     }
     diagnostics.add(
         Diagnostic.error(
-            SourceSpan.NONE,
+            SourceSpan.at(ProfileCheck.label(kb), 0, 0),
             "inconsistent-knowledge",
             "the knowledge is inconsistent: it has no model" + why
                 + (justification.isEmpty() ? "" : "; these " + justification.size() + " axioms together are responsible:"),
-            "remove or correct one of the axioms listed"));
+            justification.isEmpty()
+                ? "look for axioms that contradict each other (disjoint classes, functional properties, negative"
+                    + " assertions), e.g. with an OWL editor's explanation"
+                : "remove or correct one of the axioms listed"));
     AxiomText text = new AxiomText(kb, extra);
     List<OWLAxiom> sorted = justification.stream()
         .sorted(Comparator.comparing(Object::toString)).collect(Collectors.toList());

@@ -1,6 +1,8 @@
 package org.pddls.reasoning.owl.internal;
 
+import java.util.Comparator;
 import java.util.List;
+import java.util.Set;
 import java.util.stream.Collectors;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
@@ -10,10 +12,16 @@ import org.pddls.reasoning.kb.KnowledgeSource;
 import org.semanticweb.owlapi.model.OWLOntology;
 import org.semanticweb.owlapi.profiles.OWL2DLProfile;
 import org.semanticweb.owlapi.profiles.OWLProfileViolation;
+import org.semanticweb.owlapi.profiles.violations.UseOfUndeclaredAnnotationProperty;
+import org.semanticweb.owlapi.profiles.violations.UseOfUndeclaredClass;
+import org.semanticweb.owlapi.profiles.violations.UseOfUndeclaredDataProperty;
+import org.semanticweb.owlapi.profiles.violations.UseOfUndeclaredDatatype;
+import org.semanticweb.owlapi.profiles.violations.UseOfUndeclaredObjectProperty;
 
 /**
  * Warns when the knowledge is outside OWL 2 DL (HermiT then reasons over what it can, and its answers may
- * be incomplete): one warning with the count, then the first few violations.
+ * be incomplete): one warning with the count, then the first few violations, sorted (the OWL API reports them
+ * in hash order). Use of an undeclared entity is not a violation here: the use declares it.
  */
 final class ProfileCheck {
   private ProfileCheck() {}
@@ -24,9 +32,25 @@ final class ProfileCheck {
     return files.isEmpty() ? "knowledge" : files;
   }
 
+  private static final Set<Class<?>> IMPLICIT_DECLARATIONS = Set.of(
+      UseOfUndeclaredClass.class, UseOfUndeclaredObjectProperty.class, UseOfUndeclaredDataProperty.class,
+      UseOfUndeclaredAnnotationProperty.class, UseOfUndeclaredDatatype.class);
+
+  private static String text(OWLProfileViolation v) {
+    // Without the ontology's ID, an anonymous one's number changes from run to run.
+    return String.valueOf(v).replaceAll("\\s+", " ").replaceAll(" in OntologyID\\([^)]*\\)", "").strip();
+  }
+
   static void warn(OWLOntology ontology, String where, int max, ErrorHandler handler) {
     SourceSpan span = new SourceSpan(where, 0, 0, 0, 0);
-    List<OWLProfileViolation> violations = new OWL2DLProfile().checkOntology(ontology).getViolations();
+    // A class or property used (rdf:type, rdfs:subClassOf, a property assertion) but never declared is
+    // declared by its use, as the OWL API's lax parsing and Protégé read RDFS-style knowledge: only what
+    // really leaves OWL 2 DL is reported, in a stable order.
+    List<OWLProfileViolation> violations = new OWL2DLProfile().checkOntology(ontology).getViolations().stream()
+        .filter(v -> !IMPLICIT_DECLARATIONS.contains(v.getClass()))
+        .sorted(Comparator.comparing((OWLProfileViolation v) -> v.getClass().getSimpleName())
+            .thenComparing(ProfileCheck::text))
+        .toList();
     if (violations.isEmpty()) {
       return;
     }
@@ -41,7 +65,7 @@ final class ProfileCheck {
       handler.report(
           Diagnostic.warning(
               span, "owl2-dl-violation",
-              "  " + v.getClass().getSimpleName() + ": " + String.valueOf(v).replaceAll("\\s+", " ").strip(), ""));
+              "  " + v.getClass().getSimpleName() + ": " + text(v), ""));
     }
   }
 }

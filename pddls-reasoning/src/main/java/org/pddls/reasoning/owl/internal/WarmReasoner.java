@@ -75,7 +75,8 @@ public final class WarmReasoner implements OwlInferences {
     Map<String, Duration> timings = new LinkedHashMap<>();
     OWLOntologyManager manager = OfflineOwlApi.manager();
     OWLOntology ontology =
-        timed(timings, "bridge", () -> OntologyBridge.toOntology(manager, kb.graph(), Collections.emptyIterator()));
+        timed(timings, "bridge", () -> Watchdog.run("bridging to OWL", settings, () -> {},
+            () -> OntologyBridge.toOntology(manager, kb.graph(), Collections.emptyIterator())));
     if (settings.checkProfile()) {
       timed(timings, "profile", () -> {
         ProfileCheck.warn(ontology, ProfileCheck.label(kb), settings.maxProfileWarnings(), handler);
@@ -83,7 +84,7 @@ public final class WarmReasoner implements OwlInferences {
       });
     }
     Configuration c = new Configuration();
-    c.individualTaskTimeout = settings.timeout().toMillis();
+    c.individualTaskTimeout = settings.taskTimeout().toMillis();
     c.throwInconsistentOntologyException = false;
     c.ignoreUnsupportedDatatypes = true;
     c.bufferChanges = true;
@@ -93,20 +94,20 @@ public final class WarmReasoner implements OwlInferences {
         holder[0].interrupt();
       }
     };
-    Reasoner reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings.timeout(), interrupt,
+    Reasoner reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings, interrupt,
         () -> new Reasoner(c, ontology)));
     holder[0] = reasoner;
     boolean consistent = timed(timings, "consistency",
-        () -> Watchdog.run("consistency check", settings.timeout(), reasoner::interrupt, reasoner::isConsistent));
+        () -> Watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent));
     if (!consistent) {
       reasoner.dispose();
-      throw Explainer.inconsistent(ontology, kb, null, settings.explanationTimeout());
+      throw Explainer.inconsistent(ontology, kb, null, settings.deadline().bound(settings.explanationTimeout()));
     }
-    timed(timings, "classify", () -> Watchdog.run("classification", settings.timeout(), reasoner::interrupt, () -> {
+    timed(timings, "classify", () -> Watchdog.run("classification", settings, reasoner::interrupt, () -> {
       reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.OBJECT_PROPERTY_HIERARCHY);
       return null;
     }));
-    timed(timings, "realize", () -> Watchdog.run("realization", settings.timeout(), reasoner::interrupt, () -> {
+    timed(timings, "realize", () -> Watchdog.run("realization", settings, reasoner::interrupt, () -> {
       reasoner.precomputeInferences(InferenceType.CLASS_ASSERTIONS);
       return null;
     }));
@@ -195,7 +196,7 @@ public final class WarmReasoner implements OwlInferences {
     if (question == null) {
       return Entailment.NOT_ENTAILED;
     }
-    return Watchdog.run("entailment check", settings.timeout(), reasoner::interrupt, () -> {
+    return Watchdog.run("entailment check", settings, reasoner::interrupt, () -> {
       if (reasoner.isEntailed(question[0])) {
         return Entailment.ENTAILED;
       }
@@ -224,7 +225,7 @@ public final class WarmReasoner implements OwlInferences {
     Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
     long all = individualIris == null ? individuals.size() : ontology.individualsInSignature(Imports.INCLUDED).count();
     Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), known);
-    Graph out = Watchdog.run("materialization", settings.timeout(), reasoner::interrupt,
+    Graph out = Watchdog.run("materialization", settings, reasoner::interrupt,
         () -> m.run(individuals, properties, all));
     LOG.debug("HermiT: bridge + update + consistency {} ms, materialization {} ms ({} individuals)",
         (used - start) / 1_000_000, (System.nanoTime() - used) / 1_000_000, individuals.size());
@@ -238,9 +239,9 @@ public final class WarmReasoner implements OwlInferences {
 
   private void useExtra(Graph extra, Set<OWLAxiom> wanted) {
     applyExtra(wanted);
-    boolean consistent = Watchdog.run("consistency check", settings.timeout(), reasoner::interrupt, reasoner::isConsistent);
+    boolean consistent = Watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent);
     if (!consistent) {
-      throw Explainer.inconsistent(ontology, kb, extra, settings.explanationTimeout());
+      throw Explainer.inconsistent(ontology, kb, extra, settings.deadline().bound(settings.explanationTimeout()));
     }
   }
 
@@ -264,7 +265,7 @@ public final class WarmReasoner implements OwlInferences {
     currentExtra = Set.copyOf(wanted);
     long start = System.nanoTime();
     boolean incremental = reasoner.canProcessPendingChangesIncrementally();
-    Watchdog.run("update", settings.timeout(), reasoner::interrupt, () -> {
+    Watchdog.run("update", settings, reasoner::interrupt, () -> {
       reasoner.flush();
       reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.CLASS_ASSERTIONS);
       return null;

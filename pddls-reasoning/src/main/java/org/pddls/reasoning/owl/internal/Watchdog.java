@@ -8,6 +8,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
 import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
 import org.semanticweb.owlapi.reasoner.TimeOutException;
@@ -21,6 +22,21 @@ final class Watchdog {
   private static final long GRACE_MILLIS = 2000;
 
   private Watchdog() {}
+
+  /**
+   * One task bounded by the settings' timeout cut to the deadline ({@link ReasonerSettings#taskTimeout()});
+   * when the deadline cut it, the message names the whole run's budget, the time the caller gave.
+   */
+  static <T> T run(String task, ReasonerSettings settings, Runnable interrupt, Callable<T> work) {
+    Duration bound = settings.taskTimeout();
+    Duration stated = bound.compareTo(settings.timeout()) < 0 && settings.deadline().isBounded()
+        ? settings.deadline().budget() : settings.timeout();
+    try {
+      return run(task, bound, interrupt, work);
+    } catch (ReasoningTimeoutException e) {
+      throw timedOut(task, stated);
+    }
+  }
 
   static <T> T run(String task, Duration timeout, Runnable interrupt, Callable<T> work) {
     FutureTask<T> future = new FutureTask<>(work);
@@ -64,6 +80,6 @@ final class Watchdog {
             SourceSpan.NONE,
             "reasoning-timeout",
             "OWL reasoning (" + task + ") did not finish within " + timeout.toMillis() + " ms",
-            "raise the reasoner timeout (ReasonerSettings.timeout) or simplify the ontology"));
+            "raise the timeout or simplify the ontology"));
   }
 }

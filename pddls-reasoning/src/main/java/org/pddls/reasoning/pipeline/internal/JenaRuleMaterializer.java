@@ -6,7 +6,6 @@ import org.apache.jena.graph.Node;
 import org.apache.jena.reasoner.InfGraph;
 import org.apache.jena.reasoner.Reasoner;
 import org.pddls.reasoning.kb.internal.Graphs;
-import org.pddls.reasoning.pipeline.Materializer;
 
 /**
  * A {@link Materializer} over one of Jena's rule reasoners. Triples about the RDF, RDFS, OWL and XSD

@@ -1,5 +1,8 @@
 package org.pddls.reasoning.pipeline.internal;
 
+import org.pddls.reasoning.cp.CpVocabulary;
+import org.apache.jena.graph.NodeFactory;
+import org.apache.jena.graph.Node;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.LinkedHashMap;
@@ -19,9 +22,6 @@ import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.cp.PredicateSignature;
 import org.pddls.reasoning.cp.internal.Reporter;
 import org.pddls.reasoning.kb.internal.Graphs;
-import org.pddls.reasoning.pipeline.KnowledgeSource;
-import org.pddls.reasoning.pipeline.Materializer;
-import org.pddls.reasoning.pipeline.PipelineResult;
 import org.pddls.reasoning.pipeline.PipelineSettings;
 import org.pddls.reasoning.pipeline.Provenance;
 import org.slf4j.Logger;
@@ -49,6 +49,8 @@ public final class PipelineRun {
   // The triples added, in order; no duplicates since add() checks the ledger first. (A list, not a second
   // hash set of the 177,665 established triples: the result sees it as a set through AddedTriples.)
   private final List<Triple> added = new ArrayList<>();
+  // Predicate IRI → the first source that states a rule of it, where that rule's errors are placed.
+  private final Map<String, String> ruleSources = new HashMap<>();
   // How many of the added triples the materializer has seen (those before its last call).
   private int seenByMaterializer;
 
@@ -58,7 +60,7 @@ public final class PipelineRun {
     this.reporter = new Reporter(handler);
   }
 
-  public PipelineResult run(List<KnowledgeSource> sources, Collection<PredicateSignature> signatures) {
+  public PipelineResult run(List<AssertedGraph> sources, Collection<PredicateSignature> signatures) {
     assertSources(sources);
     materialize(0);
     ConditionalPredicates cp = ConditionalPredicates.create(settings.cp());
@@ -75,7 +77,7 @@ public final class PipelineRun {
       int roundNow = round;
       // One provenance per rule and round, shared by its facts (a rule establishes its own predicate only).
       Map<ConditionalRule, Provenance> provenances = new HashMap<>();
-      CpResult result = cp.evaluate(view, signatures, reporter);
+      CpResult result = cp.evaluate(view, signatures, reporter, ruleSources::get);
       long evaluated = System.nanoTime();
       int newFacts = 0;
       int newTriples = 0;
@@ -110,9 +112,15 @@ public final class PipelineRun {
         view, new AddedTriples(added, provenance), provenance, facts, round, fixpoint, reporter.warnings());
   }
 
-  private void assertSources(List<KnowledgeSource> sources) {
+  private void assertSources(List<AssertedGraph> sources) {
     Map<Triple, List<String>> bySource = new LinkedHashMap<>();
-    for (KnowledgeSource source : sources) {
+    Node establishedWith = NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH);
+    for (AssertedGraph source : sources) {
+      source.graph().find(Node.ANY, establishedWith, Node.ANY).forEach(t -> {
+        if (t.getSubject().isURI()) {
+          ruleSources.putIfAbsent(t.getSubject().getURI(), source.name());
+        }
+      });
       source.graph().find().forEach(t -> {
         List<String> names = bySource.computeIfAbsent(t, k -> new ArrayList<>(1));
         if (!names.contains(source.name())) {

@@ -1,4 +1,4 @@
-package org.pddls.reasoning.pipeline;
+package org.pddls.reasoning.pipeline.internal;
 
 import org.apache.jena.graph.Graph;
 

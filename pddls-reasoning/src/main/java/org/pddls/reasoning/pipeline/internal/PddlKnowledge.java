@@ -1,5 +1,6 @@
-package org.pddls.reasoning.pipeline;
+package org.pddls.reasoning.pipeline.internal;
 
+import org.pddls.reasoning.PddlTriples;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
@@ -111,35 +112,12 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
     return new PddlKnowledge(g, signatures, individuals);
   }
 
-  /**
-   * The triple of a ground unary or binary atom whose predicate and arguments have IRIs ({@code a rdf:type
-   * P}, {@code a P b}); empty otherwise.
-   */
   public static Optional<Triple> tripleOf(Atom atom, LinkedNames names) {
-    Optional<String> p = names.iriOf(SymbolKind.PREDICATE, atom.predicate());
-    if (p.isEmpty() || atom.arguments().isEmpty() || atom.arguments().size() > 2) {
-      return Optional.empty();
-    }
-    List<Node> args = new ArrayList<>();
-    for (Term t : atom.arguments()) {
-      if (!(t instanceof ObjectName o)) {
-        return Optional.empty();
-      }
-      Optional<String> iri = objectIri(names, o.name());
-      if (iri.isEmpty()) {
-        return Optional.empty();
-      }
-      args.add(NodeFactory.createURI(iri.get()));
-    }
-    Node pn = NodeFactory.createURI(p.get());
-    return Optional.of(args.size() == 1
-        ? Triple.create(args.get(0), RDF.type.asNode(), pn)
-        : Triple.create(args.get(0), pn, args.get(1)));
+    return PddlTriples.tripleOf(atom, names);
   }
 
-  /** An object of the problem or a constant of the domain: the context binds either kind. */
   public static Optional<String> objectIri(LinkedNames names, String name) {
-    return names.iriOf(SymbolKind.OBJECT, name).or(() -> names.iriOf(SymbolKind.CONSTANT, name));
+    return PddlTriples.objectIri(names, name);
   }
 
   private static boolean fits(List<String> types, TypedName param, Map<String, Set<String>> supertypes) {

@@ -1,5 +1,6 @@
-package org.pddls.reasoning.pipeline;
+package org.pddls.reasoning.pipeline.internal;
 
+import org.pddls.reasoning.pipeline.Provenance;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;

@@ -1,9 +1,8 @@
-package org.pddls.reasoning.pipeline;
+package org.pddls.reasoning.pipeline.internal;
 
 import java.util.Objects;
 import org.apache.jena.reasoner.ReasonerRegistry;
 import org.pddls.reasoning.owl.OwlInferences;
-import org.pddls.reasoning.pipeline.internal.JenaRuleMaterializer;
 
 /**
  * Ready-made {@link Materializer}s. The Jena ones are light-weight forward/backward rule reasoners, not

@@ -1,5 +1,7 @@
-package org.pddls.reasoning.pipeline;
+package org.pddls.reasoning.pipeline.internal;
 
+import org.pddls.reasoning.pipeline.PipelineSettings;
+import org.pddls.reasoning.pipeline.Provenance;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.List;
@@ -7,7 +9,6 @@ import java.util.Objects;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.PredicateSignature;
 import org.pddls.reasoning.kb.KnowledgeBase;
-import org.pddls.reasoning.pipeline.internal.PipelineRun;
 
 /**
  * The paper's {@code ·^I_OWL+CP = ((·^I_OWL)^I_CP)^I_OWL}: materialize OWL inferences of the asserted
@@ -49,19 +50,19 @@ public final class ReasoningPipeline {
    * @throws org.pddls.reasoning.cp.CpException when a rule had an error (after trying every rule)
    */
   public PipelineResult run(
-      List<KnowledgeSource> sources, Collection<PredicateSignature> signatures, ErrorHandler handler) {
+      List<AssertedGraph> sources, Collection<PredicateSignature> signatures, ErrorHandler handler) {
     return new PipelineRun(materializer, settings, handler).run(sources, signatures);
   }
 
   /**
    * Runs the pipeline over a knowledge base and more asserted graphs (a problem's facts): the knowledge
-   * base's documents are sources of their own ({@link KnowledgeSource#of(KnowledgeBase)}), so the
+   * base's documents are sources of their own ({@link AssertedGraph#of(KnowledgeBase)}), so the
    * provenance of an asserted triple names the files that assert it, as {@link KnowledgeBase#sourcesOf}.
    * With {@link Materializers#hermit}, pass the knowledge base HermiT was prepared with.
    */
-  public PipelineResult run(KnowledgeBase kb, List<KnowledgeSource> more,
+  public PipelineResult run(KnowledgeBase kb, List<AssertedGraph> more,
       Collection<PredicateSignature> signatures, ErrorHandler handler) {
-    List<KnowledgeSource> all = new ArrayList<>(KnowledgeSource.of(kb));
+    List<AssertedGraph> all = new ArrayList<>(AssertedGraph.of(kb));
     all.addAll(more);
     return run(all, signatures, handler);
   }

@@ -1,13 +1,11 @@
-package org.pddls.resolver.internal;
+package org.pddls.reasoning.pipeline.internal;
 
 import java.util.List;
 import org.apache.jena.graph.Graph;
 import org.pddls.reasoning.owl.OwlInferences;
-import org.pddls.reasoning.pipeline.Materializer;
-import org.pddls.reasoning.pipeline.Materializers;
 
 /**
- * HermiT for the resolver's OWL → CP → OWL: the first step materializes every individual and property (a
+ * HermiT for OWL → CP → OWL focused on a problem: the first step materializes every individual and property (a
  * conditional predicate may need any inferred fact, e.g. section shapes from {@code owl:hasValue}); the later
  * steps, after the rules, only what the output can hold — inferences about the problem's individuals for the
  * bound binary predicates. At the scaled pegs and holes (N = 1000, 177,665 established facts) this spares
@@ -17,14 +15,14 @@ import org.pddls.reasoning.pipeline.Materializers;
  * cannot entail anything, and the second step skips them (the 177,665 {@code insertable} facts at N = 1000;
  * see {@code owl.internal.InertFacts}). One per resolution (it counts its calls).
  */
-final class StagedHermit implements Materializer {
+public final class StagedHermit implements Materializer {
 
   private final OwlInferences owl;
   private final List<String> individuals;
   private final List<String> properties;
   private int calls;
 
-  StagedHermit(OwlInferences owl, java.util.Collection<String> individuals, java.util.Collection<String> properties) {
+  public StagedHermit(OwlInferences owl, java.util.Collection<String> individuals, java.util.Collection<String> properties) {
     this.owl = owl;
     this.individuals = List.copyOf(individuals);
     this.properties = List.copyOf(properties);

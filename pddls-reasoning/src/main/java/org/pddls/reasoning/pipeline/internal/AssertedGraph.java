@@ -1,4 +1,4 @@
-package org.pddls.reasoning.pipeline;
+package org.pddls.reasoning.pipeline.internal;
 
 import java.util.List;
 import java.util.Objects;
@@ -14,14 +14,14 @@ import org.pddls.reasoning.kb.KnowledgeBase;
  * facts, which come from no knowledge file. {@link #of(KnowledgeBase)} turns a knowledge base into these,
  * one per document, so that "asserted in FILE" is exactly {@link KnowledgeBase#sourcesOf}.
  */
-public record KnowledgeSource(String name, Graph graph) {
-  public KnowledgeSource {
+public record AssertedGraph(String name, Graph graph) {
+  public AssertedGraph {
     Objects.requireNonNull(name, "name");
     Objects.requireNonNull(graph, "graph");
   }
 
   /** One source per document of {@code kb} (the files added, then the imports), named as the kb names them. */
-  public static List<KnowledgeSource> of(KnowledgeBase kb) {
-    return kb.sources().stream().map(s -> new KnowledgeSource(s.name(), kb.graphOf(s))).toList();
+  public static List<AssertedGraph> of(KnowledgeBase kb) {
+    return kb.sources().stream().map(s -> new AssertedGraph(s.name(), kb.graphOf(s))).toList();
   }
 }

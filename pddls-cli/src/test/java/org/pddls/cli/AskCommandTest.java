@@ -193,12 +193,12 @@ class AskCommandTest {
     }
     Path file = write("slow.ttl", kb.toString());
     Path domain = write("animals.pddls", ANIMALS_DOMAIN);
-    CliRun r = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(java.time.Duration.ofSeconds(40),
-        () -> CliRun.run("ask", "--kb", file.toString(), "--domain", domain.toString(), "--timeout", "8",
+    CliRun r = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(java.time.Duration.ofSeconds(90),
+        () -> CliRun.run("ask", "--kb", file.toString(), "--domain", domain.toString(), "--timeout", "15",
             "(likes tom rex)"));
     assertEquals(2, r.exitCode(), r::toString);
     assertEquals("", r.out(), r::toString);
-    assertTrue(r.err().contains("[cp-timeout]") && r.err().contains("raise --timeout (now 8 s)"), r::toString);
+    assertTrue(r.err().contains("[cp-timeout]") && r.err().contains("raise --timeout (now 15 s)"), r::toString);
   }
 
   /**

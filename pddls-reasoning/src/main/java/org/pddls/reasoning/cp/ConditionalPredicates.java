@@ -5,7 +5,7 @@ import java.util.List;
 import java.util.Objects;
 import org.apache.jena.graph.Graph;
 import org.pddls.core.diag.ErrorHandler;
-import org.pddls.reasoning.cp.internal.Reporter;
+import org.pddls.reasoning.cp.internal.StageDiagnostics;
 import org.pddls.reasoning.cp.internal.RuleDiscovery;
 import org.pddls.reasoning.cp.internal.RuleEvaluation;
 
@@ -60,7 +60,7 @@ public final class ConditionalPredicates {
    * @throws CpException after evaluating every rule, when any rule had an error
    */
   public CpResult evaluate(Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler) {
-    Reporter reporter = new Reporter(handler);
+    StageDiagnostics reporter = new StageDiagnostics(handler);
     return evaluate(data, discover(data, reporter), signatures, reporter);
   }
 
@@ -72,7 +72,7 @@ public final class ConditionalPredicates {
    */
   public CpResult evaluate(Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler,
       java.util.function.Function<String, String> ruleSource) {
-    Reporter reporter = new Reporter(handler);
+    StageDiagnostics reporter = new StageDiagnostics(handler);
     return new RuleEvaluation(settings, data, signatures, reporter, ruleSource).run(discover(data, reporter));
   }
 

@@ -37,6 +37,23 @@ class ReasoningFailuresTest {
   }
 
   @Test
+  void anInconsistencyWithoutExplanationIsAtItsFileAndListsNoAxioms() {
+    KnowledgeBase kb = KnowledgeBase.builder()
+        .add("animals.ttl", PREFIXES + "ex:Cat a owl:Class ; owl:disjointWith ex:Dog . ex:Dog a owl:Class . "
+            + "ex:tom a ex:Cat , ex:Dog .", KnowledgeFormat.TURTLE, null)
+        .build(ErrorHandler.silent());
+    ReasonerSettings noTimeToExplain = ReasonerSettings.builder().explanationTimeout(Duration.ofNanos(1)).build();
+    InconsistentKnowledgeException e = assertThrows(InconsistentKnowledgeException.class,
+        () -> OwlReasoner.create(noTimeToExplain).prepare(kb));
+    Diagnostic first = e.diagnostics().get(0);
+    assertEquals("animals.ttl", first.span().file(), first::format);
+    if (e.justification().isEmpty()) {
+      assertTrue(first.message().contains("no explanation"), first::format);
+      assertTrue(!first.hint().contains("listed"), first::format);
+    }
+  }
+
+  @Test
   void factsContradictingTheKnowledgeAreAnInconsistency() {
     KnowledgeBase kb = KnowledgeBase.builder().add(Stacking.ontology()).build(ErrorHandler.silent());
     String text = PREFIXES.replace("http://example.org/t#", Stacking.ST)

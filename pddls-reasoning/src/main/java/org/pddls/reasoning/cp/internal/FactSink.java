@@ -21,12 +21,12 @@ final class FactSink {
 
   private final ConditionalRule rule;
   private final long cap;
-  private final Reporter reporter;
+  private final StageDiagnostics reporter;
   private final List<EstablishedFact> facts = new ArrayList<>();
   private long seen;
   private boolean warnedNonIri;
 
-  FactSink(ConditionalRule rule, long cap, Reporter reporter) {
+  FactSink(ConditionalRule rule, long cap, StageDiagnostics reporter) {
     this.rule = rule;
     this.cap = cap;
     this.reporter = reporter;

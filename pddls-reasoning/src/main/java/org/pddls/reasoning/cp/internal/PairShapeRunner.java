@@ -47,7 +47,7 @@ final class PairShapeRunner {
       Graph closure,
       Graph data,
       CpSettings settings,
-      Reporter reporter) {
+      StageDiagnostics reporter) {
     if (!signature.hasCandidates()) {
       reporter.warning(Codes.NO_CANDIDATES,
           rule.describe() + " is a pair shape, but no candidate individuals were given: it establishes nothing",
@@ -63,7 +63,7 @@ final class PairShapeRunner {
       reporter.error(Codes.RESULT_CAP,
           rule.describe() + " would validate " + total + " argument tuples, more than the cap "
               + settings.maxPairCandidates() + ": nothing established",
-          "raise CpSettings.maxPairCandidates, narrow the candidates, or write the rule in SPARQL");
+          "narrow the candidates (type the predicate's parameters), or write the rule in SPARQL");
       return List.of();
     }
     List<Node> params = new ArrayList<>();

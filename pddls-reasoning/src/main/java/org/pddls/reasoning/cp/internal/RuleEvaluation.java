@@ -31,7 +31,7 @@ public final class RuleEvaluation {
   private final CpSettings settings;
   private final Graph data;
   private final Map<String, PredicateSignature> signatures = new LinkedHashMap<>();
-  private final Reporter reporter;
+  private final StageDiagnostics reporter;
   /** Whether the last rule evaluated gave distinct facts (known for SELECT DISTINCT rules). */
   private boolean distinct;
 
@@ -51,7 +51,7 @@ public final class RuleEvaluation {
     for (PredicateSignature s : signatures) {
       this.signatures.put(s.iri(), s);
     }
-    this.reporter = handler instanceof Reporter r ? r : new Reporter(handler);
+    this.reporter = handler instanceof StageDiagnostics r ? r : new StageDiagnostics(handler);
   }
 
   public CpResult run(List<ConditionalRule> rules) {

@@ -31,7 +31,7 @@ final class ShaclRuleRunner {
   private ShaclRuleRunner() {}
 
   static List<EstablishedFact> run(
-      ConditionalRule rule, Node shape, Graph closure, Graph data, CpSettings settings, Reporter reporter) {
+      ConditionalRule rule, Node shape, Graph closure, Graph data, CpSettings settings, StageDiagnostics reporter) {
     Model shapesModel = ModelFactory.createModelForGraph(closure);
     Graph readOnly = new GraphReadOnly(data);
     Model inferencesModel = ModelFactory.createModelForGraph(Graphs.newGraph());
@@ -82,7 +82,7 @@ final class ShaclRuleRunner {
     return sink.facts();
   }
 
-  static void timeout(ConditionalRule rule, DeadlineMonitor monitor, Reporter reporter) {
+  static void timeout(ConditionalRule rule, DeadlineMonitor monitor, StageDiagnostics reporter) {
     reporter.error(Codes.TIMEOUT,
         rule.describe() + " timed out after " + monitor.timeout().toMillis() + " ms: nothing established",
         "raise the timeout or simplify the shape");

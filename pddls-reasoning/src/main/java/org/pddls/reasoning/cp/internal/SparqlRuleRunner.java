@@ -32,7 +32,7 @@ final class SparqlRuleRunner {
   }
 
   static Facts run(
-      ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, Reporter reporter) {
+      ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, StageDiagnostics reporter) {
     SparqlCheck.Outcome outcome = SparqlCheck.check(rule.body(), rule.describe());
     if (!outcome.ok()) {
       reporter.error(outcome.code(), outcome.message(), outcome.hint());
@@ -80,7 +80,7 @@ final class SparqlRuleRunner {
   }
 
   private static boolean arityFits(
-      ConditionalRule rule, Query query, PredicateSignature signature, Reporter reporter) {
+      ConditionalRule rule, Query query, PredicateSignature signature, StageDiagnostics reporter) {
     if (query.isSelectType() && query.isQueryResultStar()) {
       reporter.error(Codes.ARITY, rule.describe() + " is SELECT *: the argument order is not defined",
           "select one variable per argument, in argument order");
@@ -120,7 +120,7 @@ final class SparqlRuleRunner {
   }
 
   private static void collectTriples(
-      ConditionalRule rule, Iterator<Triple> triples, FactSink sink, Reporter reporter) {
+      ConditionalRule rule, Iterator<Triple> triples, FactSink sink, StageDiagnostics reporter) {
     long foreign = 0;
     while (triples.hasNext()) {
       Triple t = triples.next();

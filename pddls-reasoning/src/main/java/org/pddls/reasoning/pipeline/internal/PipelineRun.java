@@ -20,7 +20,7 @@ import org.pddls.reasoning.cp.ConditionalRule;
 import org.pddls.reasoning.cp.CpResult;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.cp.PredicateSignature;
-import org.pddls.reasoning.cp.internal.Reporter;
+import org.pddls.reasoning.cp.internal.StageDiagnostics;
 import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.pipeline.PipelineSettings;
 import org.pddls.reasoning.pipeline.Provenance;
@@ -34,7 +34,7 @@ public final class PipelineRun {
 
   private final Materializer materializer;
   private final PipelineSettings settings;
-  private final Reporter reporter;
+  private final StageDiagnostics reporter;
   // Not Jena 5's default GraphMem2Fast: its linear-probing triple sets take the raw Triple.hashCode
   // (s>>1 ^ p ^ o<<1), which for sequentially numbered IRIs gives few distinct values (166,667
   // Pillar_i insertable Hole_j triples: 34,370 hashes), and adding the 177,665 established facts of the
@@ -57,7 +57,7 @@ public final class PipelineRun {
   public PipelineRun(Materializer materializer, PipelineSettings settings, ErrorHandler handler) {
     this.materializer = materializer;
     this.settings = settings;
-    this.reporter = new Reporter(handler);
+    this.reporter = new StageDiagnostics(handler);
   }
 
   public PipelineResult run(List<AssertedGraph> sources, Collection<PredicateSignature> signatures) {
@@ -106,7 +106,7 @@ public final class PipelineRun {
     if (settings.untilFixpoint() && !fixpoint) {
       reporter.warning("cp-no-fixpoint",
           "conditional predicates still established new facts after " + maxRounds + " rounds: stopped",
-          "raise PipelineSettings.maxRounds, or check for rules that create new nodes");
+          "check for rules that create new nodes (IRI(...), BNODE(), blank nodes in a CONSTRUCT)");
     }
     return PipelineResult.adopt(
         view, new AddedTriples(added, provenance), provenance, facts, round, fixpoint, reporter.warnings());

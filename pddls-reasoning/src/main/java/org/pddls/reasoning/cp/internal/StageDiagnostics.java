@@ -11,13 +11,13 @@ import org.pddls.core.model.SourceSpan;
  * Forwards diagnostics to the caller's handler and keeps them, so that a stage can finish its pass and then
  * throw with every error, and return its warnings in its result.
  */
-public final class Reporter implements ErrorHandler {
+public final class StageDiagnostics implements ErrorHandler {
 
   private final ErrorHandler downstream;
   private final List<Diagnostic> all = new ArrayList<>();
   private SourceSpan where = SourceSpan.NONE;
 
-  public Reporter(ErrorHandler downstream) {
+  public StageDiagnostics(ErrorHandler downstream) {
     this.downstream = downstream == null ? ErrorHandler.silent() : downstream;
   }
 

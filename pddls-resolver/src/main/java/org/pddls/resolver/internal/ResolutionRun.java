@@ -33,17 +33,15 @@ import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.NameKey;
 import org.pddls.jena.context.SymbolKind;
+import org.pddls.reasoning.KnowledgeReasoner;
+import org.pddls.reasoning.PddlTriples;
+import org.pddls.reasoning.ReasoningRequest;
+import org.pddls.reasoning.ReasoningResult;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.InconsistentKnowledgeException;
 import org.pddls.reasoning.owl.OwlInferences;
-import org.pddls.reasoning.pipeline.KnowledgeSource;
-import org.pddls.reasoning.pipeline.Materializer;
-import org.pddls.reasoning.pipeline.Materializers;
-import org.pddls.reasoning.pipeline.PddlKnowledge;
-import org.pddls.reasoning.pipeline.PipelineResult;
 import org.pddls.reasoning.pipeline.Provenance;
-import org.pddls.reasoning.pipeline.ReasoningPipeline;
 import org.pddls.resolver.AddedFact;
 import org.pddls.resolver.CallContext;
 import org.pddls.resolver.FilledType;
@@ -63,8 +61,16 @@ public final class ResolutionRun {
   private static final Logger LOG = LoggerFactory.getLogger(ResolutionRun.class);
 
   /** What a {@code Resolver} keeps warm between calls. */
-  public record Warm(KnowledgeBase kb, OwlInferences owl, Equivalences tbox, boolean hasRules,
-      ResolverSettings settings, ContextResolver contexts) {}
+  public record Warm(KnowledgeReasoner reasoner, Equivalences tbox, ResolverSettings settings,
+      ContextResolver contexts) {
+    KnowledgeBase kb() {
+      return reasoner.knowledge();
+    }
+
+    OwlInferences owl() {
+      return reasoner.inferences();
+    }
+  }
 
   private final Warm warm;
   private final CallContext call;
@@ -119,7 +125,7 @@ public final class ResolutionRun {
     List<TypedName> objects = new ArrayList<>();
     for (TypedName o : problem.objects()) {
       objects.add(primary.object(o));
-      PddlKnowledge.objectIri(problemNames, o.name()).ifPresent(i -> bindings.put(new NameKey(SymbolKind.OBJECT, o.name()), i));
+      PddlTriples.objectIri(problemNames, o.name()).ifPresent(i -> bindings.put(new NameKey(SymbolKind.OBJECT, o.name()), i));
     }
     List<String> imported = warm.settings().importObjects()
         ? importObjects(domain, objects, bindings) : List.of();
@@ -129,11 +135,10 @@ public final class ResolutionRun {
         .metric(primary.metric(problem.metric())).build();
     LinkedNames names = LinkedNames.of(bindings);
 
-    PddlKnowledge pddl = PddlKnowledge.of(domain, renamed, names);
     String source = problem.span().file() == null ? "problem " + problem.name() : problem.span().file();
     checkpoint(problem, "reasoning");
     long reasoning = System.nanoTime();
-    PipelineResult result = reason(domain, renamed, names, pddl, source);
+    ReasoningResult result = reason(domain, renamed, names, source);
     long reasoned = System.nanoTime();
     checkpoint(problem, "facts and types");
 
@@ -207,41 +212,21 @@ public final class ResolutionRun {
 
   // --- reasoning ------------------------------------------------------------------------------------
 
-  private PipelineResult reason(Domain domain, Problem problem, LinkedNames names, PddlKnowledge pddl, String source) {
-    // A conditional predicate may need any inferred fact about any individual (the pegs' section shapes come
-    // from owl:hasValue, about shape individuals the problem does not list): with rules, the first OWL step
-    // materializes everything. Without them, only the problem's individuals and bound binary predicates
-    // matter, decided pair by pair (never every pair of the ABox). After the rules, only those in any case.
-    Materializer hermit = warm.hasRules()
-        ? new StagedHermit(warm.owl(), pddl.individuals(), boundProperties(domain, names))
-        : Materializers.hermit(warm.owl(), pddl.individuals(), boundProperties(domain, names));
+  private ReasoningResult reason(Domain domain, Problem problem, LinkedNames names, String source) {
+    // With rules, the first OWL step materializes everything (a rule may need any inferred fact); the steps
+    // after the rules, and all of them without rules, only what the output can hold: the problem's
+    // individuals and the bound binary predicates.
     try {
-      return ReasoningPipeline.create(hermit, warm.settings().pipeline())
-          .run(warm.kb(), asserted(source, pddl), pddl.signatures(), diags);
+      ReasoningRequest.Builder request =
+          ReasoningRequest.builder().problem(domain, problem, names, source).focusOnProblem();
+      for (CallContext.Scene scene : call.scene()) {
+        request.assertGraph(scene.name(), scene.triples());  // this call's scene knowledge only
+      }
+      return warm.reasoner().reason(request.build(), diags);
     } catch (InconsistentKnowledgeException e) {
       explainContradiction(domain, problem, names, e);
       throw e;
     }
-  }
-
-  /** The problem's facts, then the call's scene knowledge: sources of this call only. */
-  private List<KnowledgeSource> asserted(String source, PddlKnowledge pddl) {
-    List<KnowledgeSource> out = new ArrayList<>();
-    out.add(new KnowledgeSource(source, pddl.facts()));
-    for (CallContext.Scene s : call.scene()) {
-      out.add(new KnowledgeSource(s.name(), s.triples()));
-    }
-    return out;
-  }
-
-  private static Set<String> boundProperties(Domain domain, LinkedNames names) {
-    Set<String> iris = new LinkedHashSet<>();
-    for (PredicateDeclaration p : domain.predicates()) {
-      if (p.arity() == 2) {
-        names.iriOf(SymbolKind.PREDICATE, p.name()).ifPresent(iris::add);
-      }
-    }
-    return iris;
   }
 
   /**
@@ -254,7 +239,7 @@ public final class ResolutionRun {
     int found = 0;
     for (InitElement el : problem.init()) {
       if (el instanceof Atom a) {
-        Optional<Triple> t = PddlKnowledge.tripleOf(a, names);
+        Optional<Triple> t = PddlTriples.tripleOf(a, names);
         if (t.isPresent() && ask(none, t.get()) == Entailment.CONTRADICTED) {
           diags.report(Diagnostic.error(a.span(), "resolve-contradicted-init",
               "the knowledge entails the negation of init fact " + text(a),
@@ -264,7 +249,7 @@ public final class ResolutionRun {
       }
     }
     for (TypedName o : problem.objects()) {
-      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      Optional<String> iri = PddlTriples.objectIri(names, o.name());
       if (iri.isEmpty() || !o.hasType()) {
         continue;
       }
@@ -362,14 +347,14 @@ public final class ResolutionRun {
     return out;
   }
 
-  private List<TypedName> fillTypes(Domain domain, List<TypedName> objects, LinkedNames names, PipelineResult result,
+  private List<TypedName> fillTypes(Domain domain, List<TypedName> objects, LinkedNames names, ReasoningResult result,
       List<FilledType> filled, Renaming objectRenaming) {
     Map<String, String> boundTypes = boundTypes(domain, names.bindings());
     Map<String, TypedName> out = new LinkedHashMap<>();
     for (TypedName o : objects) {
       TypedName r = objectRenaming.object(o);
       boolean untyped = !o.hasType() || o.type().names().stream().allMatch(n -> n.equalsIgnoreCase("object"));
-      Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
+      Optional<String> iri = PddlTriples.objectIri(names, o.name());
       if (untyped && iri.isPresent() && !boundTypes.isEmpty()) {
         List<String> fitting = new ArrayList<>();
         Map<String, Triple> why = new HashMap<>();

@@ -47,7 +47,7 @@ final class PairShapeRunner {
       Graph closure,
       Graph data,
       CpSettings settings,
-      Reporter reporter) {
+      StageDiagnostics reporter) {
     if (!signature.hasCandidates()) {
       reporter.warning(Codes.NO_CANDIDATES,
           rule.describe() + " is a pair shape, but no candidate individuals were given: it establishes nothing",
@@ -63,7 +63,7 @@ final class PairShapeRunner {
       reporter.error(Codes.RESULT_CAP,
           rule.describe() + " would validate " + total + " argument tuples, more than the cap "
               + settings.maxPairCandidates() + ": nothing established",
-          "raise CpSettings.maxPairCandidates, narrow the candidates, or write the rule in SPARQL");
+          "narrow the candidates (type the predicate's parameters), or write the rule in SPARQL");
       return List.of();
     }
     List<Node> params = new ArrayList<>();
@@ -72,7 +72,8 @@ final class PairShapeRunner {
     }
     Node parametersClass = NodeFactory.createURI(settings.parametersClass());
     Model shapesModel = ModelFactory.createModelForGraph(closure);
-    DeadlineMonitor monitor = new DeadlineMonitor(settings.timeout());
+    DeadlineMonitor monitor = new DeadlineMonitor(settings.ruleTimeout());
+    Graph watched = new DeadlineGraph(data, monitor);
     FactSink sink = new FactSink(rule, settings.maxResults(), reporter);
     TupleIterator tuples = new TupleIterator(candidates);
     try {
@@ -90,9 +91,9 @@ final class PairShapeRunner {
           focus.add(t);
           batchTuples.add(tuple);
         }
-        Set<Node> failed = validate(batch, data, shapesModel, shape, focus, monitor);
+        Set<Node> failed = validate(batch, watched, shapesModel, shape, focus, monitor);
         if (monitor.isCanceled()) {
-          ShaclRuleRunner.timeout(rule, settings, reporter);
+          ShaclRuleRunner.timeout(rule, monitor, reporter);
           return List.of();
         }
         for (int i = 0; i < focus.size(); i++) {
@@ -107,7 +108,7 @@ final class PairShapeRunner {
       return List.of();
     } catch (RuntimeException e) {
       if (monitor.expired()) {
-        ShaclRuleRunner.timeout(rule, settings, reporter);
+        ShaclRuleRunner.timeout(rule, monitor, reporter);
       } else {
         reporter.error(Codes.SHACL_FAILED,
             rule.describe() + ": SHACL validation failed: " + SparqlCheck.firstLine(e.getMessage()), "");

@@ -1,5 +1,7 @@
 package org.pddls.reasoning.cp.internal;
 
+import java.util.function.Function;
+import org.pddls.core.model.SourceSpan;
 import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.ArrayList;
@@ -29,18 +31,27 @@ public final class RuleEvaluation {
   private final CpSettings settings;
   private final Graph data;
   private final Map<String, PredicateSignature> signatures = new LinkedHashMap<>();
-  private final Reporter reporter;
+  private final StageDiagnostics reporter;
   /** Whether the last rule evaluated gave distinct facts (known for SELECT DISTINCT rules). */
   private boolean distinct;
 
+  private final Function<String, String> ruleSource;
+
   public RuleEvaluation(
       CpSettings settings, Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler) {
+    this(settings, data, signatures, handler, p -> null);
+  }
+
+  /** @param ruleSource a predicate IRI → the name of the file stating its rules, or null when not known */
+  public RuleEvaluation(CpSettings settings, Graph data, Collection<PredicateSignature> signatures,
+      ErrorHandler handler, Function<String, String> ruleSource) {
+    this.ruleSource = ruleSource;
     this.settings = settings;
     this.data = data;
     for (PredicateSignature s : signatures) {
       this.signatures.put(s.iri(), s);
     }
-    this.reporter = handler instanceof Reporter r ? r : new Reporter(handler);
+    this.reporter = handler instanceof StageDiagnostics r ? r : new StageDiagnostics(handler);
   }
 
   public CpResult run(List<ConditionalRule> rules) {
@@ -53,7 +64,14 @@ public final class RuleEvaluation {
     for (ConditionalRule rule : rules) {
       long start = System.nanoTime();
       distinct = false;
-      List<EstablishedFact> found = evaluate(rule);
+      String source = ruleSource.apply(rule.predicate());
+      reporter.at(source == null ? SourceSpan.NONE : SourceSpan.at(source, 0, 0));
+      List<EstablishedFact> found;
+      try {
+        found = evaluate(rule);
+      } finally {
+        reporter.at(SourceSpan.NONE);
+      }
       long ms = (System.nanoTime() - start) / 1_000_000;
       millis.merge(rule.id(), ms, Long::sum);
       LOG.debug("{}: {} facts in {} ms", rule.describe(), found.size(), ms);
@@ -93,6 +111,13 @@ public final class RuleEvaluation {
       reporter.error(Codes.SERVICE_REFUSED,
           rule.describe() + " has a SPARQL query that calls SERVICE: federated queries are refused",
           "rules run over the local knowledge base only");
+      return List.of();
+    }
+    String java = ShapeClosure.firstJavaReference(closure);
+    if (java != null) {
+      reporter.error(Codes.JAVA_REFUSED,
+          rule.describe() + " refers to " + java + ": java: extension functions load classes by name and are"
+              + " refused", "use the SPARQL 1.1 built-in functions");
       return List.of();
     }
     if (ShapeClosure.hasRules(closure, shape)) {

@@ -1,5 +1,6 @@
 package org.pddls.reasoning.cp.internal;
 
+import java.time.Duration;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.List;
@@ -31,7 +32,7 @@ final class SparqlRuleRunner {
   }
 
   static Facts run(
-      ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, Reporter reporter) {
+      ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, StageDiagnostics reporter) {
     SparqlCheck.Outcome outcome = SparqlCheck.check(rule.body(), rule.describe());
     if (!outcome.ok()) {
       reporter.error(outcome.code(), outcome.message(), outcome.hint());
@@ -46,9 +47,10 @@ final class SparqlRuleRunner {
     // ARQ must apply it before cutting.
     boolean ownDistinct = outcome.withoutDistinct() != null;
     Query executed = ownDistinct ? outcome.withoutDistinct() : query;
+    Duration timeout = settings.ruleTimeout();
     try (QueryExec exec = QueryExec.graph(data)
         .query(executed)
-        .timeout(settings.timeout().toMillis(), TimeUnit.MILLISECONDS)
+        .timeout(timeout.toMillis(), TimeUnit.MILLISECONDS)
         .set(ARQ.httpServiceAllowed, false)
         .set(ARQConstants.sysOptimizerFactory, RuleOptimizer.INSTANCE)
         .build()) {
@@ -66,8 +68,8 @@ final class SparqlRuleRunner {
       return Facts.NONE;
     } catch (QueryCancelledException e) {
       reporter.error(Codes.TIMEOUT,
-          rule.describe() + " timed out after " + settings.timeout().toMillis() + " ms: nothing established",
-          "raise CpSettings.timeout or simplify the query");
+          rule.describe() + " timed out after " + timeout.toMillis() + " ms: nothing established",
+          "raise the timeout or simplify the query");
       return Facts.NONE;
     } catch (RuntimeException e) {
       reporter.error(Codes.FORM_REFUSED,
@@ -78,7 +80,7 @@ final class SparqlRuleRunner {
   }
 
   private static boolean arityFits(
-      ConditionalRule rule, Query query, PredicateSignature signature, Reporter reporter) {
+      ConditionalRule rule, Query query, PredicateSignature signature, StageDiagnostics reporter) {
     if (query.isSelectType() && query.isQueryResultStar()) {
       reporter.error(Codes.ARITY, rule.describe() + " is SELECT *: the argument order is not defined",
           "select one variable per argument, in argument order");
@@ -118,7 +120,7 @@ final class SparqlRuleRunner {
   }
 
   private static void collectTriples(
-      ConditionalRule rule, Iterator<Triple> triples, FactSink sink, Reporter reporter) {
+      ConditionalRule rule, Iterator<Triple> triples, FactSink sink, StageDiagnostics reporter) {
     long foreign = 0;
     while (triples.hasNext()) {
       Triple t = triples.next();

@@ -3,6 +3,9 @@ package org.pddls.cli;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.InputException;
+import org.pddls.core.model.SourceSpan;
 import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.ContextSettings;
 import picocli.CommandLine.Option;
@@ -31,8 +34,17 @@ final class ContextOptions {
       description = "Allow loading context files under this folder (repeatable; default: none).")
   List<Path> allowFolders = new ArrayList<>();
 
+  /** The largest context document read: the command's {@code --max-input-size}. */
+  long maxDocumentBytes = ContextSettings.DEFAULT.maxDocumentBytes();
+
   ContextSettings settings() {
-    ContextSettings.Builder b = ContextSettings.builder();
+    for (String prefix : allowRemote) {
+      ContextSettings.remotePrefixProblem(prefix).ifPresent(problem -> {
+        throw new InputException(Diagnostic.error(new SourceSpan("--allow-remote", 0, 0, 0, 0), "bad-remote-prefix",
+            "'" + Messages.abbreviate(prefix) + "': " + problem, "give an https IRI prefix, e.g. https://example.org/contexts/"));
+      });
+    }
+    ContextSettings.Builder b = ContextSettings.builder().maxDocumentBytes(maxDocumentBytes);
     if (catalog != null) {
       b.catalog(catalog);
     }

@@ -1,16 +1,16 @@
 package org.pddls.cli;
 
 import java.io.ByteArrayOutputStream;
-import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import org.pddls.core.io.DocumentFormat;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.Problem;
+import org.pddls.jena.context.ContextResolver;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.parser.ParserSettings;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -27,7 +27,8 @@ import picocli.CommandLine.Parameters;
       "Formats: pddls (canonical PDDLS, with :context), pddl (plain PDDL: no :context, no :semantics),"
           + " and those other modules add (json, jsonld, turtle, ntriples when pddls-jena is present).",
       "The input format comes from the file extension, or --from.",
-      "Writes to stdout, or with -o to OUT (completely or not at all).",
+      "Writes to stdout, or with -o to OUT (completely or not at all; a device or FIFO is written into).",
+      "A :context is loaded as 'pddls check' loads it (--catalog, --allow-folder, --allow-remote).",
       "Exit status: 0 converted, 2 bad input or unknown format, 1 internal error."
     },
     footerHeading = "%nExample:%n",
@@ -49,38 +50,50 @@ final class ConvertCommand extends CliCommand {
   @Option(names = {"-o", "--output"}, paramLabel = "OUT", description = "Output file (default: stdout).")
   Path output;
 
+  @Mixin ContextOptions contextOptions = new ContextOptions();
+
   @Override
   protected int run(Reporter reporter) {
+    if (output != null) {
+      AtomicOutput.checkTarget(output);
+    }
     Formats formats = Formats.load();
     DocumentFormat target = formats.writable(to);
     DocumentFormat source = formats.forInput(file, from);
     PddlDocument document =
         new InputFiles(formats, ParserSettings.DEFAULT).read(file, source, reporter);
+    checkContext(document, reporter);
+    AtomicOutput.Content content = document.context() != null && LinkedRdfOutput.handles(target.name())
+        ? LinkedRdfOutput.of(document, target.name(), file, contextOptions.resolver())
+        : out -> target.write(document, out);
     if (output == null) {
       // Rendered in full before printing, so that a failure leaves no partial document on stdout.
       ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-      target.write(document, buffer);
+      try {
+        content.writeTo(buffer);
+      } catch (java.io.IOException e) {
+        throw new java.io.UncheckedIOException(e);
+      }
       out().print(buffer.toString(StandardCharsets.UTF_8));
       return ExitCodes.OK;
     }
-    try {
-      AtomicOutput.write(output, out -> target.write(document, out));
-    } catch (IOException | UncheckedIOException e) {
-      IOException cause = e instanceof UncheckedIOException u ? u.getCause() : (IOException) e;
-      reporter.error(output.toString(), "cannot-write", "cannot write: " + describe(cause), "check the path");
-      return ExitCodes.BAD_INPUT;
-    }
+    AtomicOutput.write(output, content);
     return ExitCodes.OK;
   }
 
-  private static String describe(IOException e) {
-    if (e instanceof NoSuchFileException) {
-      return "no such folder: " + e.getMessage();
+  /**
+   * The document's {@code :context} is loaded as {@code check} loads it, so that a reference that cannot be
+   * loaded is reported at the reference, with the context's code, before any format needs its meaning.
+   */
+  private void checkContext(PddlDocument document, Reporter reporter) {
+    if (document.context() == null) {
+      return;
     }
-    if (e instanceof AccessDeniedException) {
-      return "permission denied: " + e.getMessage();
+    ContextResolver contexts = contextOptions.resolver();
+    if (document instanceof Domain domain) {
+      contexts.resolve(domain, reporter);
+    } else if (document instanceof Problem problem) {
+      contexts.resolve(problem, null, reporter);
     }
-    String message = e.getMessage();
-    return e.getClass().getSimpleName() + (message == null ? "" : " " + message);
   }
 }

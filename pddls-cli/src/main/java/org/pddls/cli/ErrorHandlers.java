@@ -35,6 +35,11 @@ final class ErrorHandlers {
       PrintWriter err = cmd.getErr();
       if (code == ExitCodes.BAD_INPUT) {
         err.println(e.getMessage());
+      } else if (e instanceof JvmFailure) {
+        err.println("internal error: " + e.getMessage());
+        if (debugFromEnvironment || debugRequested(parsed)) {
+          e.getCause().printStackTrace(err);
+        }
       } else {
         err.println("internal error: " + oneLine(e));
         if (debugFromEnvironment || debugRequested(parsed)) {
@@ -58,7 +63,7 @@ final class ErrorHandlers {
   }
 
   private static String oneLine(Throwable e) {
-    String message = e.getMessage();
+    String message = e.getMessage() == null ? null : Reporter.abbreviateWords(e.getMessage());
     String text = message == null ? e.getClass().getName() : e.getClass().getSimpleName() + ": " + message;
     return text.replace('\n', ' ');
   }

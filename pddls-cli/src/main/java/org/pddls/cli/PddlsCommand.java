@@ -61,7 +61,25 @@ public final class PddlsCommand implements Callable<Integer> {
     CommandLine cli = commandLine(System.getenv());
     cli.setOut(new PrintWriter(new OutputStreamWriter(new FileOutputStream(FileDescriptor.out), StandardCharsets.UTF_8), true));
     cli.setErr(new PrintWriter(new OutputStreamWriter(new FileOutputStream(FileDescriptor.err), StandardCharsets.UTF_8), true));
-    System.exit(cli.execute(args));
+    System.exit(execute(cli, args, "1".equals(System.getenv("PDDLS_DEBUG"))));
+  }
+
+  /**
+   * Runs the command line; a JVM error outside any command (while parsing the options, or in the error
+   * handler itself) is one line and exit 1 too.
+   */
+  static int execute(CommandLine cli, String[] args, boolean debug) {
+    try {
+      return cli.execute(args);
+    } catch (StackOverflowError | OutOfMemoryError e) {
+      PrintWriter err = cli.getErr();
+      err.println("internal error: " + JvmFailure.of(e).getMessage());
+      if (debug || java.util.Arrays.asList(args).contains("--debug")) {
+        e.printStackTrace(err);
+      }
+      err.flush();
+      return ExitCodes.INTERNAL_ERROR;
+    }
   }
 
   /** The fully configured command line, for {@code main} and for tests that run it in-process. */

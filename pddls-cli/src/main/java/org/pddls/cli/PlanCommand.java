@@ -1,6 +1,5 @@
 package org.pddls.cli;
 
-import java.io.IOException;
 import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
@@ -60,9 +59,15 @@ final class PlanCommand extends CliCommand {
       description = "Write the plan into FILE (completely or not at all) instead of stdout.")
   Path outFile;
 
-  @Option(names = "--reasoning-timeout", paramLabel = "SECONDS", defaultValue = "60",
-      description = "Bound of each reasoning task and rule of the resolution (default: ${DEFAULT-VALUE}).")
-  long reasoningTimeoutSeconds;
+  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60", converter = Seconds.class,
+      description = "The command's deadline: resolution and planning (default: ${DEFAULT-VALUE});"
+          + " --search-timeout bounds the planner alone.")
+  Duration timeout;
+
+  /** The deadline of the resolution alone; {@code --timeout} says it for the whole command. */
+  @Option(names = "--reasoning-timeout", paramLabel = "SECONDS", converter = Seconds.class, hidden = true,
+      description = "Deprecated: use --timeout.")
+  Duration reasoningTimeout;
 
   @Mixin ProgressOption progressOption = new ProgressOption();
 
@@ -76,21 +81,36 @@ final class PlanCommand extends CliCommand {
       reporter.error("--format", "bad-format", "unknown format '" + format + "'", "use text, json or jsonld");
       return ExitCodes.BAD_INPUT;
     }
+    if (outFile != null) {
+      AtomicOutput.checkTarget(outFile);
+    }
+    if (reasoningTimeout != null) {
+      reporter.warning("--reasoning-timeout", "deprecated-option",
+          "--reasoning-timeout is deprecated: --timeout is the deadline of the whole command",
+          "use --timeout SECONDS (and --search-timeout SECONDS to bound the planner alone)");
+    }
+    long start = System.nanoTime();
     Progress progress = progressOption.progress("pddls plan", quiet, err());
-    Planner chosen = planner.planner(reporter);
+    Planner chosen = planner.planner(timeout, reporter);
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.Read read = inputs.read(reporter);
     if (chosen == null || read == null || reporter.hasErrors()) {
       return ExitCodes.BAD_INPUT;
     }
     progress.step(inputs.kbFiles.isEmpty() && inputs.domainFiles.size() == 1 ? "checking" : "resolving");
-    ResolutionInputs.Planned task =
-        inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter);
+    boolean reasoningBound = reasoningTimeout != null && reasoningTimeout.compareTo(timeout) < 0;
+    ResolutionInputs.Planned task = inputs.toPlainPddl(read, reasoningBound ? reasoningTimeout : timeout,
+        reasoningBound ? "--reasoning-timeout" : "--timeout", reporter);
     if (task == null) {
       return ExitCodes.BAD_INPUT;
     }
     progress.step("planning (" + chosen.name() + ")");
-    long start = System.nanoTime();
+    // The planner gets what is left of the deadline (or --search-timeout, if shorter).
+    chosen = planner.planner(timeout.minusNanos(System.nanoTime() - start), reporter);
+    if (chosen == null) {
+      return ExitCodes.BAD_INPUT;
+    }
+    start = System.nanoTime();
     PlanningResult result;
     try {
       result = chosen.plan(task.domain(), task.problem());
@@ -119,12 +139,7 @@ final class PlanCommand extends CliCommand {
     if (outFile == null) {
       out().print(text);
     } else {
-      try {
-        AtomicOutput.write(outFile, o -> o.write(text.getBytes(StandardCharsets.UTF_8)));
-      } catch (IOException e) {
-        reporter.error(outFile.toString(), "cannot-write", "cannot write: " + e.getMessage(), "check the path");
-        return ExitCodes.BAD_INPUT;
-      }
+      AtomicOutput.write(outFile, o -> o.write(text.getBytes(StandardCharsets.UTF_8)));
     }
     if (!quiet) {
       err().printf(Locale.ROOT, "pddls plan: %d step%s, cost %s, by %s in %.2f s%n", plan.length(),

@@ -29,9 +29,9 @@ final class PlannerOptions {
           + " (the plan file it writes; without {plan} the plan is read from its stdout).")
   String command;
 
-  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
-      description = "Time limit of the planner (default: ${DEFAULT-VALUE}).")
-  double timeoutSeconds;
+  @Option(names = "--search-timeout", paramLabel = "SECONDS", converter = Seconds.class,
+      description = "Time limit of the planner alone (default: what is left of --timeout).")
+  Duration searchTimeout;
 
   @Option(names = "--optimal",
       description = "Optimal plans (cost): A* with an admissible heuristic (embedded), seq-opt-lmcut"
@@ -71,17 +71,17 @@ final class PlannerOptions {
     return chosen;
   }
 
-  /** The planner asked for; null (errors reported) on a bad option. */
-  Planner planner(Reporter reporter) {
-    if (!(timeoutSeconds > 0) || timeoutSeconds > 1e7) {
-      reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
-      return null;
-    }
+  /**
+   * The planner asked for, given at most {@code remaining} (what is left of the command's deadline); null
+   * (errors reported) on a bad option.
+   */
+  Planner planner(Duration remaining, Reporter reporter) {
     if (maxStates < 1) {
       reporter.error("--max-states", "bad-max-states", "--max-states must be positive", "");
       return null;
     }
-    Duration timeout = Duration.ofMillis(Math.max(1, Math.round(timeoutSeconds * 1000)));
+    Duration timeout = searchTimeout == null || searchTimeout.compareTo(remaining) > 0 ? remaining : searchTimeout;
+    timeout = timeout.compareTo(Duration.ofMillis(1)) < 0 ? Duration.ofMillis(1) : timeout;
     String name = planner.toLowerCase(Locale.ROOT);
     if (search != null && !name.equals("embedded")) {
       reporter.error("--search", "bad-planner-option", "--search is an option of the embedded planner",

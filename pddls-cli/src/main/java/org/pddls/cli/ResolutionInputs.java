@@ -111,7 +111,7 @@ final class ResolutionInputs {
       return reporter.hasErrors() ? null : resolution;
     } catch (ReasoningTimeoutException e) {
       e.diagnostics().forEach(d -> reporter.error(timeoutOption, d.code(), d.message(),
-          "raise " + timeoutOption + " (now " + timeout.toSeconds() + " s) or simplify the knowledge"));
+          "raise " + timeoutOption + " (now " + Seconds.describe(timeout) + ") or simplify the knowledge"));
       return null;
     }
   }
@@ -122,9 +122,9 @@ final class ResolutionInputs {
    * free of the reasoning stack's start-up time). Null (errors reported) on bad input. {@link
    * Planned#names()} names the output's names by IRI: the resolution's own after a resolution.
    */
-  Planned toPlainPddl(Read read, Duration reasoningTimeout, Reporter reporter) {
+  Planned toPlainPddl(Read read, Duration reasoningTimeout, String timeoutOption, Reporter reporter) {
     if (!kbFiles.isEmpty() || read.domains().size() > 1) {
-      Resolution resolution = resolve(read, reasoningTimeout, "--reasoning-timeout", reporter);
+      Resolution resolution = resolve(read, reasoningTimeout, timeoutOption, reporter);
       return resolution == null ? null
           : new Planned(resolution.domain(), resolution.problem(), List.of(resolution.names()));
     }

@@ -58,19 +58,15 @@ final class ResolveCommand extends CliCommand {
   @Option(names = "--quiet", description = "No progress and no summary on stderr (diagnostics still).")
   boolean quiet;
 
-  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
-      description = "Bound of each reasoning task and each rule (default: ${DEFAULT-VALUE}).")
-  long timeoutSeconds;
+  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60", converter = Seconds.class,
+      description = "The command's deadline: reading the knowledge, reasoning and every rule"
+          + " (default: ${DEFAULT-VALUE}).")
+  Duration timeout;
 
   @Override
   protected int run(Reporter reporter) {
-    if (timeoutSeconds <= 0) {
-      reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
-      return ExitCodes.BAD_INPUT;
-    }
-    if (outDir != null && Files.exists(outDir) && !Files.isDirectory(outDir)) {
-      reporter.error(outDir.toString(), "out-not-a-folder", "exists and is not a folder", "give a folder for --out");
-      return ExitCodes.BAD_INPUT;
+    if (outDir != null) {
+      output(null, null).checkTargets();
     }
     Progress progress = progressOption.progress("pddls resolve", quiet, err());
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
@@ -80,7 +76,7 @@ final class ResolveCommand extends CliCommand {
     }
     int kbCount = inputs.kbFiles.size();
     progress.step("loading knowledge (" + kbCount + " file" + (kbCount == 1 ? "" : "s") + "), classifying and resolving");
-    Resolution resolution = inputs.resolve(read, Duration.ofSeconds(timeoutSeconds), "--timeout", reporter);
+    Resolution resolution = inputs.resolve(read, timeout, "--timeout", reporter);
     if (resolution == null) {
       return ExitCodes.BAD_INPUT;
     }
@@ -102,17 +98,21 @@ final class ResolveCommand extends CliCommand {
   /** All three files or none: a failure to write is the user's to fix (a full disk, a read-only folder). */
   private boolean writeAll(Resolution resolution, ResolutionReport report, Reporter reporter) {
     try {
-      new AtomicDirectory(outDir)
-          .file("domain.pddl", out -> text(out, w -> PddlWriter.create(WriterSettings.PLAIN_PDDL)
-              .write(resolution.domain(), w)))
-          .file("problem.pddl", out -> text(out, w -> ResolvedProblemWriter.create().write(resolution, w)))
-          .file("resolution.jsonld", out -> text(out, report::writeJsonLd))
-          .commit();
+      output(resolution, report).commit();
       return true;
-    } catch (IOException | java.io.UncheckedIOException e) {
-      reporter.error(outDir.toString(), "cannot-write", "cannot write: " + e.getMessage(), "check the folder");
+    } catch (org.pddls.core.diag.InputException e) {
+      reporter.report(e);
       return false;
     }
+  }
+
+  /** The three files of --out DIR (their names alone when {@code resolution} is null, for checking). */
+  private AtomicDirectory output(Resolution resolution, ResolutionReport report) {
+    return new AtomicDirectory(outDir)
+        .file("domain.pddl", out -> text(out, w -> PddlWriter.create(WriterSettings.PLAIN_PDDL)
+            .write(resolution.domain(), w)))
+        .file("problem.pddl", out -> text(out, w -> ResolvedProblemWriter.create().write(resolution, w)))
+        .file("resolution.jsonld", out -> text(out, report::writeJsonLd));
   }
 
   @FunctionalInterface

@@ -47,6 +47,20 @@ public record ContextSettings(
     knownSchemes = Set.copyOf(knownSchemes);
   }
 
+  /**
+   * Why {@code prefix} cannot be an allowed remote prefix, or empty when it can: an absolute https IRI with
+   * a host and no user information or query. A prefix that cannot be one admits nothing.
+   */
+  public static java.util.Optional<String> remotePrefixProblem(String prefix) {
+    if (org.pddls.jena.context.internal.RemotePrefix.parse(prefix).isEmpty()) {
+      return java.util.Optional.of("not an absolute IRI with a host (and without user information or query)");
+    }
+    if (!prefix.trim().toLowerCase(Locale.ROOT).startsWith("https:")) {
+      return java.util.Optional.of("only https IRIs are fetched");
+    }
+    return java.util.Optional.empty();
+  }
+
   public static Builder builder() {
     return new Builder();
   }

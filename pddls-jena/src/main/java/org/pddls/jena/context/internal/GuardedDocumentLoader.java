@@ -14,6 +14,7 @@ import java.net.URI;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.ConcurrentHashMap;
@@ -33,11 +34,14 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   private final HttpsFetcher https;
   private final Map<String, LoadResult> cache = new ConcurrentHashMap<>();
   private final AtomicInteger remoteRequests = new AtomicInteger();
+  private final List<RemotePrefix> remotePrefixes;
 
   public GuardedDocumentLoader(ContextSettings settings, Catalog catalog) {
     this.settings = settings;
     this.catalog = catalog;
     this.https = new HttpsFetcher(settings.timeout(), settings.maxDocumentBytes(), settings.sslContext());
+    this.remotePrefixes = settings.remotePrefixes().stream()
+        .map(RemotePrefix::parse).flatMap(Optional::stream).toList();
   }
 
   @Override
@@ -61,7 +65,14 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   private LoadResult loadUncached(String iri) {
     Optional<Path> mapped = catalog.lookup(iri);
     if (mapped.isPresent()) {
-      return readFile(mapped.get(), iri);
+      Path target = mapped.get();
+      if (catalog.vouchesFor(target) || underAllowedFolder(target)) {
+        return readFile(target, iri);
+      }
+      return LoadResult.refused(
+          "the catalog maps it to " + target + ", outside the catalog's folder (or as a file: IRI), and that"
+              + " file is outside the allowed folders",
+          "allow its folder (--allow-folder DIR; ContextSettings.allowFolder), or move it beside the catalog");
     }
     URI uri;
     try {
@@ -103,19 +114,32 @@ public final class GuardedDocumentLoader implements DocumentLoader {
     } catch (IOException e) {
       return LoadResult.refused("cannot read " + path + ": " + e.getMessage(), "");
     }
-    for (Path folder : settings.folders()) {
-      Path allowedReal;
-      try {
-        allowedReal = folder.toRealPath();
-      } catch (IOException e) {
-        continue;
-      }
-      if (real.startsWith(allowedReal)) {
-        return readFile(real, iri);
-      }
+    if (underAllowedFolder(real)) {
+      return readFile(real, iri);
     }
     return LoadResult.refused(
-        "file " + path + " is outside the allowed folders", "allow its folder (ContextSettings.allowFolder)");
+        "file " + path + " is outside the allowed folders",
+        "allow its folder (--allow-folder DIR; ContextSettings.allowFolder)");
+  }
+
+  /** Whether {@code file}, symbolic links followed, is in a folder of {@link ContextSettings#folders()}. */
+  private boolean underAllowedFolder(Path file) {
+    Path real;
+    try {
+      real = file.toRealPath();
+    } catch (IOException e) {
+      return false;
+    }
+    for (Path folder : settings.folders()) {
+      try {
+        if (real.startsWith(folder.toRealPath())) {
+          return true;
+        }
+      } catch (IOException e) {
+        // A folder that does not exist allows nothing.
+      }
+    }
+    return false;
   }
 
   private LoadResult loadHttps(URI uri, String iri) {
@@ -133,10 +157,13 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   }
 
   private boolean allowed(String iri) {
-    return settings.remotePrefixes().stream().anyMatch(iri::startsWith);
+    return remotePrefixes.stream().anyMatch(p -> p.admits(iri));
   }
 
   private LoadResult readFile(Path file, String iri) {
+    if (Files.exists(file) && !Files.isRegularFile(file)) {
+      return LoadResult.refused(file + " is not a regular file (a device, a FIFO or a socket)", "");
+    }
     try (InputStream in = Files.newInputStream(file)) {
       return parse(new ByteArrayInputStream(Bounded.read(in, settings.maxDocumentBytes())), iri);
     } catch (NoSuchFileException e) {

@@ -20,7 +20,8 @@ import org.pddls.core.model.SourceSpan;
  * (a domain's context seen again through its problem), does not print them twice. At most
  * {@value #MAX_PER_FILE} diagnostics are printed per file (a garbage input can have a million); the rest are
  * counted, and {@link #finish()} says how many there were. Words longer than {@value #LONG_WORD}
- * characters (a name of megabytes) are cut to their first {@value Messages#MAX_QUOTED}.
+ * characters (a name of megabytes) are cut to their first {@value Messages#MAX_QUOTED}. Hints that name a
+ * library setting name the command-line option that sets it ({@link LibraryHints}).
  */
 final class Reporter implements ErrorHandler {
 
@@ -46,7 +47,7 @@ final class Reporter implements ErrorHandler {
 
   @Override
   public void report(Diagnostic diagnostic) {
-    String line = abbreviateWords(diagnostic.format());
+    String line = abbreviateWords(LibraryHints.forCommandLine(diagnostic).format());
     if (!printed.add(line)) {
       return;
     }

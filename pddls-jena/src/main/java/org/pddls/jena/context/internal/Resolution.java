@@ -1,6 +1,7 @@
 package org.pddls.jena.context.internal;
 
 import com.apicatalog.jsonld.JsonLdError;
+import com.apicatalog.jsonld.JsonLdErrorCode;
 import com.apicatalog.jsonld.JsonLdOptions;
 import static org.pddls.jena.context.internal.JsonValues.JSON;
 import jakarta.json.JsonArrayBuilder;
@@ -268,12 +269,44 @@ public final class Resolution {
     String code =
         e == null ? "jsonld-failure" : "jsonld-" + e.getCode().name().toLowerCase(Locale.ROOT).replace('_', '-');
     String message = e == null ? String.valueOf(outcome.crash().getMessage()) : e.getMessage();
+    if (causedBy(e, JsonLdErrorCode.CONTEXT_OVERFLOW)) {
+      diagnostics.report(
+          Diagnostic.error(
+              at,
+              "context-chain-too-long",
+              "the context references a chain of more than 256 context documents (the JSON-LD processor's limit)",
+              "merge the context documents into fewer"));
+      return;
+    }
+    if (e != null && e.getCode() == JsonLdErrorCode.LOADING_REMOTE_CONTEXT_FAILED) {
+      // JSON-LD calls every referenced context "remote", local files too.
+      message = "a context document it references could not be loaded" + innerMessage(e);
+    }
     diagnostics.report(
         Diagnostic.error(
             at,
             code,
             "the JSON-LD 1.1 processor rejects the context: " + message,
             "check the :context and the context documents it references"));
+  }
+
+  private static boolean causedBy(Throwable e, JsonLdErrorCode code) {
+    for (Throwable t = e; t != null; t = t.getCause() == t ? null : t.getCause()) {
+      if (t instanceof JsonLdError j && j.getCode() == code) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /** The message of the failure underneath Titanium's generic one, if there is one. */
+  private static String innerMessage(JsonLdError e) {
+    for (Throwable t = e.getCause(); t != null; t = t.getCause() == t ? null : t.getCause()) {
+      if (t.getMessage() != null && !t.getMessage().isBlank()) {
+        return ": " + t.getMessage();
+      }
+    }
+    return "";
   }
 
   private static SourceSpan lastSpan(List<Context> scopes) {

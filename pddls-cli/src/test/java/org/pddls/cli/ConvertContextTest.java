@@ -1,0 +1,52 @@
+package org.pddls.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** convert loads a referenced context as check does: reported at the reference, loaded with --allow-*. */
+class ConvertContextTest {
+
+  @TempDir Path dir;
+
+  private Path domain() throws IOException {
+    Files.writeString(dir.resolve("ctx.jsonld"), "{\"@context\": {\"ex\": \"http://example.org/k#\", \"item\": \"ex:Item\"}}");
+    return Files.writeString(dir.resolve("d.pddls"),
+        "(define (domain d)\n  (:context \"ctx.jsonld\")\n  (:requirements :typing)\n  (:types item)\n"
+            + "  (:predicates (p ?x - item)))\n");
+  }
+
+  @Test
+  void anUnloadableContextIsReportedAtItsReference() throws IOException {
+    Path d = domain();
+    CliRun r = CliRun.run("convert", d.toString(), "--to", "turtle");
+    assertEquals(2, r.exitCode(), r::toString);
+    assertTrue(r.err().startsWith(d + ":2:13: error: cannot load context"), r::toString);
+    assertTrue(r.err().contains("[context-unavailable]") && r.err().contains("--allow-folder DIR"), r::toString);
+    assertFalse(r.err().contains("<document>") || r.err().contains("rdf-syntax")
+        || r.err().contains("ContextSettings."), r::toString);
+  }
+
+  @Test
+  void anAllowedContextGivesTheGraphItsIris() throws IOException {
+    Path d = domain();
+    CliRun r = CliRun.run("convert", d.toString(), "--to", "turtle", "--allow-folder", dir.toString());
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().contains("<http://example.org/k#Item>"), r::toString);
+  }
+
+  @Test
+  void libraryHintsNameTheOptions() {
+    assertEquals("raise --timeout or simplify the query", LibraryHints.forCommandLine(
+        org.pddls.core.diag.Diagnostic.error(Reporter.TOOL, "x", "m", "raise CpSettings.timeout or simplify the query")).hint());
+    assertEquals("raise the cap (--max-rule-results) or narrow the rule", LibraryHints.forCommandLine(
+        org.pddls.core.diag.Diagnostic.error(Reporter.TOOL, "x", "m",
+            "raise the cap (pddls: --max-rule-results; library: CpSettings.maxResults) or narrow the rule")).hint());
+  }
+}

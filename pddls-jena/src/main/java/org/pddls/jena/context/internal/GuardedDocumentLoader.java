@@ -145,14 +145,17 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   private LoadResult loadHttps(URI uri, String iri) {
     if (!allowed(iri)) {
       return LoadResult.refused(
-          "remote loading is off for this IRI",
+          remotePrefixes.isEmpty() ? "remote loading is off for this IRI"
+              : "the IRI is not under an allowed remote prefix (compared by scheme, host, port and path;"
+                  + " user information is never admitted)",
           "map the IRI to a local file in the catalog, or allow it with --allow-remote IRI-prefix");
     }
     remoteRequests.incrementAndGet();
     try {
       return parse(new ByteArrayInputStream(https.get(uri)), iri);
     } catch (IOException e) {
-      return LoadResult.refused("fetching failed: " + e.getMessage(), "");
+      return LoadResult.refused("fetching failed: "
+          + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()), "");
     }
   }
 

@@ -2,15 +2,15 @@ package org.pddls.cli;
 
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import org.pddls.core.io.DocumentFormat;
+import org.pddls.core.model.Domain;
 import org.pddls.core.model.PddlDocument;
+import org.pddls.core.model.Problem;
 import org.pddls.core.parser.ParserSettings;
+import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.rdf.JsonLdContextForm;
 import org.pddls.jena.rdf.PddlRdf;
 import picocli.CommandLine.Command;
@@ -31,7 +31,8 @@ import picocli.CommandLine.Parameters;
       "Formats: pddls (canonical PDDLS, with :context), pddl (plain PDDL: no :context, no :semantics),"
           + " and those other modules add (json, jsonld, turtle, ntriples when pddls-jena is present).",
       "The input format comes from the file extension, or --from.",
-      "Writes to stdout, or with -o to OUT (completely or not at all).",
+      "Writes to stdout, or with -o to OUT (completely or not at all; a device or FIFO is written into).",
+      "A :context is loaded as 'pddls check' loads it (--catalog, --allow-folder, --allow-remote).",
       "Exit status: 0 converted, 2 bad input or unknown format, 1 internal error."
     },
     footerHeading = "%nExample:%n",
@@ -53,10 +54,15 @@ final class ConvertCommand extends CliCommand {
   @Option(names = {"-o", "--output"}, paramLabel = "OUT", description = "Output file (default: stdout).")
   Path output;
 
+  @Mixin ContextOptions contextOptions = new ContextOptions();
+
   @Mixin JsonLdContextOption contextOption = new JsonLdContextOption();
 
   @Override
   protected int run(Reporter reporter) {
+    if (output != null) {
+      AtomicOutput.checkTarget(output);
+    }
     Formats formats = Formats.load();
     DocumentFormat target = formats.writable(to);
     JsonLdContextForm contextForm = contextOption.form(target.name().equals("jsonld"), reporter);
@@ -66,39 +72,43 @@ final class ConvertCommand extends CliCommand {
     DocumentFormat source = formats.forInput(file, from);
     PddlDocument document =
         new InputFiles(formats, ParserSettings.DEFAULT).read(file, source, reporter);
-    DocumentWriter writer = contextForm == JsonLdContextForm.REFERENCE
-        ? out -> PddlRdf.create().writeJsonLd(document, contextForm, out)
-        : out -> target.write(document, out);
+    checkContext(document, reporter);
+    AtomicOutput.Content content;
+    if (contextForm == JsonLdContextForm.REFERENCE) {
+      content = out -> PddlRdf.create().writeJsonLd(document, contextForm, out);
+    } else if (document.context() != null && LinkedRdfOutput.handles(target.name())) {
+      content = LinkedRdfOutput.of(document, target.name(), file, contextOptions.resolver());
+    } else {
+      content = out -> target.write(document, out);
+    }
     if (output == null) {
       // Rendered in full before printing, so that a failure leaves no partial document on stdout.
       ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-      writer.write(buffer);
+      try {
+        content.writeTo(buffer);
+      } catch (IOException e) {
+        throw new UncheckedIOException(e);
+      }
       out().print(buffer.toString(StandardCharsets.UTF_8));
       return ExitCodes.OK;
     }
-    try {
-      AtomicOutput.write(output, writer::write);
-    } catch (IOException | UncheckedIOException e) {
-      IOException cause = e instanceof UncheckedIOException u ? u.getCause() : (IOException) e;
-      reporter.error(output.toString(), "cannot-write", "cannot write: " + describe(cause), "check the path");
-      return ExitCodes.BAD_INPUT;
-    }
+    AtomicOutput.write(output, content);
     return ExitCodes.OK;
   }
 
-  /** Writes the converted document. */
-  private interface DocumentWriter {
-    void write(OutputStream out);
-  }
-
-  private static String describe(IOException e) {
-    if (e instanceof NoSuchFileException) {
-      return "no such folder: " + e.getMessage();
+  /**
+   * The document's {@code :context} is loaded as {@code check} loads it, so that a reference that cannot be
+   * loaded is reported at the reference, with the context's code, before any format needs its meaning.
+   */
+  private void checkContext(PddlDocument document, Reporter reporter) {
+    if (document.context() == null) {
+      return;
     }
-    if (e instanceof AccessDeniedException) {
-      return "permission denied: " + e.getMessage();
+    ContextResolver contexts = contextOptions.resolver();
+    if (document instanceof Domain domain) {
+      contexts.resolve(domain, reporter);
+    } else if (document instanceof Problem problem) {
+      contexts.resolve(problem, null, reporter);
     }
-    String message = e.getMessage();
-    return e.getClass().getSimpleName() + (message == null ? "" : " " + message);
   }
 }

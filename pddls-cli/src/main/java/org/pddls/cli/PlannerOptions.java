@@ -29,9 +29,9 @@ final class PlannerOptions {
           + " (the plan file it writes; without {plan} the plan is read from its stdout).")
   String command;
 
-  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60",
-      description = "Time limit of the planner (default: ${DEFAULT-VALUE}).")
-  double timeoutSeconds;
+  @Option(names = "--search-timeout", paramLabel = "SECONDS", converter = Seconds.class,
+      description = "Time limit of the planner alone (default: what is left of --timeout).")
+  Duration searchTimeout;
 
   @Option(names = "--optimal",
       description = "Optimal plans (cost): A* with an admissible heuristic (embedded), seq-opt-lmcut"
@@ -77,12 +77,11 @@ final class PlannerOptions {
     return chosen;
   }
 
-  /** The planner asked for, with its provider; null (errors reported) on a bad option. */
-  Chosen planner(Reporter reporter) {
-    if (!(timeoutSeconds > 0) || timeoutSeconds > 1e7) {
-      reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
-      return null;
-    }
+  /**
+   * The planner asked for, with its provider, given at most {@code remaining} (what is left of the command's
+   * deadline); null (errors reported) on a bad option.
+   */
+  Chosen planner(Duration remaining, Reporter reporter) {
     if (maxStates != null && maxStates < 1) {
       reporter.error("--max-states", "bad-max-states", "--max-states must be positive", "");
       return null;
@@ -93,7 +92,8 @@ final class PlannerOptions {
           "a share of the heap from 1% to 100% (75%) or a size (512m, 2g)");
       return null;
     }
-    Duration timeout = Duration.ofMillis(Math.max(1, Math.round(timeoutSeconds * 1000)));
+    Duration timeout = searchTimeout == null || searchTimeout.compareTo(remaining) > 0 ? remaining : searchTimeout;
+    timeout = timeout.compareTo(Duration.ofMillis(1)) < 0 ? Duration.ofMillis(1) : timeout;
     PlannerProvider provider = PlannerRegistry.find(planner).orElse(null);
     if (search != null && !accepts(provider, PlannerOption.SEARCH)) {
       reporter.error("--search", "bad-planner-option", "--search is an option of the embedded planner",

@@ -126,10 +126,10 @@ final class ResolutionInputs {
    * free of the reasoning stack's start-up time). Null (errors reported) on bad input. {@link
    * Planned#names()} names the output's names by IRI: the resolution's own after a resolution.
    */
-  Planned toPlainPddl(Read read, Duration reasoningTimeout, Reporter reporter) {
+  Planned toPlainPddl(Read read, Duration reasoningTimeout, String timeoutOption, Reporter reporter) {
     if (!kbFiles.isEmpty() || read.domains().size() > 1) {
       Resolution resolution =
-          resolve(read, reasoningTimeout, Deadline.after(reasoningTimeout), "--reasoning-timeout", reporter);
+          resolve(read, reasoningTimeout, Deadline.after(reasoningTimeout), timeoutOption, reporter);
       return resolution == null ? null
           : new Planned(resolution.domain(), resolution.problem(), List.of(resolution.names()));
     }

@@ -14,6 +14,7 @@ import java.net.URI;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.ConcurrentHashMap;
@@ -34,11 +35,14 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   private final HttpsFetcher https;
   private final Map<String, LoadResult> cache = new ConcurrentHashMap<>();
   private final AtomicInteger remoteRequests = new AtomicInteger();
+  private final List<RemotePrefix> remotePrefixes;
 
   public GuardedDocumentLoader(ContextSettings settings, Catalog catalog) {
     this.settings = settings;
     this.catalog = catalog;
     this.https = new HttpsFetcher(settings.timeout(), settings.maxDocumentBytes(), settings.sslContext());
+    this.remotePrefixes = settings.remotePrefixes().stream()
+        .map(RemotePrefix::parse).flatMap(Optional::stream).toList();
   }
 
   @Override
@@ -62,7 +66,14 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   private LoadResult loadUncached(String iri) {
     Optional<Path> mapped = catalog.lookup(iri);
     if (mapped.isPresent()) {
-      return readFile(mapped.get(), iri);
+      Path target = mapped.get();
+      if (catalog.vouchesFor(target) || underAllowedFolder(target)) {
+        return readFile(target, iri);
+      }
+      return LoadResult.refused(
+          "the catalog maps it to " + target + ", outside the catalog's folder (or as a file: IRI), and that"
+              + " file is outside the allowed folders",
+          "allow its folder (--allow-folder DIR; ContextSettings.allowFolder), or move it beside the catalog");
     }
     URI uri;
     try {
@@ -104,40 +115,59 @@ public final class GuardedDocumentLoader implements DocumentLoader {
     } catch (IOException e) {
       return LoadResult.refused("cannot read " + path + ": " + e.getMessage(), "");
     }
-    for (Path folder : settings.folders()) {
-      Path allowedReal;
-      try {
-        allowedReal = folder.toRealPath();
-      } catch (IOException e) {
-        continue;
-      }
-      if (real.startsWith(allowedReal)) {
-        return readFile(real, iri);
-      }
+    if (underAllowedFolder(real)) {
+      return readFile(real, iri);
     }
     return LoadResult.refused(
-        "file " + path + " is outside the allowed folders", "allow its folder (ContextSettings.allowFolder)");
+        "file " + path + " is outside the allowed folders",
+        "allow its folder (--allow-folder DIR; ContextSettings.allowFolder)");
+  }
+
+  /** Whether {@code file}, symbolic links followed, is in a folder of {@link ContextSettings#folders()}. */
+  private boolean underAllowedFolder(Path file) {
+    Path real;
+    try {
+      real = file.toRealPath();
+    } catch (IOException e) {
+      return false;
+    }
+    for (Path folder : settings.folders()) {
+      try {
+        if (real.startsWith(folder.toRealPath())) {
+          return true;
+        }
+      } catch (IOException e) {
+        // A folder that does not exist allows nothing.
+      }
+    }
+    return false;
   }
 
   private LoadResult loadHttps(URI uri, String iri) {
     if (!allowed(iri)) {
       return LoadResult.refused(
-          "remote loading is off for this IRI",
+          remotePrefixes.isEmpty() ? "remote loading is off for this IRI"
+              : "the IRI is not under an allowed remote prefix (compared by scheme, host, port and path;"
+                  + " user information is never admitted)",
           "map the IRI to a local file in the catalog, or allow it with --allow-remote IRI-prefix");
     }
     remoteRequests.incrementAndGet();
     try {
       return parse(new ByteArrayInputStream(https.get(uri)), iri);
     } catch (IOException e) {
-      return LoadResult.refused("fetching failed: " + e.getMessage(), "");
+      return LoadResult.refused("fetching failed: "
+          + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()), "");
     }
   }
 
   private boolean allowed(String iri) {
-    return settings.remotePrefixes().stream().anyMatch(iri::startsWith);
+    return remotePrefixes.stream().anyMatch(p -> p.admits(iri));
   }
 
   private LoadResult readFile(Path file, String iri) {
+    if (Files.exists(file) && !Files.isRegularFile(file)) {
+      return LoadResult.refused(file + " is not a regular file (a device, a FIFO or a socket)", "");
+    }
     try (InputStream in = Files.newInputStream(file)) {
       return parse(new ByteArrayInputStream(Bounded.read(in, settings.maxDocumentBytes())), iri);
     } catch (NoSuchFileException e) {

@@ -18,6 +18,7 @@
     <module>pddls-planner</module>
     <module>pddls-reasoning</module>
     <module>pddls-resolver</module>
+    <module>pddls-repository</module>
     <module>pddls-cli</module>
     <module>pddls-bench</module>
   </modules>
@@ -118,6 +119,28 @@
         <artifactId>pddls-resolver</artifactId>
         <version>${project.version}</version>
         <type>test-jar</type>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-repository</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <!-- The skill repository's stores: embedded TDB2, remote SPARQL 1.1 + Graph Store Protocol, and
+           Fuseki in-process for the tests that run the repository suite against a real endpoint. -->
+      <dependency>
+        <groupId>org.apache.jena</groupId>
+        <artifactId>jena-tdb2</artifactId>
+        <version>${jena.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.apache.jena</groupId>
+        <artifactId>jena-rdfconnection</artifactId>
+        <version>${jena.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.apache.jena</groupId>
+        <artifactId>jena-fuseki-main</artifactId>
+        <version>${jena.version}</version>
       </dependency>
       <dependency>
         <groupId>net.sourceforge.owlapi</groupId>

@@ -1,0 +1,103 @@
+package org.pddls.repository.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Node;
+import org.apache.jena.query.Query;
+import org.apache.jena.query.QueryFactory;
+import org.apache.jena.query.QueryParseException;
+import org.apache.jena.sparql.core.Var;
+import org.apache.jena.sparql.engine.binding.Binding;
+import org.apache.jena.sparql.exec.QueryExec;
+import org.apache.jena.sparql.exec.RowSet;
+import org.apache.jena.sparql.graph.GraphFactory;
+import org.apache.jena.sparql.syntax.ElementService;
+import org.apache.jena.sparql.syntax.ElementVisitorBase;
+import org.apache.jena.sparql.syntax.ElementWalker;
+import org.pddls.repository.QueryResult;
+import org.pddls.repository.RepositoryException;
+
+/**
+ * {@code repo query}: one read-only SPARQL query (SELECT, ASK, CONSTRUCT, DESCRIBE) with a timeout and a cap on
+ * the rows or triples kept. The text must parse as a query: an update does not, and is refused before anything
+ * is sent. {@code SERVICE} is refused too: a query never makes the store fetch from elsewhere.
+ */
+public final class QueryOperation {
+
+  private QueryOperation() {}
+
+  public static QueryResult run(Store store, String sparql, long timeoutMillis, int cap, String source) {
+    Query query;
+    try {
+      query = QueryFactory.create(sparql);
+    } catch (QueryParseException e) {
+      boolean looksLikeUpdate = sparql.matches("(?is).*\\b(INSERT|DELETE|LOAD|CLEAR|DROP|CREATE|COPY|MOVE|ADD)\\b.*")
+          && !sparql.matches("(?is)\\s*(PREFIX\\s+\\S*\\s*<[^>]*>\\s*|BASE\\s*<[^>]*>\\s*)*(SELECT|ASK|CONSTRUCT|DESCRIBE)\\b.*");
+      if (looksLikeUpdate) {
+        throw new RepositoryException(source, "repo-update-refused",
+            "this is an update; repo query runs read-only queries only (SELECT, ASK, CONSTRUCT, DESCRIBE)",
+            "change the repository with pddls repo add / remove");
+      }
+      throw new RepositoryException(source, "repo-bad-query",
+          "not a SPARQL query: " + e.getMessage().replaceAll("\\s+", " "), "fix the query");
+    }
+    if (usesService(query)) {
+      throw new RepositoryException(source, "repo-service-refused", "SERVICE is not allowed in repository queries",
+          "query the other endpoint yourself");
+    }
+    return store.call(link -> {
+      try (QueryExec exec = link.newQuery().query(query).timeout(timeoutMillis, TimeUnit.MILLISECONDS).build()) {
+        if (query.isSelectType()) {
+          RowSet rows = exec.select();
+          List<Var> vars = rows.getResultVars();
+          List<List<Node>> out = new ArrayList<>();
+          boolean truncated = false;
+          while (rows.hasNext()) {
+            Binding b = rows.next();
+            if (out.size() == cap) {
+              truncated = true;
+              break;
+            }
+            List<Node> row = new ArrayList<>(vars.size());
+            vars.forEach(v -> row.add(b.get(v)));
+            out.add(row);
+          }
+          return new QueryResult("SELECT", vars.stream().map(Var::getVarName).toList(), out, truncated, false, null);
+        }
+        if (query.isAskType()) {
+          return new QueryResult("ASK", List.of(), List.of(), false, exec.ask(), null);
+        }
+        Graph g = query.isConstructType() ? exec.construct() : exec.describe();
+        Graph capped = GraphFactory.createDefaultGraph();
+        boolean truncated = false;
+        var it = g.find();
+        while (it.hasNext()) {
+          if (capped.size() == cap) {
+            truncated = true;
+            break;
+          }
+          capped.add(it.next());
+        }
+        capped.getPrefixMapping().setNsPrefixes(query.getPrefixMapping());
+        return new QueryResult(query.isConstructType() ? "CONSTRUCT" : "DESCRIBE", List.of(), List.of(), truncated,
+            false, capped);
+      }
+    });
+  }
+
+  private static boolean usesService(Query query) {
+    if (query.getQueryPattern() == null) {
+      return false;
+    }
+    boolean[] found = {false};
+    ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
+      @Override
+      public void visit(ElementService el) {
+        found[0] = true;
+      }
+    });
+    return found[0];
+  }
+}

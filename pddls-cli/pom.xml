@@ -32,6 +32,11 @@
       <artifactId>pddls-resolver</artifactId>
     </dependency>
     <dependency>
+      <!-- pddls repo, and plan queries of resolve and plan over a skill repository. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-repository</artifactId>
+    </dependency>
+    <dependency>
       <!-- pddls plan and validate: the embedded planner, external planners, the validator. -->
       <groupId>org.pddls</groupId>
       <artifactId>pddls-planner</artifactId>

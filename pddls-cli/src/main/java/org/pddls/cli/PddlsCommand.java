@@ -32,7 +32,7 @@ import picocli.CommandLine.Spec;
     },
     subcommands = {
       CheckCommand.class, ConvertCommand.class, AskCommand.class, ResolveCommand.class, PlanCommand.class,
-      ValidateCommand.class, HelpCommand.class
+      ValidateCommand.class, RepoCommand.class, HelpCommand.class
     },
     footerHeading = "%nExample:%n",
     footer = {

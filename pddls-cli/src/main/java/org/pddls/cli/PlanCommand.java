@@ -43,12 +43,15 @@ import picocli.CommandLine.Option;
       "  pddls plan --domain domain.pddls --problem problem.pddls --kb pegs-and-holes.ttl \\",
       "      --kb pegs-and-holes-objects.ttl --format jsonld",
       "  pddls plan --domain domain.pddl --problem p01.pddl --planner fast-downward --timeout 30",
+      "  pddls plan --repo skills/ --problem problem.pddls --format jsonld",
       "  pddls plan --domain d.pddl --problem p.pddl --planner command \\",
       "      --planner-command 'my-planner {domain} {problem} {plan}'"
     })
 final class PlanCommand extends CliCommand {
 
   @Mixin ResolutionInputs inputs = new ResolutionInputs();
+
+  @Mixin PlanQueryOptions planQuery = new PlanQueryOptions();
 
   @Mixin PlannerOptions planner = new PlannerOptions();
 
@@ -76,6 +79,9 @@ final class PlanCommand extends CliCommand {
       reporter.error("--format", "bad-format", "unknown format '" + format + "'", "use text, json or jsonld");
       return ExitCodes.BAD_INPUT;
     }
+    if (!planQuery.checkSources(inputs, reporter)) {
+      return ExitCodes.BAD_INPUT;
+    }
     Progress progress = progressOption.progress("pddls plan", quiet, err());
     Planner chosen = planner.planner(reporter);
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
@@ -84,8 +90,9 @@ final class PlanCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     progress.step(inputs.kbFiles.isEmpty() && inputs.domainFiles.size() == 1 ? "checking" : "resolving");
-    ResolutionInputs.Planned task =
-        inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter);
+    ResolutionInputs.Planned task = planQuery.given()
+        ? planQuery.planned(inputs, read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter)
+        : inputs.toPlainPddl(read, Duration.ofSeconds(reasoningTimeoutSeconds), reporter);
     if (task == null) {
       return ExitCodes.BAD_INPUT;
     }
@@ -116,11 +123,15 @@ final class PlanCommand extends CliCommand {
     Plan plan = ((PlanningResult.Solved) result).plan();
     LinkedPlan linked = LinkedPlan.of(plan, task.names());
     String text = render(linked, chosenFormat, task, chosen.name());
+    if (!chosenFormat.equals("text")) {
+      text = planQuery.withSelection(text);
+    }
     if (outFile == null) {
       out().print(text);
     } else {
       try {
-        AtomicOutput.write(outFile, o -> o.write(text.getBytes(StandardCharsets.UTF_8)));
+        byte[] bytes = text.getBytes(StandardCharsets.UTF_8);
+        AtomicOutput.write(outFile, o -> o.write(bytes));
       } catch (IOException e) {
         reporter.error(outFile.toString(), "cannot-write", "cannot write: " + e.getMessage(), "check the path");
         return ExitCodes.BAD_INPUT;

@@ -31,8 +31,8 @@ import picocli.CommandLine.Option;
  */
 final class ResolutionInputs {
 
-  @Option(names = "--domain", paramLabel = "FILE", required = true,
-      description = "A PDDLS (or PDDL) domain (repeatable: several vendors' domains merge into one).")
+  @Option(names = "--domain", paramLabel = "FILE",
+      description = "A PDDLS (or PDDL) domain (repeatable: several vendors' domains merge into one); or --repo.")
   List<Path> domainFiles = new ArrayList<>();
 
   @Option(names = "--problem", paramLabel = "FILE", required = true, description = "The PDDLS (or PDDL) problem.")

@@ -43,11 +43,14 @@ import picocli.CommandLine.Option;
       "  pddls resolve --domain domain.pddls --problem problem.pddls \\",
       "      --kb pegs-and-holes.ttl --kb pegs-and-holes-objects.ttl --out resolved/",
       "  pddls resolve --domain vendor-a-domain.pddls --domain vendor-b-domain.pddls \\",
-      "      --problem problem.pddls --kb two-vendors-alignment.ttl"
+      "      --problem problem.pddls --kb two-vendors-alignment.ttl",
+      "  pddls resolve --repo skills/ --problem problem.pddls --out resolved/"
     })
 final class ResolveCommand extends CliCommand {
 
   @Mixin ResolutionInputs inputs = new ResolutionInputs();
+
+  @Mixin PlanQueryOptions planQuery = new PlanQueryOptions();
 
   @Option(names = "--out", paramLabel = "DIR",
       description = "Write domain.pddl, problem.pddl and resolution.jsonld into DIR (created if needed).")
@@ -72,6 +75,9 @@ final class ResolveCommand extends CliCommand {
       reporter.error(outDir.toString(), "out-not-a-folder", "exists and is not a folder", "give a folder for --out");
       return ExitCodes.BAD_INPUT;
     }
+    if (!planQuery.checkSources(inputs, reporter)) {
+      return ExitCodes.BAD_INPUT;
+    }
     Progress progress = progressOption.progress("pddls resolve", quiet, err());
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.Read read = inputs.read(reporter);
@@ -80,7 +86,9 @@ final class ResolveCommand extends CliCommand {
     }
     int kbCount = inputs.kbFiles.size();
     progress.step("loading knowledge (" + kbCount + " file" + (kbCount == 1 ? "" : "s") + "), classifying and resolving");
-    Resolution resolution = inputs.resolve(read, Duration.ofSeconds(timeoutSeconds), "--timeout", reporter);
+    Resolution resolution = planQuery.given()
+        ? resolution(planQuery.resolve(inputs, read, Duration.ofSeconds(timeoutSeconds), "--timeout", reporter))
+        : inputs.resolve(read, Duration.ofSeconds(timeoutSeconds), "--timeout", reporter);
     if (resolution == null) {
       return ExitCodes.BAD_INPUT;
     }
@@ -94,9 +102,16 @@ final class ResolveCommand extends CliCommand {
     progress.done();
     if (!quiet) {
       // Counts on lines of their own, prefixed like every other line of the tool; details indented below.
+      if (planQuery.summary() != null) {
+        err().println("pddls resolve: " + planQuery.summary());
+      }
       report.summary().forEach(line -> err().println(line.startsWith(" ") ? line : "pddls resolve: " + line));
     }
     return ExitCodes.OK;
+  }
+
+  private static Resolution resolution(org.pddls.repository.PlanQueryResult result) {
+    return result == null ? null : result.resolution();
   }
 
   /** All three files or none: a failure to write is the user's to fix (a full disk, a read-only folder). */
@@ -106,7 +121,7 @@ final class ResolveCommand extends CliCommand {
           .file("domain.pddl", out -> text(out, w -> PddlWriter.create(WriterSettings.PLAIN_PDDL)
               .write(resolution.domain(), w)))
           .file("problem.pddl", out -> text(out, w -> ResolvedProblemWriter.create().write(resolution, w)))
-          .file("resolution.jsonld", out -> text(out, report::writeJsonLd))
+          .file("resolution.jsonld", out -> text(out, w -> w.write(planQuery.withSelection(report.jsonLd()))))
           .commit();
       return true;
     } catch (IOException | java.io.UncheckedIOException e) {

@@ -98,7 +98,9 @@ public final class Store implements AutoCloseable {
   public static Store remote(RemoteEndpoint endpoint) {
     HttpClient.Builder http = HttpClient.newBuilder()
         .connectTimeout(endpoint.connectTimeout())
-        .followRedirects(HttpClient.Redirect.NEVER);
+        .followRedirects(HttpClient.Redirect.NEVER)
+        // HTTP/1.1 as Jena's own client: an h2c upgrade offered on every request only costs round trips.
+        .version(HttpClient.Version.HTTP_1_1);
     if (endpoint.hasCredentials()) {
       String user = endpoint.user();
       char[] password = endpoint.password().toCharArray();
@@ -146,7 +148,13 @@ public final class Store implements AutoCloseable {
       try (QueryExec exec = l.query(query)) {
         RowSet rows = exec.select();
         List<Binding> out = new ArrayList<>();
-        rows.forEachRemaining(out::add);
+        // Copied node by node inside the transaction: TDB2's bindings resolve their nodes lazily.
+        rows.forEachRemaining(b -> {
+          org.apache.jena.sparql.engine.binding.BindingBuilder copy =
+              org.apache.jena.sparql.engine.binding.BindingBuilder.create();
+          b.forEach(copy::add);
+          out.add(copy.build());
+        });
         return out;
       }
     });

@@ -25,6 +25,9 @@
     <!-- The planner benchmark (-Pbench-planner): -Dpbench.args="..." -Dpbench.jvm="...". -->
     <pbench.args>${pddls.corpus}</pbench.args>
     <pbench.jvm>-Xms4g -Xmx4g -XX:+UseParallelGC</pbench.jvm>
+    <!-- The repository benchmark (-Pbench-repository): -Drepobench.args="..." -Drepobench.jvm="...". -->
+    <repobench.args></repobench.args>
+    <repobench.jvm>-Xmx4g</repobench.jvm>
   </properties>
 
   <dependencies>
@@ -49,6 +52,15 @@
       <!-- The planner benchmark (-Pbench-planner): the embedded planner, Fast Downward's adapter, our validator. -->
       <groupId>org.pddls</groupId>
       <artifactId>pddls-planner</artifactId>
+    </dependency>
+    <dependency>
+      <!-- The repository benchmark (-Pbench-repository): embedded TDB2 and Fuseki over loopback. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-repository</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.jena</groupId>
+      <artifactId>jena-fuseki-main</artifactId>
     </dependency>
     <dependency>
       <groupId>com.github.pellierd</groupId>
@@ -162,6 +174,30 @@
                 <configuration>
                   <executable>java</executable>
                   <commandlineArgs>${pbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -cp %classpath org.pddls.bench.planner.PlannerBenchmark ${pbench.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <!-- mvn -B -q -Dpddls.target=target-rbench -pl pddls-bench -am -Pbench-repository -DskipTests package
+         runs RepositoryBenchmark (add throughput embedded and Fuseki, selection warm and cold, plan query). -->
+    <profile>
+      <id>bench-repository</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>repository-benchmark</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <commandlineArgs>${repobench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -cp %classpath org.pddls.bench.repository.RepositoryBenchmark ${repobench.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

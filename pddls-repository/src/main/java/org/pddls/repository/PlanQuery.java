@@ -69,7 +69,7 @@ public final class PlanQuery {
   private SkillSelection select(ErrorHandler handler, Graph repositoryKnowledge) {
     String source = problem.span().file() == null ? problem.name() : problem.span().file();
     DomainEntry primaryEntry = repository.primaryDomain(problem.domain(), source);
-    List<DomainEntry> domains = repository.domains();
+    List<DomainEntry> domains = repository.domainVersions();
     Graph knowledge = repositoryKnowledge;
     if (!knowledgeFiles.isEmpty()) {
       KnowledgeBase extra = KnowledgeBase.builder().settings(repository.knowledgeSettings())
@@ -131,7 +131,7 @@ public final class PlanQuery {
       byDomain.computeIfAbsent(s.domain() + " " + s.publisher(), k -> new HashSet<>()).add(s.name());
     }
     List<Domain> domains = new ArrayList<>();
-    for (DomainEntry d : repository.domains()) {
+    for (DomainEntry d : repository.domainVersions()) {
       Set<String> actions = byDomain.get(d.name() + " " + d.publisher());
       if (actions == null) {
         continue;

@@ -29,6 +29,7 @@ import org.pddls.jena.context.ContextSettings;
 import org.pddls.reasoning.kb.KnowledgeSettings;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.repository.internal.AddOperation;
+import org.pddls.repository.internal.CatalogQueries;
 import org.pddls.repository.internal.CatalogReads;
 import org.pddls.repository.internal.ContentWrites;
 import org.pddls.repository.internal.Documents;
@@ -160,11 +161,16 @@ public final class SkillRepository implements AutoCloseable {
   }
 
   public List<DomainEntry> domains() {
-    return CatalogReads.of(store).domains();
+    return CatalogQueries.domains(store, true);
+  }
+
+  /** The domain versions without their skill counts: one query fewer, for plan queries. */
+  List<DomainEntry> domainVersions() {
+    return CatalogQueries.domains(store, false);
   }
 
   public List<KnowledgeEntry> knowledge() {
-    return CatalogReads.of(store).knowledge();
+    return CatalogQueries.knowledge(store);
   }
 
   /** A domain's text exactly as added, by its graph IRI. */
@@ -284,7 +290,7 @@ public final class SkillRepository implements AutoCloseable {
 
   /** The domain the name gives, for a problem's {@code :domain}. */
   DomainEntry primaryDomain(String name, String source) {
-    List<DomainEntry> matches = domains().stream()
+    List<DomainEntry> matches = domainVersions().stream()
         .filter(d -> d.name().toLowerCase(Locale.ROOT).equals(name.toLowerCase(Locale.ROOT))).toList();
     if (matches.isEmpty()) {
       throw new RepositoryException(source, "repo-unknown-domain",

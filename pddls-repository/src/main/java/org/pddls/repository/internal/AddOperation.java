@@ -92,11 +92,11 @@ public final class AddOperation {
     if (!errors.isEmpty()) {
       throw new InputException(errors);
     }
-    CatalogReads catalog = CatalogReads.of(store);
+    List<KnowledgeEntry> knowledgeThere = CatalogQueries.knowledge(store);
     if (!knowledge.isEmpty()) {
-      checkConsistent(catalog, knowledge, handler);
+      checkConsistent(knowledgeThere, knowledge, handler);
     }
-    return write(catalog, domains, knowledge, publisherOverride);
+    return write(CatalogQueries.domains(store, false), knowledgeThere, domains, knowledge, publisherOverride);
   }
 
   private DomainInput readDomain(Path file, String text, String sha, ErrorHandler handler) {
@@ -138,9 +138,9 @@ public final class AddOperation {
   }
 
   /** The repository's knowledge with the new files: an inconsistent whole is refused before writing. */
-  private void checkConsistent(CatalogReads catalog, List<KnowledgeInput> knowledge, ErrorHandler handler) {
+  private void checkConsistent(List<KnowledgeEntry> there, List<KnowledgeInput> knowledge, ErrorHandler handler) {
     KnowledgeBase.Builder all = KnowledgeBase.builder().settings(knowledgeSettings);
-    for (KnowledgeEntry k : catalog.knowledge()) {
+    for (KnowledgeEntry k : there) {
       if (knowledge.stream().noneMatch(n -> n.sha().equals(k.sha256()))) {
         all.add(k.fileName(), Graphs.toNTriples(store.graph(RepoVocabulary.uri(k.graph()))),
             KnowledgeFormat.N_TRIPLES, null);
@@ -151,10 +151,11 @@ public final class AddOperation {
     OwlReasoner.create(reasonerSettings).prepare(kb, handler);
   }
 
-  private AddResult write(CatalogReads catalog, List<DomainInput> domains, List<KnowledgeInput> knowledge,
+  private AddResult write(List<DomainEntry> domainsThere, List<KnowledgeEntry> knowledgeThere,
+      List<DomainInput> domains, List<KnowledgeInput> knowledge,
       String publisherOverride) {
     Map<String, DomainEntry> existing = new LinkedHashMap<>();
-    catalog.domains().forEach(d -> existing.put(d.name().toLowerCase(Locale.ROOT) + " " + d.publisher(), d));
+    domainsThere.forEach(d -> existing.put(d.name().toLowerCase(Locale.ROOT) + " " + d.publisher(), d));
     ContentWrites writes = new ContentWrites();
     List<DomainEntry> added = new ArrayList<>();
     List<DomainEntry> replaced = new ArrayList<>();
@@ -177,7 +178,7 @@ public final class AddOperation {
     }
     List<KnowledgeEntry> knowledgeWritten = new ArrayList<>();
     Map<String, KnowledgeEntry> existingKnowledge = new HashMap<>();
-    catalog.knowledge().forEach(k -> existingKnowledge.put(k.fileName() + " " + k.publisher(), k));
+    knowledgeThere.forEach(k -> existingKnowledge.put(k.fileName() + " " + k.publisher(), k));
     for (KnowledgeInput k : knowledge) {
       String publisher = publisherOverride != null ? publisherOverride : RepoVocabulary.UNKNOWN_PUBLISHER;
       String fileName = k.file().getFileName().toString();

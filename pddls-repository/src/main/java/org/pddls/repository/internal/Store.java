@@ -228,8 +228,12 @@ public final class Store implements AutoCloseable {
       return r;
     }
     for (Throwable t = cause; t != null; t = t.getCause()) {
-      if (t instanceof HttpException h && h.getStatusCode() > 0) {
-        int status = h.getStatusCode();
+      int status = t instanceof HttpException h ? h.getStatusCode()
+          : t instanceof org.apache.jena.sparql.engine.http.QueryExceptionHTTP q ? q.getStatusCode() : -1;
+      if (t instanceof java.io.IOException && String.valueOf(t.getMessage()).contains("authentication attempts")) {
+        status = 401;
+      }
+      if (status > 0) {
         if (status == 401 || status == 403) {
           return new RepositoryException(location, "repo-unauthorized",
               "the endpoint refused the credentials (HTTP " + status + ")",
@@ -240,7 +244,7 @@ public final class Store implements AutoCloseable {
               "check the dataset URL and the endpoint names");
         }
         return new RepositoryException(location, "repo-endpoint-error",
-            "the endpoint answered HTTP " + status + firstLine(h.getResponse()),
+            "the endpoint answered HTTP " + status + (t instanceof HttpException h ? firstLine(h.getResponse()) : ""),
             status >= 500 ? "the store failed: try again later, or look at its log" : "check the request");
       }
       if (t instanceof HttpConnectTimeoutException || t instanceof ConnectException) {
@@ -252,9 +256,9 @@ public final class Store implements AutoCloseable {
             "check that the endpoint is up, or raise --read-timeout");
       }
     }
-    if (cause instanceof HttpException h) {
+    if (cause instanceof HttpException || cause instanceof org.apache.jena.sparql.engine.http.QueryExceptionHTTP) {
       return new RepositoryException(location, "repo-unreachable",
-          "cannot talk to the endpoint: " + h.getMessage(), "check that it is up and the URL is right");
+          "cannot talk to the endpoint: " + cause.getMessage(), "check that it is up and the URL is right");
     }
     if (cause instanceof RuntimeException r) {
       throw r;

@@ -42,6 +42,7 @@ import picocli.CommandLine.Option;
       "  pddls plan --domain domain.pddls --problem problem.pddls --kb pegs-and-holes.ttl \\",
       "      --kb pegs-and-holes-objects.ttl --format jsonld",
       "  pddls plan --domain domain.pddl --problem p01.pddl --planner fast-downward --timeout 30",
+      "  pddls plan --repo skills/ --problem problem.pddls --format jsonld",
       "  pddls plan --domain d.pddl --problem p.pddl --planner command \\",
       "      --planner-command 'my-planner {domain} {problem} {plan}'"
     })
@@ -50,6 +51,8 @@ final class PlanCommand extends CliCommand {
   @Mixin ResolutionInputs inputs = new ResolutionInputs();
 
   @Mixin JsonLdContextOption contextOption = new JsonLdContextOption();
+
+  @Mixin PlanQueryOptions planQuery = new PlanQueryOptions();
 
   @Mixin PlannerOptions planner = new PlannerOptions();
 
@@ -87,6 +90,9 @@ final class PlanCommand extends CliCommand {
     if (contextForm == null) {
       return ExitCodes.BAD_INPUT;
     }
+    if (!planQuery.checkSources(inputs, reporter)) {
+      return ExitCodes.BAD_INPUT;
+    }
     if (outFile != null) {
       AtomicOutput.checkTarget(outFile);
     }
@@ -106,8 +112,11 @@ final class PlanCommand extends CliCommand {
     }
     progress.step(inputs.kbFiles.isEmpty() && inputs.domainFiles.size() == 1 ? "checking" : "resolving");
     boolean reasoningBound = reasoningTimeout != null && reasoningTimeout.compareTo(timeout) < 0;
-    ResolutionInputs.Planned task = inputs.toPlainPddl(read, reasoningBound ? reasoningTimeout : timeout,
-        reasoningBound ? "--reasoning-timeout" : "--timeout", reporter);
+    Duration reasoningLimit = reasoningBound ? reasoningTimeout : timeout;
+    String limitOption = reasoningBound ? "--reasoning-timeout" : "--timeout";
+    ResolutionInputs.Planned task = planQuery.given()
+        ? planQuery.planned(inputs, read, reasoningLimit, limitOption, reporter)
+        : inputs.toPlainPddl(read, reasoningLimit, limitOption, reporter);
     if (task == null) {
       return ExitCodes.BAD_INPUT;
     }
@@ -139,7 +148,8 @@ final class PlanCommand extends CliCommand {
     progress.done();
     Plan plan = ((PlanningResult.Solved) result).plan();
     LinkedPlan linked = LinkedPlan.of(plan, task.names());
-    String text = render(linked, chosenFormat, contextForm, task, chosen.name());
+    String rendered = render(linked, chosenFormat, contextForm, task, chosen.name());
+    String text = chosenFormat.equals("text") ? rendered : planQuery.withSelection(rendered);
     if (outFile == null) {
       out().print(text);
     } else {

@@ -36,7 +36,10 @@ public final class OwlReasoner {
    * @throws ReasoningTimeoutException if a step takes longer than the timeout
    */
   public OwlInferences prepare(KnowledgeBase kb, ErrorHandler handler) {
-    return WarmReasoner.prepare(kb, settings, handler == null ? ErrorHandler.silent() : handler);
+    // On a deep stack: the profile check and the ontology's indexes recurse on nested class expressions.
+    ErrorHandler h = handler == null ? ErrorHandler.silent() : handler;
+    return org.pddls.reasoning.internal.DeepStack.call("OWL reasoning", "knowledge",
+        () -> WarmReasoner.prepare(kb, settings, h));
   }
 
   public OwlInferences prepare(KnowledgeBase kb) {

@@ -37,6 +37,17 @@ class NestingDepthTest {
     assertTrue(e.getMessage().contains("1000 levels"), e::getMessage);
   }
 
+  /** Within the limit, class expressions nested 990 deep read and reason (the OWL API recurses on them). */
+  @Test
+  void deepClassExpressionsWithinTheLimitReadAndReason() {
+    String text = "Prefix(ex:=<http://e.org/>)\nOntology(SubClassOf(ex:A "
+        + "ObjectIntersectionOf(ex:B ".repeat(990) + "ex:C" + ")".repeat(990) + "))\n";
+    KnowledgeBase kb = KnowledgeBase.builder().add("deep-ok.ofn", text, KnowledgeFormat.OWL_FUNCTIONAL, null)
+        .build(ErrorHandler.silent());
+    org.pddls.reasoning.owl.OwlReasoner.create().prepare(kb);
+    assertTrue(kb.graph().size() > 990);
+  }
+
   @Test
   void nestingWithinTheLimitAndBracketsInStringsAndIrisRead() {
     String text = "@prefix ex: <http://e.org/> .\n"

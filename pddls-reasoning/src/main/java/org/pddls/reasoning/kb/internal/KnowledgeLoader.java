@@ -1,6 +1,7 @@
 package org.pddls.reasoning.kb.internal;
 
 import org.pddls.core.diag.Deadline;
+import org.pddls.reasoning.internal.DeepStack;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
@@ -99,7 +100,11 @@ public final class KnowledgeLoader {
       collector.report(tooDeep.get());
       return Optional.empty();
     }
-    Graph g = format.readByOwlApi() ? owl.read(in, format, collector) : rdf.read(in, format, collector);
+    KnowledgeFormat f = format;
+    // The OWL API recurses on nested class expressions (parsing, indexing, writing RDF): a deep stack.
+    Graph g = format.readByOwlApi()
+        ? DeepStack.call("reading " + format, in.name(), () -> owl.read(in, f, collector))
+        : rdf.read(in, format, collector);
     if (g == null) {
       return Optional.empty();
     }

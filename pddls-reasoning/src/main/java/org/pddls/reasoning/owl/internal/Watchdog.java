@@ -8,6 +8,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.reasoning.internal.DeepStack;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
 import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
@@ -40,8 +41,8 @@ final class Watchdog {
 
   static <T> T run(String task, Duration timeout, Runnable interrupt, Callable<T> work) {
     FutureTask<T> future = new FutureTask<>(work);
-    Thread worker = new Thread(future, "pddls-owl-" + task.replace(' ', '-'));
-    worker.setDaemon(true);
+    // A deep stack: HermiT and the OWL API recurse on nested class expressions.
+    Thread worker = DeepStack.thread(future, "pddls-owl-" + task.replace(' ', '-'));
     worker.start();
     try {
       return future.get(timeout.toMillis(), TimeUnit.MILLISECONDS);
@@ -58,6 +59,9 @@ final class Watchdog {
       Throwable cause = e.getCause();
       if (cause instanceof TimeOutException || cause instanceof ReasonerInterruptedException) {
         throw timedOut(task, timeout);
+      }
+      if (cause instanceof StackOverflowError) {
+        throw DeepStack.tooDeep("OWL reasoning (" + task + ")", "knowledge");
       }
       if (cause instanceof RuntimeException r) {
         throw r;

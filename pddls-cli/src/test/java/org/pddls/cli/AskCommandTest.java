@@ -172,6 +172,11 @@ class AskCommandTest {
     assertTrue(bad.err().contains(rules + ": error: SPARQL rule #1 of <urn:ex:likes>"), bad::toString);
     assertTrue(!bad.err().contains("<input>"), bad::toString);
 
+    Path missing = write("missing.ttl", ANIMALS + "<urn:ex:likes> <uri:pddls#establishedWith> <urn:ex:NoShape> .\n");
+    CliRun warned = CliRun.run("ask", "--kb", missing.toString(), "--domain", domain.toString(), "(cat tom)");
+    assertEquals(0, warned.exitCode(), warned::toString);
+    assertTrue(warned.err().contains(missing + ": warning: rule of <urn:ex:likes> names shape"), warned::toString);
+
     Path inconsistent = write("inconsistent.ttl", ANIMALS + "<urn:ex:tom> a <urn:ex:Dog> .\n");
     CliRun r = CliRun.run("ask", "--kb", inconsistent.toString(), "--domain", domain.toString(), "(cat tom)");
     assertEquals(2, r.exitCode(), r::toString);

@@ -73,7 +73,8 @@ public final class ConditionalPredicates {
   public CpResult evaluate(Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler,
       java.util.function.Function<String, String> ruleSource) {
     StageDiagnostics reporter = new StageDiagnostics(handler);
-    return new RuleEvaluation(settings, data, signatures, reporter, ruleSource).run(discover(data, reporter));
+    return new RuleEvaluation(settings, data, signatures, reporter, ruleSource)
+        .run(RuleDiscovery.discover(data, reporter, ruleSource));
   }
 
   /** Evaluates the given rules over {@code data} (shapes are read from {@code data}). */

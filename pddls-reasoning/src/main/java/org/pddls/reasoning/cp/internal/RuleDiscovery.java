@@ -27,6 +27,12 @@ public final class RuleDiscovery {
   private RuleDiscovery() {}
 
   public static List<ConditionalRule> discover(Graph graph, ErrorHandler handler) {
+    return discover(graph, handler, p -> null);
+  }
+
+  /** @param ruleSource a predicate IRI → the file stating its rules (null: not known), where warnings go */
+  public static List<ConditionalRule> discover(
+      Graph graph, ErrorHandler handler, java.util.function.Function<String, String> ruleSource) {
     List<Triple> statements = graph.find(Node.ANY, ESTABLISHED_WITH, Node.ANY).toList();
     // Graph order is not stable: sort so that rule numbers and evaluation order are.
     statements.sort(Comparator.comparing((Triple t) -> t.getSubject().toString())
@@ -37,24 +43,26 @@ public final class RuleDiscovery {
       Node p = t.getSubject();
       Node rule = t.getObject();
       if (!p.isURI()) {
-        warn(handler, Codes.NOT_A_RULE, "pddls:establishedWith on " + p + ", not a predicate IRI: ignored",
+        warn(handler, SourceSpan.NONE, Codes.NOT_A_RULE, "pddls:establishedWith on " + p + ", not a predicate IRI: ignored",
             "state rules on the predicate's IRI");
         continue;
       }
       String predicate = p.getURI();
+      String file = ruleSource.apply(predicate);
+      SourceSpan where = file == null ? SourceSpan.NONE : SourceSpan.at(file, 0, 0);
       if (rule.isLiteral()) {
         if (isSparql(rule)) {
           int n = sparqlCount.merge(predicate, 1, Integer::sum);
           rules.add(new ConditionalRule(predicate, RuleForm.SPARQL, rule.getLiteralLexicalForm(), n));
         } else {
-          warn(handler, Codes.NOT_A_RULE,
+          warn(handler, where, Codes.NOT_A_RULE,
               "rule of <" + predicate + "> is a literal that is not SPARQL (" + describe(rule) + "): ignored",
               "tag a SPARQL query \"...\"@sparql or type it \"...\"^^<" + CpVocabulary.SPARQL_DATATYPE + ">");
         }
       } else if (!graph.contains(rule, Node.ANY, Node.ANY)) {
         String name = rule.isURI() ? rule.getURI() : rule.toString();
         String near = ShapeNames.closest(graph, name);
-        warn(handler, Codes.MISSING_SHAPE,
+        warn(handler, where, Codes.MISSING_SHAPE,
             "rule of <" + predicate + "> names shape <" + name + ">, which does not exist: it establishes nothing",
             near == null ? "define the shape or fix its IRI" : "did you mean <" + near + ">?");
       } else {
@@ -76,8 +84,8 @@ public final class RuleDiscovery {
     return lang.isEmpty() ? "datatype <" + literal.getLiteralDatatypeURI() + ">" : "language tag @" + lang;
   }
 
-  private static void warn(ErrorHandler handler, String code, String message, String hint) {
-    handler.report(Diagnostic.warning(SourceSpan.NONE, code, message, hint));
+  private static void warn(ErrorHandler handler, SourceSpan where, String code, String message, String hint) {
+    handler.report(Diagnostic.warning(where, code, message, hint));
   }
 
   /** Shapes the graph defines, for "did you mean". */

@@ -24,9 +24,8 @@ import org.pddls.bench.Samples;
  * facts each tool added (the same work: both add the rule's facts). Prints the table and the targets.
  *
  * <p>{@code ColdStartBenchmark --ibm PDDLSC [--runs 5] [--sizes 300,1000] [--seed 42] [--ibm-max-s 30]
- * [--root DIR] [--cli-jar JAR] [--launcher SCRIPT] [--java17 JAVA] [--java25 JAVA] [--work DIR]}. A contender
- * whose untimed run takes longer than {@code --ibm-max-s} (IBM at N = 1000, about a minute) is timed by that
- * run alone.
+ * [--root DIR] [--cli-jar JAR] [--launcher SCRIPT] [--java17 JAVA] [--java25 JAVA] [--work DIR]}. When IBM's
+ * untimed run takes longer than {@code --ibm-max-s} (at N = 1000, about a minute), that run is its only one.
  */
 public final class ColdStartBenchmark {
 
@@ -136,14 +135,14 @@ public final class ColdStartBenchmark {
       }
       facts.put(k.name(), first.facts());
       timed.put(k.name(), new ArrayList<>());
-      if (first.nanos() / 1e9 > maxS) {
+      if (k.ibm() && first.nanos() / 1e9 > maxS) {
         timed.get(k.name()).add(first);
       }
     }
     for (int r = 0; r < runs; r++) {
       for (Contender k : contenders) {
         List<Run> t = timed.get(k.name());
-        if (t != null && !(t.size() == 1 && t.get(0).nanos() / 1e9 > maxS)) {
+        if (t != null && !(k.ibm() && t.size() == 1 && t.get(0).nanos() / 1e9 > maxS)) {
           t.add(run(k, c, work));
         }
       }

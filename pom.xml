@@ -138,6 +138,8 @@
         <artifactId>pddls-junit</artifactId>
         <version>${project.version}</version>
       </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
         <artifactId>pddls-repository</artifactId>
         <version>${project.version}</version>
       </dependency>

@@ -52,7 +52,7 @@ public record ContextSettings(
    * a host and no user information or query. A prefix that cannot be one admits nothing.
    */
   public static java.util.Optional<String> remotePrefixProblem(String prefix) {
-    if (org.pddls.jena.context.internal.RemotePrefix.parse(prefix).isEmpty()) {
+    if (org.pddls.jena.context.RemotePrefix.parse(prefix).isEmpty()) {
       return java.util.Optional.of("not an absolute IRI with a host (and without user information or query)");
     }
     if (!prefix.trim().toLowerCase(Locale.ROOT).startsWith("https:")) {

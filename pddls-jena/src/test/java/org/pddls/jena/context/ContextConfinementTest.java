@@ -20,7 +20,6 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.Domain;
-import org.pddls.jena.context.internal.RemotePrefix;
 
 /**
  * Remote prefixes are compared as parsed IRIs, not as text; a catalog vouches for the files in its own

@@ -94,4 +94,55 @@ class ImportsTest {
       assertEquals(0, server.requests());
     }
   }
+
+  /** Prefixes are compared by IRI components: user information, a longer port or a climbing path do not pass. */
+  @ParameterizedTest(name = "{0}")
+  @ValueSource(strings = {"userinfo", "port", "dot-dot"})
+  void remoteImportOutsideTheAllowedPrefixIsRefusedWithoutARequest(String trick) throws Exception {
+    try (LoopbackServer server = new LoopbackServer("<urn:x> <urn:p> <urn:y> .")) {
+      String base = server.base();                                  // http://127.0.0.1:PORT/
+      String hostPort = base.substring("http://".length(), base.length() - 1);
+      String port = hostPort.substring(hostPort.indexOf(':') + 1);
+      String allowed = switch (trick) {
+        case "userinfo" -> "http://example.org@" + hostPort + "/";   // refused as a prefix: user information
+        case "port" -> "http://127.0.0.1:" + port.substring(0, port.length() - 1) + "/";
+        default -> base + "allowed/";
+      };
+      String imported = trick.equals("dot-dot") ? base + "allowed/../secret/onto" : base + "onto";
+      String text = "<urn:o> a <http://www.w3.org/2002/07/owl#Ontology> ; "
+          + "<http://www.w3.org/2002/07/owl#imports> <" + imported + "> .";
+      KnowledgeBase.Builder b = KnowledgeBase.builder()
+          .settings(KnowledgeSettings.builder().allowRemoteImports(allowed).build())
+          .add("main.ttl", text, KnowledgeFormat.TURTLE, null);
+      KnowledgeException e = assertThrows(KnowledgeException.class, () -> b.build(ErrorHandler.silent()));
+      assertEquals("import-unresolved", e.errors().get(0).code(), e::getMessage);
+      assertEquals(0, server.requests());
+    }
+  }
+
+  /** A catalog vouches for files in its own folder only: an entry climbing out of it needs an import folder. */
+  @Test
+  void catalogEntryOutsideItsFolderIsNotRead(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir)
+      throws Exception {
+    java.nio.file.Path catalogs = java.nio.file.Files.createDirectories(dir.resolve("catalogs"));
+    java.nio.file.Path secret = java.nio.file.Files.createDirectories(dir.resolve("secret"));
+    java.nio.file.Files.writeString(secret.resolve("onto.ttl"), "<urn:x> <urn:p> <urn:y> .");
+    java.nio.file.Files.writeString(catalogs.resolve("catalog-v001.xml"),
+        "<catalog xmlns=\"urn:oasis:names:tc:entity:xmlns:xml:catalog\">"
+            + "<uri name=\"http://example.org/onto/secret\" uri=\"../secret/onto.ttl\"/></catalog>");
+    String text = "<urn:o> a <http://www.w3.org/2002/07/owl#Ontology> ; "
+        + "<http://www.w3.org/2002/07/owl#imports> <http://example.org/onto/secret> .";
+    KnowledgeBase.Builder refused = KnowledgeBase.builder()
+        .settings(KnowledgeSettings.builder().catalog(catalogs.resolve("catalog-v001.xml")).build())
+        .add("main.ttl", text, KnowledgeFormat.TURTLE, null);
+    KnowledgeException e = assertThrows(KnowledgeException.class, () -> refused.build(ErrorHandler.silent()));
+    assertTrue(e.getMessage().contains("outside the catalog's folder"), e::getMessage);
+
+    KnowledgeBase allowed = KnowledgeBase.builder()
+        .settings(KnowledgeSettings.builder().catalog(catalogs.resolve("catalog-v001.xml")).importFolder(secret).build())
+        .add("main.ttl", text, KnowledgeFormat.TURTLE, null)
+        .build(ErrorHandler.silent());
+    assertTrue(allowed.graph().contains(
+        Triple.create(KbFixtures.uri("urn:x"), KbFixtures.uri("urn:p"), KbFixtures.uri("urn:y"))));
+  }
 }

@@ -21,6 +21,7 @@ import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.pddls.jena.context.Catalog;
 import org.pddls.jena.context.ContextSettings;
+import org.pddls.jena.context.RemotePrefix;
 
 /**
  * The only way context documents are read: Titanium gets this loader, and so does Jena's JSON-LD reader.

@@ -13,6 +13,7 @@ import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.jena.context.ContextException;
 import org.pddls.jena.context.Catalog;
+import org.pddls.jena.context.RemotePrefix;
 import org.pddls.reasoning.kb.KnowledgeException;
 import org.pddls.reasoning.kb.KnowledgeFormat;
 import org.pddls.reasoning.kb.KnowledgeSettings;
@@ -48,7 +49,14 @@ final class ImportLocator {
   Located locate(String iri) {
     Optional<Path> mapped = catalog.lookup(iri);
     if (mapped.isPresent()) {
-      return local(iri, mapped.get(), "catalog entry for <" + iri + "> names a missing file " + mapped.get());
+      Path target = mapped.get();
+      // A catalog vouches only for files inside its own folder; a file: IRI, an absolute path or a path
+      // leading upwards reaches the file system elsewhere, which only an import folder may allow.
+      if (!catalog.vouchesFor(target) && !underImportFolder(target)) {
+        return new Located(null, "the catalog maps <" + iri + "> to " + target
+            + ", outside the catalog's folder and outside every import folder");
+      }
+      return local(iri, target, "catalog entry for <" + iri + "> names a missing file " + target);
     }
     for (Path folder : settings.importFolders()) {
       Optional<Path> hit = inFolder(folder, iri);
@@ -57,11 +65,18 @@ final class ImportLocator {
       }
     }
     for (String prefix : settings.remoteImportPrefixes()) {
-      if (iri.startsWith(prefix) && (iri.startsWith("http://") || iri.startsWith("https://"))) {
+      // Compared by scheme, host, port and path segments, never as strings (user information refused).
+      boolean web = iri.startsWith("http://") || iri.startsWith("https://");
+      if (web && RemotePrefix.parse(prefix).map(p -> p.admits(iri)).orElse(false)) {
         return fetch(iri);
       }
     }
     return new Located(null, "no catalog entry or import folder has <" + iri + ">, and it is not under an allowed remote prefix");
+  }
+
+  private boolean underImportFolder(Path target) {
+    Path normal = target.toAbsolutePath().normalize();
+    return settings.importFolders().stream().anyMatch(f -> normal.startsWith(f.toAbsolutePath().normalize()));
   }
 
   private static Located local(String iri, Path file, String missing) {

@@ -1,4 +1,4 @@
-package org.pddls.jena.context.internal;
+package org.pddls.jena.context;
 
 import java.net.URI;
 import java.net.URISyntaxException;

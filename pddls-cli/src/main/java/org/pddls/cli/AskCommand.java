@@ -99,12 +99,10 @@ final class AskCommand extends CliCommand {
           + " are asserted.")
   Path problemFile;
 
-  @Option(
-      names = "--timeout",
-      paramLabel = "SECONDS",
-      defaultValue = "60",
-      description = "Bound of the whole command: reading the knowledge, OWL reasoning and rules (default: ${DEFAULT-VALUE}).")
-  long timeoutSeconds;
+  @Option(names = "--timeout", paramLabel = "SECONDS", defaultValue = "60", converter = Seconds.class,
+      description = "The command's deadline: reading the knowledge, OWL reasoning and every rule"
+          + " (default: ${DEFAULT-VALUE}).")
+  Duration timeout;
 
   @Mixin ContextOptions contextOptions = new ContextOptions();
 
@@ -116,11 +114,6 @@ final class AskCommand extends CliCommand {
 
   @Override
   protected int run(Reporter reporter) {
-    if (timeoutSeconds <= 0) {
-      reporter.error("--timeout", "bad-timeout", "the timeout must be a positive number of seconds", "");
-      return ExitCodes.BAD_INPUT;
-    }
-    Duration timeout = Duration.ofSeconds(timeoutSeconds);
     Deadline deadline = Deadline.after(timeout);
     InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
     Domain domain = read(input, domainFile, Domain.class, reporter);
@@ -133,7 +126,7 @@ final class AskCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     LinkedNames names = domain == null
-        ? LinkedNames.of(Map.of(), null)
+        ? LinkedNames.of(Map.of())
         : problem == null
             ? contextOptions.resolver().resolve(domain, reporter)
             : contextOptions.resolver().resolve(problem, domain, reporter);
@@ -153,7 +146,7 @@ final class AskCommand extends CliCommand {
     try {
       answers = reason(questions, domain, problem, names, timeout, deadline, reporter);
     } catch (ReasoningTimeoutException | CpException e) {
-      new TimeoutReports(reporter, "--timeout", timeoutSeconds).report(e);
+      new TimeoutReports(reporter, "--timeout", timeout).report(e);
       return ExitCodes.BAD_INPUT;
     }
     answers.forEach(out()::println);
@@ -163,7 +156,7 @@ final class AskCommand extends CliCommand {
   /** OWL (HermiT) -> CP -> OWL (HermiT), then one answer line per question. */
   private List<String> reason(List<Question> questions, Domain domain, Problem problem, LinkedNames names,
       Duration timeout, Deadline deadline, Reporter cli) {
-    ErrorHandler reporter = new TimeoutReports(cli, "--timeout", timeoutSeconds);
+    ErrorHandler reporter = new TimeoutReports(cli, "--timeout", timeout);
     KnowledgeSettings.Builder ks = KnowledgeSettings.builder();
     if (contextOptions.catalog != null) {
       ks.catalog(contextOptions.catalog);

@@ -108,7 +108,7 @@ final class ResolutionInputs {
       reporter.error("--max-rule-results", "bad-max-rule-results", "--max-rule-results must be positive", "");
       return null;
     }
-    TimeoutReports handler = new TimeoutReports(reporter, timeoutOption, timeout.toSeconds());
+    TimeoutReports handler = new TimeoutReports(reporter, timeoutOption, timeout);
     try {
       KnowledgeBase kb = knowledge(deadline, handler);
       Resolver resolver = Resolver.builder().knowledge(kb).settings(settings(timeout, deadline)).build(handler);

@@ -1,5 +1,6 @@
 package org.pddls.cli;
 
+import java.time.Duration;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.InputException;
@@ -13,12 +14,12 @@ final class TimeoutReports implements ErrorHandler {
 
   private final Reporter reporter;
   private final String option;
-  private final long seconds;
+  private final Duration limit;
 
-  TimeoutReports(Reporter reporter, String option, long seconds) {
+  TimeoutReports(Reporter reporter, String option, Duration limit) {
     this.reporter = reporter;
     this.option = option;
-    this.seconds = seconds;
+    this.limit = limit;
   }
 
   @Override
@@ -40,8 +41,8 @@ final class TimeoutReports implements ErrorHandler {
 
   private Diagnostic atOption(Diagnostic d) {
     String hint = d.code().equals("cp-timeout")
-        ? "raise " + option + " (now " + seconds + " s) or simplify the rule"
-        : "raise " + option + " (now " + seconds + " s) or simplify the knowledge";
+        ? "raise " + option + " (now " + Seconds.describe(limit) + ") or simplify the rule"
+        : "raise " + option + " (now " + Seconds.describe(limit) + ") or simplify the knowledge";
     return new Diagnostic(d.severity(), new SourceSpan(option, 0, 0, 0, 0), d.code(), d.message(), hint);
   }
 }

@@ -106,7 +106,7 @@ final class PlanCommand extends CliCommand {
     PlannerOptions.Chosen choice = planner.planner(timeout, reporter);
     Planner chosen = choice == null ? null : choice.planner();
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
-    ResolutionInputs.Read read = inputs.read(reporter);
+    ResolutionInputs.ParsedFiles read = inputs.read(reporter);
     if (chosen == null || read == null || reporter.hasErrors()) {
       return ExitCodes.BAD_INPUT;
     }
@@ -114,7 +114,7 @@ final class PlanCommand extends CliCommand {
     boolean reasoningBound = reasoningTimeout != null && reasoningTimeout.compareTo(timeout) < 0;
     Duration reasoningLimit = reasoningBound ? reasoningTimeout : timeout;
     String limitOption = reasoningBound ? "--reasoning-timeout" : "--timeout";
-    ResolutionInputs.Planned task = planQuery.given()
+    ResolutionInputs.PlainTask task = planQuery.given()
         ? planQuery.planned(inputs, read, reasoningLimit, limitOption, reporter)
         : inputs.toPlainPddl(read, reasoningLimit, limitOption, reporter);
     if (task == null) {
@@ -163,7 +163,7 @@ final class PlanCommand extends CliCommand {
   }
 
   private static String render(LinkedPlan plan, String format, JsonLdContextForm contextForm,
-      ResolutionInputs.Planned task, String planner) {
+      ResolutionInputs.PlainTask task, String planner) {
     if (format.equals("text")) {
       return PlanText.write(plan.plan());
     }

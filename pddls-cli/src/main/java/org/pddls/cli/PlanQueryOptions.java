@@ -50,7 +50,7 @@ final class PlanQueryOptions {
   }
 
   /** Selects and resolves over the repository; null (reported) on bad input or a reasoning timeout. */
-  PlanQueryResult resolve(ResolutionInputs inputs, ResolutionInputs.Read read, Duration timeout, Deadline deadline,
+  PlanQueryResult resolve(ResolutionInputs inputs, ResolutionInputs.ParsedFiles read, Duration timeout, Deadline deadline,
       String timeoutOption, Reporter reporter) {
     try (SkillRepository repo = repository.open()) {
       result = PlanQuery.builder(repo).problem(read.problem()).knowledgeFiles(inputs.kbFiles)
@@ -64,10 +64,10 @@ final class PlanQueryOptions {
   }
 
   /** What the planner gets from a plan query: the resolution's plain PDDL and its names' IRIs. */
-  ResolutionInputs.Planned planned(ResolutionInputs inputs, ResolutionInputs.Read read, Duration timeout,
+  ResolutionInputs.PlainTask planned(ResolutionInputs inputs, ResolutionInputs.ParsedFiles read, Duration timeout,
       String timeoutOption, Reporter reporter) {
     PlanQueryResult r = resolve(inputs, read, timeout, Deadline.after(timeout), timeoutOption, reporter);
-    return r == null ? null : new ResolutionInputs.Planned(r.resolution().domain(), r.resolution().problem(),
+    return r == null ? null : new ResolutionInputs.PlainTask(r.resolution().domain(), r.resolution().problem(),
         java.util.List.of(r.resolution().names()));
   }
 

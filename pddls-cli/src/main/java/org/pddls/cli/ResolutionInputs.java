@@ -58,13 +58,13 @@ final class ResolutionInputs {
   @Mixin ContextOptions contextOptions = new ContextOptions();
 
   /** The documents as read. */
-  record Read(List<Domain> domains, Problem problem) {}
+  record ParsedFiles(List<Domain> domains, Problem problem) {}
 
   /** What a planner gets: plain PDDL, and the names' IRIs of the inputs it came from. */
-  record Planned(Domain domain, Problem problem, List<LinkedNames> names) {}
+  record PlainTask(Domain domain, Problem problem, List<LinkedNames> names) {}
 
   /** Reads every file, reporting all errors; null when any failed. */
-  Read read(Reporter reporter) {
+  ParsedFiles read(Reporter reporter) {
     InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
     List<Domain> domains = new ArrayList<>();
     for (Path file : domainFiles) {
@@ -74,7 +74,7 @@ final class ResolutionInputs {
       }
     }
     Problem problem = read(input, problemFile, Problem.class, reporter);
-    return reporter.hasErrors() ? null : new Read(domains, problem);
+    return reporter.hasErrors() ? null : new ParsedFiles(domains, problem);
   }
 
   KnowledgeBase knowledge(Deadline deadline, ErrorHandler reporter) {
@@ -103,7 +103,7 @@ final class ResolutionInputs {
    * against {@code timeoutOption}, the option that sets {@code timeout}. Every stage (reading the knowledge,
    * OWL reasoning, rules) ends by {@code deadline}, the whole command's.
    */
-  Resolution resolve(Read read, Duration timeout, Deadline deadline, String timeoutOption, Reporter reporter) {
+  Resolution resolve(ParsedFiles read, Duration timeout, Deadline deadline, String timeoutOption, Reporter reporter) {
     if (maxRuleResults < 1) {
       reporter.error("--max-rule-results", "bad-max-rule-results", "--max-rule-results must be positive", "");
       return null;
@@ -124,24 +124,24 @@ final class ResolutionInputs {
    * The plain PDDL a planner reads. With knowledge or several domains, the resolver's output; otherwise
    * the problem as written, checked (the resolver would add nothing, and skipping it keeps plain PDDL
    * free of the reasoning stack's start-up time). Null (errors reported) on bad input. {@link
-   * Planned#names()} names the output's names by IRI: the resolution's own after a resolution.
+   * PlainTask#names()} names the output's names by IRI: the resolution's own after a resolution.
    */
-  Planned toPlainPddl(Read read, Duration reasoningTimeout, String timeoutOption, Reporter reporter) {
+  PlainTask toPlainPddl(ParsedFiles read, Duration reasoningTimeout, String timeoutOption, Reporter reporter) {
     if (!kbFiles.isEmpty() || read.domains().size() > 1) {
       Resolution resolution =
           resolve(read, reasoningTimeout, Deadline.after(reasoningTimeout), timeoutOption, reporter);
       return resolution == null ? null
-          : new Planned(resolution.domain(), resolution.problem(), List.of(resolution.names()));
+          : new PlainTask(resolution.domain(), resolution.problem(), List.of(resolution.names()));
     }
     Domain domain = read.domains().get(0);
     ModelChecker checker = ModelChecker.create(CheckSettings.LENIENT);
     checker.check(domain, reporter);
     checker.check(read.problem(), domain, reporter);
-    return reporter.hasErrors() ? null : new Planned(domain, read.problem(), names(read, reporter));
+    return reporter.hasErrors() ? null : new PlainTask(domain, read.problem(), names(read, reporter));
   }
 
   /** The IRIs of the inputs' names: the problem's (with the domain it names) first, then other domains'. */
-  private List<LinkedNames> names(Read read, Reporter reporter) {
+  private List<LinkedNames> names(ParsedFiles read, Reporter reporter) {
     boolean linked = read.problem().context() != null
         || read.domains().stream().anyMatch(d -> d.context() != null);
     if (!linked) {

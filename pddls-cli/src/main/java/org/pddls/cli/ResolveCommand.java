@@ -78,7 +78,7 @@ final class ResolveCommand extends CliCommand {
     Deadline deadline = Deadline.after(timeout);
     Progress progress = progressOption.progress("pddls resolve", quiet, err());
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
-    ResolutionInputs.Read read = inputs.read(reporter);
+    ResolutionInputs.ParsedFiles read = inputs.read(reporter);
     if (read == null) {
       return ExitCodes.BAD_INPUT;
     }

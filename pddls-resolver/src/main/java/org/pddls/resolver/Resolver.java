@@ -73,9 +73,9 @@ public final class Resolver {
 
   private static final org.slf4j.Logger LOG = org.slf4j.LoggerFactory.getLogger(Resolver.class);
 
-  private final ResolutionRun.Warm warm;
+  private final ResolutionRun.PreparedKnowledge warm;
 
-  private Resolver(ResolutionRun.Warm warm) {
+  private Resolver(ResolutionRun.PreparedKnowledge warm) {
     this.warm = warm;
   }
 
@@ -156,7 +156,7 @@ public final class Resolver {
           .addAll(owl.infer(GraphMemFactory.createGraphMem2Basic(), List.of(), List.of()));
       LOG.debug("resolver: HermiT prepared in {} ms, hierarchies for the merge in {} ms",
           (prepared - start) / 1_000_000, (System.nanoTime() - prepared) / 1_000_000);
-      return new Resolver(new ResolutionRun.Warm(reasoner, tbox, settings, ContextResolver.create(settings.contexts())));
+      return new Resolver(new ResolutionRun.PreparedKnowledge(reasoner, tbox, settings, ContextResolver.create(settings.contexts())));
     }
   }
 }

@@ -14,7 +14,7 @@ import org.pddls.core.model.TermMapping;
 import org.pddls.jena.context.internal.GuardedDocumentLoader;
 import org.pddls.jena.context.internal.NameSets;
 import org.pddls.jena.context.internal.NamedSymbol;
-import org.pddls.jena.context.internal.Resolution;
+import org.pddls.jena.context.internal.ContextExpansion;
 
 /**
  * Gives the names of PDDLS domains and problems their IRIs, with the meaning of JSON-LD 1.1: the
@@ -93,7 +93,7 @@ public final class ContextResolver {
       }
     }
     int[] reported = {0};
-    LinkedNames resolved = new Resolution(settings, catalog, d -> {
+    LinkedNames resolved = new ContextExpansion(settings, catalog, d -> {
       reported[0]++;
       handler.report(d);
     }).resolve(scopes, names);

@@ -60,8 +60,8 @@ public final class ResolutionRun {
 
   private static final Logger LOG = LoggerFactory.getLogger(ResolutionRun.class);
 
-  /** What a {@code Resolver} keeps warm between calls. */
-  public record Warm(KnowledgeReasoner reasoner, Equivalences tbox, ResolverSettings settings,
+  /** What a {@code Resolver} prepares once and keeps between calls: the reasoner, the TBox equivalences, the settings. */
+  public record PreparedKnowledge(KnowledgeReasoner reasoner, Equivalences tbox, ResolverSettings settings,
       ContextResolver contexts) {
     KnowledgeBase kb() {
       return reasoner.knowledge();
@@ -72,16 +72,16 @@ public final class ResolutionRun {
     }
   }
 
-  private final Warm warm;
+  private final PreparedKnowledge warm;
   private final CallContext call;
   private final DiagnosticCollector diags;
   private final long deadline;
 
-  public ResolutionRun(Warm warm, ErrorHandler handler) {
+  public ResolutionRun(PreparedKnowledge warm, ErrorHandler handler) {
     this(warm, CallContext.NONE, handler);
   }
 
-  public ResolutionRun(Warm warm, CallContext call, ErrorHandler handler) {
+  public ResolutionRun(PreparedKnowledge warm, CallContext call, ErrorHandler handler) {
     this.warm = warm;
     this.call = call;
     this.diags = new DiagnosticCollector(handler, 100, ResolverException::new);

@@ -39,14 +39,14 @@ import org.pddls.jena.json.PddlJson;
  * {@code @context} (later scopes override earlier ones), expands every name in one processor call, and
  * checks what came back.
  */
-public final class Resolution {
+public final class ContextExpansion {
 
   private final ContextSettings settings;
   private final Catalog catalog;
   private final DiagnosticCollector diagnostics;
   private final Map<String, String> invalidity = new HashMap<>();
 
-  public Resolution(ContextSettings settings, Catalog catalog, ErrorHandler handler) {
+  public ContextExpansion(ContextSettings settings, Catalog catalog, ErrorHandler handler) {
     this.settings = settings;
     this.catalog = catalog;
     this.diagnostics = new DiagnosticCollector(handler, 100, ContextException::new);

@@ -23,11 +23,6 @@ import org.pddls.reasoning.pipeline.Provenance;
  */
 public final class ResolutionReport {
 
-  /** The vocabulary's IRIs, as in {@code ontologies/pddls.ttl}. */
-  public static final String PDDLS = "uri:pddls#";
-
-  public static final String PDDL = "uri:pddl#";
-
   private final Resolution resolution;
 
   private ResolutionReport(Resolution resolution) {

@@ -22,7 +22,6 @@ public record IriRef(String text, Form form, SourceSpan span) {
   // The lexer's IRI and NAME tokens: what may stand bare in PDDLS text.
   private static final Pattern BARE_IRI =
       Pattern.compile("[A-Za-z][A-Za-z0-9_.+\\-]*:[^\\s();\"<>]*");
-  private static final Pattern BARE_NAME = Pattern.compile("[A-Za-z_][A-Za-z0-9_.\\-]*");
   private static final Pattern HAS_SCHEME = Pattern.compile("[A-Za-z][A-Za-z0-9+.\\-]*:.*");
 
   public static IriRef bare(String text) {
@@ -39,7 +38,7 @@ public record IriRef(String text, Form form, SourceSpan span) {
     if (reference) {
       return HAS_SCHEME.matcher(text).matches() && angleSafe ? Form.ANGLE : Form.QUOTED;
     }
-    if (BARE_IRI.matcher(text).matches() || BARE_NAME.matcher(text).matches()) {
+    if (BARE_IRI.matcher(text).matches() || PddlNames.isValid(text)) {
       return Form.BARE;
     }
     return angleSafe ? Form.ANGLE : Form.QUOTED;

@@ -6,6 +6,7 @@ import java.util.OptionalDouble;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.SourceSpan;
 
 /**
@@ -21,7 +22,6 @@ public final class PlanText {
   private static final Pattern COST = Pattern.compile("^;+\\s*cost\\s*=\\s*([-+]?[0-9.eE+-]+)");
   private static final Pattern PREFIX = Pattern.compile("^\\s*[-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?\\s*:\\s*");
   private static final Pattern DURATION = Pattern.compile("\\s*\\[[^\\]]*\\]\\s*$");
-  private static final Pattern NAME = Pattern.compile("[A-Za-z_][A-Za-z0-9_\\-]*");
 
   private PlanText() {}
 
@@ -112,10 +112,10 @@ public final class PlanText {
       return null;
     }
     for (String word : words) {
-      if (!NAME.matcher(word).matches()) {
+      if (!PddlNames.isValid(word)) {
         int column = body.indexOf(word, open) + 1;
         errors.add(Diagnostic.error(SourceSpan.at(file, line, column), "plan-name",
-            "'" + word + "' is not a PDDL name", "action and object names are letters, digits, '-' and '_'"));
+            "'" + word + "' is not a PDDL name", "action and object names are letters, digits, '_', '-' and '.', as in the domain"));
         return null;
       }
     }

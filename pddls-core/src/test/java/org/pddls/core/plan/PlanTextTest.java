@@ -57,9 +57,15 @@ class PlanTextTest {
     "move a b)",
     "(move a (b))",
     "(move a b) (stop)",
-    "(1move a)",
+    "(-move a)",
   })
   void rejectsMalformedSteps(String line) {
     assertThrows(PlanSyntaxException.class, () -> PlanText.parse(line + "\n", "p"));
+  }
+
+  @Test
+  void readsEveryNameTheParserReads() {
+    Plan plan = PlanText.parse("(servir café 1st x.2)\n", "p");
+    assertEquals(List.of("café", "1st", "x.2"), plan.steps().get(0).arguments());
   }
 }

@@ -3,6 +3,7 @@ package org.pddls.core.write;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 
 import java.io.IOException;
 import java.net.URISyntaxException;
@@ -15,6 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.diag.SyntaxException;
 import org.pddls.core.model.And;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
@@ -23,6 +25,7 @@ import org.pddls.core.model.Or;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
+import org.pddls.core.parser.ParserSettings;
 import org.pddls.core.parser.PddlParser;
 
 /**
@@ -71,6 +74,27 @@ class RoundTripTest {
     Problem model = Problem.builder("deep", "d").goal(f).build();
     String written = PDDLS.write(model);
     assertEquals(model, PARSER.parse(written, "deep", ErrorHandler.silent()));
+  }
+
+  @Test
+  void everyDepthTheParserAcceptsIsWritten() {
+    int deepest = ParserSettings.builder().build().maxNestingDepth() - 3; // define, :goal and the innermost atom
+    String goal = "(and (q) (not ".repeat(deepest / 2) + "(p)" + "))".repeat(deepest / 2);
+    String text = "(define (problem deep) (:domain d) (:goal " + goal + "))";
+    PddlDocument model = PARSER.parse(text, "deep", ErrorHandler.silent());
+    String written = PDDLS.write(model);
+    // Compared as text: the records' own equals recurses as deep as the formula.
+    assertEquals(written, PDDLS.write(PARSER.parse(written, "deep", ErrorHandler.silent())));
+    assertEquals(goal, PddlWriter.formula(((Problem) model).goal()));
+  }
+
+  @Test
+  void oneLevelDeeperIsRefusedWhereItStarts() {
+    int tooDeep = ParserSettings.builder().build().maxNestingDepth() - 1;
+    String text = "(define (problem deep) (:domain d) (:goal " + "(not ".repeat(tooDeep) + "(p)" + ")".repeat(tooDeep) + "))";
+    SyntaxException e = assertThrows(SyntaxException.class, () -> PARSER.parse(text, "deep", ErrorHandler.silent()));
+    assertEquals("too-deep", e.errors().get(0).code());
+    assertEquals(1, e.errors().get(0).span().line());
   }
 
   private static PddlDocument withoutLinkedData(PddlDocument document) {

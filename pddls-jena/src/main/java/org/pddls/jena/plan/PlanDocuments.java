@@ -10,6 +10,7 @@ import java.util.Optional;
 import org.pddls.core.plan.PlanStep;
 import org.pddls.jena.json.PddlJson;
 import org.pddls.jena.json.internal.Jsons;
+import org.pddls.jena.rdf.PddlVocabulary;
 
 /**
  * A {@link LinkedPlan} as JSON, and as JSON-LD: the same document plus an {@code @context} that maps its
@@ -76,7 +77,7 @@ public final class PlanDocuments {
 
   private static JsonObject context() {
     return Jsons.PROVIDER.createObjectBuilder()
-        .add("pddls", "uri:pddls#")
+        .add("pddls", PddlVocabulary.PDDLS)
         .add("domain", "pddls:domainName")
         .add("problem", "pddls:problemName")
         .add("planner", "pddls:planner")

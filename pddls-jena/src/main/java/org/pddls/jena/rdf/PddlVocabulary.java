@@ -2,7 +2,8 @@ package org.pddls.jena.rdf;
 
 /**
  * The IRIs of the PDDL and PDDLS vocabularies ({@code ontologies/pddl.ttl}, {@code ontologies/pddls.ttl})
- * and of the JSON-LD context that maps PDDL-JSON keys onto them. The namespaces are the seed's.
+ * and of the JSON-LD context that maps PDDL-JSON keys onto them. The namespaces are IBM's implementation's; every module names them
+ * through this class.
  */
 public final class PddlVocabulary {
   private PddlVocabulary() {}

@@ -5,7 +5,6 @@ import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
@@ -21,9 +20,12 @@ import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.InitElement;
 import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.Term;
+import org.pddls.core.model.Type;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.SymbolKind;
@@ -63,11 +65,11 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
     if (problem != null) {
       things.addAll(problem.objects());
     }
-    Map<String, List<String>> typeOf = new HashMap<>();
+    Map<String, Type> typeOf = new HashMap<>();
     Set<String> individuals = new LinkedHashSet<>();
     for (TypedName t : things) {
       List<String> types = t.hasType() ? t.type().names() : List.of("object");
-      typeOf.put(key(t.name()), types);
+      typeOf.put(key(t.name()), t.type());
       Optional<String> iri = objectIri(names, t.name());
       if (iri.isEmpty()) {
         continue;
@@ -87,7 +89,7 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
         }
       }
     }
-    Map<String, Set<String>> supertypes = supertypes(domain);
+    TypeHierarchy hierarchy = TypeHierarchy.of(domain);
     List<PredicateSignature> signatures = new ArrayList<>();
     for (PredicateDeclaration p : domain.predicates()) {
       Optional<String> iri = names.iriOf(SymbolKind.PREDICATE, p.name());
@@ -98,7 +100,7 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
       for (TypedName param : p.parameters()) {
         List<Node> fit = new ArrayList<>();
         for (TypedName t : things) {
-          if (fits(typeOf.get(key(t.name())), param, supertypes)) {
+          if (hierarchy.fits(typeOf.get(key(t.name())), param.type())) {
             objectIri(names, t.name()).ifPresent(i -> fit.add(NodeFactory.createURI(i)));
           }
         }
@@ -142,46 +144,7 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
     return names.iriOf(SymbolKind.OBJECT, name).or(() -> names.iriOf(SymbolKind.CONSTANT, name));
   }
 
-  private static boolean fits(List<String> types, TypedName param, Map<String, Set<String>> supertypes) {
-    if (!param.hasType() || types == null) {
-      return types != null;
-    }
-    for (String wanted : param.type().names()) {
-      if (key(wanted).equals("object")) {
-        return true;
-      }
-      for (String t : types) {
-        if (supertypes.getOrDefault(key(t), Set.of(key(t))).contains(key(wanted))) {
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-
-  /** Each declared type with itself and all its ancestors (cycles are the checker's business: cut here). */
-  private static Map<String, Set<String>> supertypes(Domain domain) {
-    Map<String, List<String>> parents = new HashMap<>();
-    for (TypedName t : domain.types()) {
-      parents.computeIfAbsent(key(t.name()), k -> new ArrayList<>())
-          .addAll(t.hasType() ? t.type().names().stream().map(PddlKnowledge::key).toList() : List.of());
-    }
-    Map<String, Set<String>> out = new HashMap<>();
-    for (String t : parents.keySet()) {
-      Set<String> seen = new HashSet<>();
-      List<String> todo = new ArrayList<>(List.of(t));
-      while (!todo.isEmpty()) {
-        String x = todo.remove(todo.size() - 1);
-        if (seen.add(x)) {
-          todo.addAll(parents.getOrDefault(x, List.of()));
-        }
-      }
-      out.put(t, seen);
-    }
-    return out;
-  }
-
   private static String key(String name) {
-    return name.toLowerCase(Locale.ROOT);
+    return PddlNames.key(name);
   }
 }

@@ -7,7 +7,6 @@ import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
@@ -18,18 +17,20 @@ import org.apache.jena.graph.NodeFactory;
 import org.apache.jena.graph.Triple;
 import org.apache.jena.vocabulary.OWL;
 import org.apache.jena.vocabulary.RDF;
+import org.apache.jena.vocabulary.RDFS;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.InitElement;
-import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Problem;
-import org.pddls.core.model.Term;
 import org.pddls.core.model.Type;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
+import org.pddls.core.write.PddlWriter;
 import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.NameKey;
@@ -264,8 +265,8 @@ public final class ResolutionRun {
     Map<String, String> boundTypes = boundTypes(domain, bindings);
     Set<String> known = new HashSet<>(bindings.values());
     Set<String> taken = new HashSet<>();
-    objects.forEach(o -> taken.add(o.name().toLowerCase(Locale.ROOT)));
-    domain.constants().forEach(o -> taken.add(o.name().toLowerCase(Locale.ROOT)));
+    objects.forEach(o -> taken.add(PddlNames.key(o.name())));
+    domain.constants().forEach(o -> taken.add(PddlNames.key(o.name())));
     Graph kb = warm.kb().graph();
     Set<String> candidates = new LinkedHashSet<>();
     kb.find(Node.ANY, RDF.type.asNode(), OWL.NamedIndividual.asNode()).forEachRemaining(t -> {
@@ -310,7 +311,7 @@ public final class ResolutionRun {
       local = "o_" + local;
     }
     String name = local;
-    for (int i = 2; !taken.add(name.toLowerCase(Locale.ROOT)); i++) {
+    for (int i = 2; !taken.add(PddlNames.key(name)); i++) {
       name = local + "_" + i;
     }
     return name;
@@ -334,7 +335,7 @@ public final class ResolutionRun {
     Map<String, TypedName> out = new LinkedHashMap<>();
     for (TypedName o : objects) {
       TypedName r = objectRenaming.object(o);
-      boolean untyped = !o.hasType() || o.type().names().stream().allMatch(n -> n.equalsIgnoreCase("object"));
+      boolean untyped = !o.hasType() || o.type().names().stream().allMatch(n -> PddlNames.same(n, TypeHierarchy.OBJECT));
       Optional<String> iri = PddlKnowledge.objectIri(names, o.name());
       if (untyped && iri.isPresent() && !boundTypes.isEmpty()) {
         List<String> fitting = new ArrayList<>();
@@ -354,7 +355,7 @@ public final class ResolutionRun {
           r = new TypedName(r.name(), Type.of(type), r.span());
         }
       }
-      out.putIfAbsent(r.name().toLowerCase(Locale.ROOT), r);
+      out.putIfAbsent(PddlNames.key(r.name()), r);
     }
     return List.copyOf(out.values());
   }
@@ -364,53 +365,17 @@ public final class ResolutionRun {
    * (in the domain's hierarchy or the knowledge's rdfs:subClassOf); ties go to the first in domain order.
    */
   private static String mostSpecific(List<String> fitting, Domain domain, Graph graph, Map<NameKey, String> bindings) {
-    Map<String, String> parentOf = new HashMap<>();
-    domain.types().forEach(t -> {
-      if (t.hasType()) {
-        parentOf.put(t.name().toLowerCase(Locale.ROOT), t.type().names().get(0).toLowerCase(Locale.ROOT));
-      }
+    return TypeHierarchy.of(domain).mostSpecific(fitting, (sub, sup) -> {
+      String a = bindings.get(new NameKey(SymbolKind.TYPE, sub));
+      String b = bindings.get(new NameKey(SymbolKind.TYPE, sup));
+      return a != null && b != null && graph.contains(uri(a), RDFS.subClassOf.asNode(), uri(b));
     });
-    for (String candidate : fitting) {
-      boolean hasSub = false;
-      for (String other : fitting) {
-        if (!other.equals(candidate) && isSubtype(other, candidate, parentOf, graph, bindings)
-            && !isSubtype(candidate, other, parentOf, graph, bindings)) {
-          hasSub = true;
-          break;
-        }
-      }
-      if (!hasSub) {
-        return candidate;
-      }
-    }
-    return fitting.get(0);
-  }
-
-  private static boolean isSubtype(String sub, String sup, Map<String, String> parentOf, Graph graph,
-      Map<NameKey, String> bindings) {
-    Set<String> seen = new HashSet<>();
-    for (String t = sub.toLowerCase(Locale.ROOT); t != null && seen.add(t); t = parentOf.get(t)) {
-      if (t.equalsIgnoreCase(sup)) {
-        return true;
-      }
-    }
-    String a = bindings.get(new NameKey(SymbolKind.TYPE, sub));
-    String b = bindings.get(new NameKey(SymbolKind.TYPE, sup));
-    return a != null && b != null && graph.contains(uri(a), org.apache.jena.vocabulary.RDFS.subClassOf.asNode(), uri(b));
   }
 
   // --- facts ----------------------------------------------------------------------------------------
 
-  private static String argumentText(Atom a) {
-    StringBuilder sb = new StringBuilder();
-    for (Term t : a.arguments()) {
-      sb.append(t instanceof ObjectName o ? o.name() : t.toString()).append(' ');
-    }
-    return sb.toString();
-  }
-
   private static String text(Atom a) {
-    return "(" + (a.predicate() + " " + argumentText(a)).strip() + ")";
+    return PddlWriter.formula(a);
   }
 
   private static List<String> withoutSemantics(List<String> requirements) {

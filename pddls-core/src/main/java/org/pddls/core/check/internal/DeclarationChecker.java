@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Type;
@@ -30,7 +31,7 @@ final class DeclarationChecker {
     pass.require(types.get(0).span(), ":types", Requirements.TYPING);
     Set<String> seen = new HashSet<>();
     for (TypedName t : types) {
-      String key = Names.key(t.name());
+      String key = PddlNames.key(t.name());
       if (key.equals(NUMBER)) {
         pass.report.quirk(
             t.span(),
@@ -49,7 +50,7 @@ final class DeclarationChecker {
     Set<String> onCycle = pass.types.typesOnCycles();
     Set<String> cycleReported = new HashSet<>();
     for (TypedName t : types) {
-      String key = Names.key(t.name());
+      String key = PddlNames.key(t.name());
       if (onCycle.contains(key) && cycleReported.add(key)) {
         pass.report.error(
             t.span(),
@@ -68,7 +69,7 @@ final class DeclarationChecker {
   void objects(List<TypedName> objects, String section, Map<String, SourceSpan> earlier) {
     for (TypedName o : objects) {
       typeOf(o);
-      if (earlier.putIfAbsent(Names.key(o.name()), o.span()) != null) {
+      if (earlier.putIfAbsent(PddlNames.key(o.name()), o.span()) != null) {
         pass.report.quirk(
             o.span(),
             "duplicate-declaration",
@@ -106,7 +107,7 @@ final class DeclarationChecker {
 
   /** A name declared twice in one namespace (predicates, functions, actions): an error. */
   void duplicate(Map<String, SourceSpan> seen, String name, SourceSpan span, String kind) {
-    if (seen.putIfAbsent(Names.key(name), span) != null) {
+    if (seen.putIfAbsent(PddlNames.key(name), span) != null) {
       pass.report.error(
           span,
           "duplicate-declaration",
@@ -120,7 +121,7 @@ final class DeclarationChecker {
     Set<String> seen = new HashSet<>();
     for (TypedName n : names) {
       typeOf(n);
-      if (!seen.add(Names.key(n.name()))) {
+      if (!seen.add(PddlNames.key(n.name()))) {
         pass.report.error(
             n.span(),
             "duplicate-declaration",
@@ -139,7 +140,7 @@ final class DeclarationChecker {
 
   private void declaredType(Type type, SourceSpan span) {
     for (String name : type.names()) {
-      if (!pass.types.isDeclared(Names.key(name))) {
+      if (!pass.types.isDeclared(PddlNames.key(name))) {
         pass.report.error(
             span, "undeclared-type", "undeclared type " + name, "declare it in :types");
       }

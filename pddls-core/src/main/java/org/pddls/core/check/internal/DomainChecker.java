@@ -5,6 +5,7 @@ import java.util.List;
 import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.core.model.TypeHierarchy;
 
 /** The checks of a domain, in the order of its sections. */
 public final class DomainChecker {
@@ -15,7 +16,7 @@ public final class DomainChecker {
   public static void check(Domain domain, DiagnosticCollector collector, boolean strict) {
     Reporter report = new Reporter(collector, strict);
     unknownRequirements(domain.requirements(), domain.span(), report);
-    TypeTable types = new TypeTable(domain.types());
+    TypeHierarchy types = TypeHierarchy.of(domain);
     Pass pass =
         new Pass(report, new Requirements(domain.requirements()), types, symbols(domain, types), false);
     StructureChecker structures = new StructureChecker(pass);
@@ -32,7 +33,7 @@ public final class DomainChecker {
   }
 
   /** The symbol tables of a domain, without reporting anything (problems need them too). */
-  static Symbols symbols(Domain domain, TypeTable types) {
+  static Symbols symbols(Domain domain, TypeHierarchy types) {
     Symbols symbols = new Symbols(types);
     domain.predicates().forEach(symbols::addPredicate);
     domain.functions().forEach(symbols::addFunction);

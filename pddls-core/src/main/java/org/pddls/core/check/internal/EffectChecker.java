@@ -7,6 +7,7 @@ import org.pddls.core.model.Effect;
 import org.pddls.core.model.FluentUpdate;
 import org.pddls.core.model.ForallEffect;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Term;
 import org.pddls.core.model.TimedEffect;
 import org.pddls.core.model.WhenEffect;
@@ -65,7 +66,7 @@ final class EffectChecker {
     }
     boolean actionCost =
         u.operator().equalsIgnoreCase("increase")
-            && Names.key(u.target().function()).equals(TOTAL_COST)
+            && PddlNames.key(u.target().function()).equals(TOTAL_COST)
             && pass.requirements.has(Requirements.ACTION_COSTS);
     if (!actionCost) {
       pass.require(u.span(), u.operator() + " of a numeric fluent", Requirements.NUMERIC_FLUENTS);

@@ -8,6 +8,7 @@ import org.pddls.core.model.Imply;
 import org.pddls.core.model.Modal;
 import org.pddls.core.model.Not;
 import org.pddls.core.model.Or;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Preference;
 import org.pddls.core.model.Quantified;
 import org.pddls.core.model.Quantifier;
@@ -72,7 +73,7 @@ final class FormulaChecker {
     } else if (f instanceof Preference p) {
       pass.require(p.span(), "preference", Requirements.PREFERENCES);
       if (p.name() != null) {
-        pass.preferences.add(Names.key(p.name()));
+        pass.preferences.add(PddlNames.key(p.name()));
       }
       check(p.body(), scope, duration);
     } else if (f instanceof Timed t) {
@@ -118,7 +119,7 @@ final class FormulaChecker {
   static void collectPreferences(Formula f, java.util.Set<String> into) {
     if (f instanceof Preference p) {
       if (p.name() != null) {
-        into.add(Names.key(p.name()));
+        into.add(PddlNames.key(p.name()));
       }
       collectPreferences(p.body(), into);
     } else if (f instanceof Not n) {

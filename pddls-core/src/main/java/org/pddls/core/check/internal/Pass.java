@@ -2,6 +2,7 @@ package org.pddls.core.check.internal;
 
 import java.util.HashSet;
 import java.util.Set;
+import org.pddls.core.model.TypeHierarchy;
 
 /**
  * The state of one check pass over a domain, or over a problem with its domain: where findings go, which
@@ -11,14 +12,14 @@ final class Pass {
 
   final Reporter report;
   final Requirements requirements;
-  final TypeTable types;
+  final TypeHierarchy types;
   final Symbols symbols;
   /** Names of the preferences seen so far, by key, for {@code is-violated} in a metric. */
   final Set<String> preferences = new HashSet<>();
   /** In a problem, names in formulas are objects or constants; in a domain, constants only. */
   final boolean problem;
 
-  Pass(Reporter report, Requirements requirements, TypeTable types, Symbols symbols, boolean problem) {
+  Pass(Reporter report, Requirements requirements, TypeHierarchy types, Symbols symbols, boolean problem) {
     this.report = report;
     this.requirements = requirements;
     this.types = types;

@@ -13,11 +13,13 @@ import org.pddls.core.model.FluentAssignment;
 import org.pddls.core.model.FunctionDeclaration;
 import org.pddls.core.model.InitElement;
 import org.pddls.core.model.Not;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Structure;
 import org.pddls.core.model.Term;
 import org.pddls.core.model.TimedLiteral;
+import org.pddls.core.model.TypeHierarchy;
 
 /**
  * The checks of a problem against its domain. The domain itself is not checked again: its tables are
@@ -36,7 +38,7 @@ public final class ProblemChecker {
   public static void check(Problem problem, Domain domain, DiagnosticCollector collector, boolean strict) {
     Reporter report = new Reporter(collector, strict);
     DomainChecker.unknownRequirements(problem.requirements(), problem.span(), report);
-    if (!Names.key(problem.domain()).equals(Names.key(domain.name()))) {
+    if (!PddlNames.key(problem.domain()).equals(PddlNames.key(domain.name()))) {
       report.error(
           problem.span(),
           "domain-mismatch",
@@ -46,7 +48,7 @@ public final class ProblemChecker {
     }
     List<String> requirements = new ArrayList<>(domain.requirements());
     requirements.addAll(problem.requirements());
-    TypeTable types = new TypeTable(domain.types());
+    TypeHierarchy types = TypeHierarchy.of(domain);
     Symbols symbols = DomainChecker.symbols(domain, types);
     problem.objects().forEach(symbols::addObject);
     Pass pass = new Pass(report, new Requirements(requirements), types, symbols, true);
@@ -55,7 +57,7 @@ public final class ProblemChecker {
 
   private void run(Problem problem, Domain domain) {
     Map<String, SourceSpan> constants = new HashMap<>();
-    domain.constants().forEach(c -> constants.putIfAbsent(Names.key(c.name()), c.span()));
+    domain.constants().forEach(c -> constants.putIfAbsent(PddlNames.key(c.name()), c.span()));
     checkers.declarations().objects(problem.objects(), ":objects", constants);
     for (InitElement e : problem.init()) {
       init(e);

@@ -7,6 +7,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.pddls.core.model.PddlNames;
 
 /** The requirements in force for a document, closed under the implications of PDDL 1.2-3.1. */
 final class Requirements {
@@ -90,7 +91,7 @@ final class Requirements {
   }
 
   static String normalize(String requirement) {
-    String key = Names.key(requirement);
+    String key = PddlNames.key(requirement);
     return key.startsWith(":") ? key : ":" + key;
   }
 }

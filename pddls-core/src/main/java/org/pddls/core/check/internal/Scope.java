@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.TypedName;
 
 /** The variables bound where a formula or effect is checked: parameters, then nested quantifiers. */
@@ -19,7 +20,7 @@ final class Scope {
   void push(List<TypedName> variables) {
     Map<String, TypedName> frame = new HashMap<>();
     for (TypedName v : variables) {
-      frame.putIfAbsent(Names.key(v.name()), v);
+      frame.putIfAbsent(PddlNames.key(v.name()), v);
     }
     frames.add(frame);
   }
@@ -30,7 +31,7 @@ final class Scope {
 
   /** The innermost binding of a variable, or null. */
   TypedName lookup(String variable) {
-    String key = Names.key(variable);
+    String key = PddlNames.key(variable);
     for (int i = frames.size() - 1; i >= 0; i--) {
       TypedName bound = frames.get(i).get(key);
       if (bound != null) {

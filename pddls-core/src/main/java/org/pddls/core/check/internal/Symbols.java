@@ -7,7 +7,9 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 
 /**
@@ -36,38 +38,38 @@ final class Symbols {
    */
   record NamedObject(String name, List<String> typeKeys, Set<String> belongsTo) {}
 
-  private final TypeTable types;
+  private final TypeHierarchy types;
   private final Map<String, Signature> predicates = new HashMap<>();
   private final Map<String, Signature> functionSignatures = new HashMap<>();
   private final Map<String, FunctionDeclaration> functions = new HashMap<>();
   private final Map<String, NamedObject> objects = new HashMap<>();
 
-  Symbols(TypeTable types) {
+  Symbols(TypeHierarchy types) {
     this.types = types;
   }
 
   Signature predicate(String name) {
-    return predicates.get(Names.key(name));
+    return predicates.get(PddlNames.key(name));
   }
 
   Signature functionSignature(String name) {
-    return functionSignatures.get(Names.key(name));
+    return functionSignatures.get(PddlNames.key(name));
   }
 
   FunctionDeclaration function(String name) {
-    return functions.get(Names.key(name));
+    return functions.get(PddlNames.key(name));
   }
 
   NamedObject object(String name) {
-    return objects.get(Names.key(name));
+    return objects.get(PddlNames.key(name));
   }
 
   void addPredicate(PredicateDeclaration p) {
-    predicates.putIfAbsent(Names.key(p.name()), signature(p.name(), p.parameters()));
+    predicates.putIfAbsent(PddlNames.key(p.name()), signature(p.name(), p.parameters()));
   }
 
   void addFunction(FunctionDeclaration f) {
-    String key = Names.key(f.name());
+    String key = PddlNames.key(f.name());
     if (functions.putIfAbsent(key, f) == null) {
       functionSignatures.put(key, signature(f.name(), f.parameters()));
     }
@@ -75,16 +77,16 @@ final class Symbols {
 
   /** Adds a constant or object; a second declaration adds its type to the first. */
   void addObject(TypedName o) {
-    String key = Names.key(o.name());
+    String key = PddlNames.key(o.name());
     NamedObject known = objects.get(key);
     List<String> keys = new ArrayList<>(known == null ? List.of() : known.typeKeys());
-    Names.typeKeys(o.type()).stream().filter(t -> !keys.contains(t)).forEach(keys::add);
+    TypeHierarchy.keys(o.type()).stream().filter(t -> !keys.contains(t)).forEach(keys::add);
     Set<String> belongsTo = null;
     if (types.allDeclared(keys)) {
       belongsTo = new HashSet<>();
       for (String t : keys) {
         belongsTo.add(t);
-        belongsTo.addAll(types.ancestorsOf(t));
+        belongsTo.addAll(types.ancestors(t));
       }
     }
     objects.put(key, new NamedObject(known == null ? o.name() : known.name(), List.copyOf(keys), belongsTo));
@@ -94,9 +96,9 @@ final class Symbols {
     List<List<String>> parameterTypes = new ArrayList<>(parameters.size());
     boolean[] checked = new boolean[parameters.size()];
     for (int i = 0; i < parameters.size(); i++) {
-      List<String> keys = Names.typeKeys(parameters.get(i).type());
+      List<String> keys = TypeHierarchy.keys(parameters.get(i).type());
       parameterTypes.add(keys);
-      checked[i] = types.allDeclared(keys) && !keys.contains(TypeTable.OBJECT);
+      checked[i] = types.allDeclared(keys) && !keys.contains(TypeHierarchy.OBJECT);
     }
     return new Signature(name, parameters, parameterTypes, checked);
   }

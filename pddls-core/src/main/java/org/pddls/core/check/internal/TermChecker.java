@@ -9,10 +9,13 @@ import org.pddls.core.model.FunctionTerm;
 import org.pddls.core.model.IsViolated;
 import org.pddls.core.model.NumberLiteral;
 import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.SpecialValue;
 import org.pddls.core.model.Term;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 import org.pddls.core.model.Variable;
+import org.pddls.core.write.PddlWriter;
 
 /**
  * Checks atoms, terms and numeric expressions against the declarations: undeclared predicates, functions,
@@ -111,13 +114,13 @@ final class TermChecker {
         "type-mismatch",
         "argument " + (i + 1) + " of " + signature.name() + " is " + name(argument) + " of type "
             + String.join("|", actual) + ", but " + signature.name() + " expects "
-            + Names.show(parameter.type()),
-        "pass a " + Names.show(parameter.type()) + " or change the declaration");
+            + PddlWriter.type(parameter.type()),
+        "pass a " + PddlWriter.type(parameter.type()) + " or change the declaration");
   }
 
   /** Only for declared {@code expected} types; undeclared ones were reported where they were written. */
   private boolean isCertainMismatch(TermType actual, List<String> expected) {
-    TypeTable types = pass.types;
+    TypeHierarchy types = pass.types;
     if (!types.allDeclared(actual.keys())) {
       return false;
     }
@@ -141,7 +144,7 @@ final class TermChecker {
                 : "declare it in :parameters or bind it with forall/exists");
         return null;
       }
-      return new TermType(Names.typeKeys(bound.type()), false);
+      return new TermType(TypeHierarchy.keys(bound.type()), false);
     }
     if (term instanceof ObjectName o) {
       Symbols.NamedObject object = pass.symbols.object(o.name());
@@ -157,7 +160,7 @@ final class TermChecker {
     FunctionDeclaration declaration = pass.symbols.function(f.function());
     return declaration == null || declaration.isNumeric()
         ? null
-        : new TermType(Names.typeKeys(declaration.type()), false);
+        : new TermType(TypeHierarchy.keys(declaration.type()), false);
   }
 
   /** A term where an object is expected (e.g. one side of {@code =}): checked, type not needed. */
@@ -175,7 +178,7 @@ final class TermChecker {
     } else if (e instanceof Arithmetic a) {
       a.operands().forEach(o -> numeric(o, scope));
     } else if (e instanceof IsViolated v) {
-      if (!pass.preferences.contains(Names.key(v.preference()))) {
+      if (!pass.preferences.contains(PddlNames.key(v.preference()))) {
         pass.report.error(
             v.span(),
             "undeclared-preference",

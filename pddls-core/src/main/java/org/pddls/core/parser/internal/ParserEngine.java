@@ -89,7 +89,8 @@ public final class ParserEngine {
     throw new IllegalStateException("unreachable");
   }
 
-  private PddlDocument parseText(String text, Spans spans, DiagnosticCollector collector) {
+  private PddlDocument parseText(String written, Spans spans, DiagnosticCollector collector) {
+    String text = LineEnds.loneCrAsLf(written);
     CodePointCharStream chars = CharStreams.fromString(text, spans.file());
     // Token indexes count code points; they are char indexes into text when it has no surrogate pairs.
     String source = chars.size() == text.length() ? text : null;
@@ -132,7 +133,8 @@ public final class ParserEngine {
   }
 
   /** The classic parse alone (package-private): tests hold the streaming parse to it. */
-  PddlDocument parseClassic(String text, String sourceName, ErrorHandler handler) {
+  PddlDocument parseClassic(String written, String sourceName, ErrorHandler handler) {
+    String text = LineEnds.loneCrAsLf(written);
     DiagnosticCollector collector = collector(handler);
     Spans spans = new Spans(sourceName);
     CodePointCharStream chars = CharStreams.fromString(text, sourceName);

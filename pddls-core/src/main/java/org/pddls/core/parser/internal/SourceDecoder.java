@@ -47,7 +47,7 @@ final class SourceDecoder {
     int lineStart = 0;
     int line = 1;
     for (int i = 0; i < offset; i++) {
-      if (bytes[i] == '\n') {
+      if (LineEnds.endsLine(bytes, i)) {
         line++;
         lineStart = i + 1;
       }

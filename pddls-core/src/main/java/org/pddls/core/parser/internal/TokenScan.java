@@ -229,7 +229,7 @@ final class TokenScan {
                 spans.between(t, end),
                 "unexpected-character",
                 (last == index ? "unexpected character " : "unexpected characters ") + TokenText.quote(text),
-                "PDDL names are letters, digits, '-' and '_'; comments start with ';'"));
+                "PDDL names are letters, digits, '_', '-' and '.'; comments start with ';'"));
         return last;
       }
     }

@@ -2,6 +2,8 @@ package org.pddls.core.write.internal;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.util.ArrayDeque;
+import java.util.Deque;
 import java.util.List;
 
 /**
@@ -43,60 +45,101 @@ final class LayoutPrinter {
     return this;
   }
 
+  /**
+   * Prints {@code sx} at indentation {@code level}. Iterative: the pending pieces are kept on a stack, so the
+   * nesting depth of the tree costs heap, not call stack.
+   */
   void print(Sx sx, int level) {
-    if (sx instanceof Sx.Text t) {
+    Deque<Object> todo = new ArrayDeque<>();
+    todo.push(new Placed(sx, level));
+    while (!todo.isEmpty()) {
+      Object next = todo.pop();
+      if (next instanceof String text) {
+        raw(text);
+      } else if (next instanceof Integer newlineLevel) {
+        newline(newlineLevel);
+      } else {
+        Placed placed = (Placed) next;
+        place(placed.sx(), placed.level(), todo);
+      }
+    }
+  }
+
+  /** A subtree still to print and the level it is printed at. */
+  private record Placed(Sx sx, int level) {}
+
+  private void place(Sx sx, int level, Deque<Object> todo) {
+    if (sx instanceof Sx.Lazy l) {
+      todo.push(new Placed(l.expand(), level));
+    } else if (sx instanceof Sx.Text t) {
       raw(t.text());
     } else if (sx instanceof Sx.Pair p) {
       raw(p.key()).raw(" ");
-      print(p.value(), level);
+      todo.push(new Placed(p.value(), level));
     } else {
       Sx.Node n = (Sx.Node) sx;
       if (!n.forceBreak() && width(n, WIDTH - column) <= WIDTH - column) {
-        printFlat(n);
+        StringBuilder flat = new StringBuilder();
+        appendFlat(n, flat);
+        raw(flat.toString());
       } else {
-        printBroken(n, level);
+        pushBroken(n, level, todo);
       }
     }
   }
 
-  private void printBroken(Sx.Node n, int level) {
+  /** Pushes the pieces of a broken node in reverse, so that they pop in order. */
+  private static void pushBroken(Sx.Node n, int level, Deque<Object> todo) {
     List<Sx> items = n.items();
-    raw("(");
-    for (int i = 0; i < items.size(); i++) {
+    todo.push(")");
+    for (int i = items.size() - 1; i >= 0; i--) {
       if (i < n.keep()) {
+        todo.push(new Placed(items.get(i), level));
         if (i > 0) {
-          raw(" ");
+          todo.push(" ");
         }
-        print(items.get(i), level);
       } else {
-        newline(level + 1);
-        print(items.get(i), level + 1);
+        todo.push(new Placed(items.get(i), level + 1));
+        todo.push(level + 1);
       }
     }
-    raw(")");
+    todo.push("(");
   }
 
-  private void printFlat(Sx sx) {
-    if (sx instanceof Sx.Text t) {
-      raw(t.text());
-    } else if (sx instanceof Sx.Pair p) {
-      raw(p.key()).raw(" ");
-      printFlat(p.value());
-    } else {
-      raw("(");
-      List<Sx> items = ((Sx.Node) sx).items();
-      for (int i = 0; i < items.size(); i++) {
-        if (i > 0) {
-          raw(" ");
+  /** One-line text of a tree, iteratively (a flat tree may still be deep: text of a whole formula). */
+  static void appendFlat(Sx sx, StringBuilder sb) {
+    Deque<Object> todo = new ArrayDeque<>();
+    todo.push(sx);
+    while (!todo.isEmpty()) {
+      Object next = todo.pop();
+      if (next instanceof String text) {
+        sb.append(text);
+      } else if (next instanceof Sx.Lazy l) {
+        todo.push(l.expand());
+      } else if (next instanceof Sx.Text t) {
+        sb.append(t.text());
+      } else if (next instanceof Sx.Pair p) {
+        sb.append(p.key()).append(' ');
+        todo.push(p.value());
+      } else {
+        List<Sx> items = ((Sx.Node) next).items();
+        todo.push(")");
+        for (int i = items.size() - 1; i >= 0; i--) {
+          todo.push(items.get(i));
+          if (i > 0) {
+            todo.push(" ");
+          }
         }
-        printFlat(items.get(i));
+        todo.push("(");
       }
-      raw(")");
     }
   }
 
   /** The one-line width of {@code sx}, or any number above {@code budget} once it is known not to fit. */
   static int width(Sx sx, int budget) {
+    if (sx instanceof Sx.Lazy l) {
+      return budget < 0 ? budget + 1 : width(l.expand(), budget);
+    }
     if (sx instanceof Sx.Text t) {
       return t.text().length();
     }

@@ -53,28 +53,43 @@ final class ModelLayout {
 
   private ModelLayout() {}
 
+  // A nested construct is laid out when printed (see Sx.Lazy); atoms and names, most of a model, at once.
+  private static Sx subFormula(Formula f) {
+    return f instanceof Atom a ? atom(a) : Sx.lazy(() -> formula(f));
+  }
+
+  private static Sx subEffect(Effect e) {
+    return e instanceof Atom a ? atom(a) : Sx.lazy(() -> effect(e));
+  }
+
+  private static Sx subExpression(Expression e) {
+    return e instanceof Variable || e instanceof ObjectName || e instanceof NumberLiteral
+        ? expression(e)
+        : Sx.lazy(() -> expression(e));
+  }
+
   static Sx formula(Formula f) {
     if (f instanceof Atom a) {
       return atom(a);
     } else if (f instanceof Not n) {
-      return Sx.node(2, Sx.text("not"), formula(n.operand()));
+      return Sx.node(2, Sx.text("not"), subFormula(n.operand()));
     } else if (f instanceof And a) {
-      return operator("and", a.operands().stream().map(ModelLayout::formula).toList());
+      return operator("and", a.operands().stream().map(ModelLayout::subFormula).toList());
     } else if (f instanceof Or o) {
-      return operator("or", o.operands().stream().map(ModelLayout::formula).toList());
+      return operator("or", o.operands().stream().map(ModelLayout::subFormula).toList());
     } else if (f instanceof Imply i) {
-      return Sx.node(2, Sx.text("imply"), formula(i.antecedent()), formula(i.consequent()));
+      return Sx.node(2, Sx.text("imply"), subFormula(i.antecedent()), subFormula(i.consequent()));
     } else if (f instanceof Quantified q) {
       return Sx.node(
-          2, Sx.text(q.quantifier().keyword()), typedList(q.variables()), formula(q.body()));
+          2, Sx.text(q.quantifier().keyword()), typedList(q.variables()), subFormula(q.body()));
     } else if (f instanceof Comparison c) {
-      return Sx.node(2, Sx.text(c.operator()), expression(c.left()), expression(c.right()));
+      return Sx.node(2, Sx.text(c.operator()), subExpression(c.left()), subExpression(c.right()));
     } else if (f instanceof Preference p) {
       return p.name() == null
-          ? Sx.node(2, Sx.text("preference"), formula(p.body()))
-          : Sx.node(3, Sx.text("preference"), Sx.text(p.name()), formula(p.body()));
+          ? Sx.node(2, Sx.text("preference"), subFormula(p.body()))
+          : Sx.node(3, Sx.text("preference"), Sx.text(p.name()), subFormula(p.body()));
     } else if (f instanceof Timed t) {
-      return Sx.node(2, Sx.text(t.when().keyword()), formula(t.body()));
+      return Sx.node(2, Sx.text(t.when().keyword()), subFormula(t.body()));
     } else if (f instanceof Modal m) {
       return modal(m);
     }
@@ -87,15 +102,15 @@ final class ModelLayout {
     } else if (e instanceof Delete d) {
       return Sx.node(2, Sx.text("not"), atom(d.atom()));
     } else if (e instanceof AndEffect a) {
-      return operator("and", a.effects().stream().map(ModelLayout::effect).toList());
+      return operator("and", a.effects().stream().map(ModelLayout::subEffect).toList());
     } else if (e instanceof ForallEffect f) {
-      return Sx.node(2, Sx.text("forall"), typedList(f.variables()), effect(f.effect()));
+      return Sx.node(2, Sx.text("forall"), typedList(f.variables()), subEffect(f.effect()));
     } else if (e instanceof WhenEffect w) {
-      return Sx.node(2, Sx.text("when"), formula(w.condition()), effect(w.effect()));
+      return Sx.node(2, Sx.text("when"), subFormula(w.condition()), subEffect(w.effect()));
     } else if (e instanceof FluentUpdate u) {
-      return Sx.node(2, Sx.text(u.operator()), expression(u.target()), expression(u.value()));
+      return Sx.node(2, Sx.text(u.operator()), subExpression(u.target()), subExpression(u.value()));
     } else if (e instanceof TimedEffect t) {
-      return Sx.node(2, Sx.text(t.when().keyword()), effect(t.effect()));
+      return Sx.node(2, Sx.text(t.when().keyword()), subEffect(t.effect()));
     }
     throw unknown(e);
   }
@@ -110,7 +125,7 @@ final class ModelLayout {
     } else if (e instanceof NumberLiteral n) {
       return Sx.text(number(n.value()));
     } else if (e instanceof Arithmetic a) {
-      return operator(a.operator(), a.operands().stream().map(ModelLayout::expression).toList());
+      return operator(a.operator(), a.operands().stream().map(ModelLayout::subExpression).toList());
     } else if (e instanceof SpecialValue s) {
       return Sx.text(s.kind().keyword());
     } else if (e instanceof IsViolated v) {
@@ -125,7 +140,7 @@ final class ModelLayout {
     } else if (e instanceof Not n) {
       return formula(n);
     } else if (e instanceof FluentAssignment a) {
-      return Sx.node(1, Sx.text("="), expression(a.function()), expression(a.value()));
+      return Sx.node(1, Sx.text("="), subExpression(a.function()), subExpression(a.value()));
     } else if (e instanceof TimedLiteral t) {
       return Sx.node(2, Sx.text("at"), Sx.text(number(t.time())), init(t.literal()));
     }
@@ -243,7 +258,7 @@ final class ModelLayout {
     List<Sx> items = new ArrayList<>(arguments.size() + 1);
     items.add(Sx.text(head));
     for (Expression argument : arguments) {
-      items.add(expression(argument));
+      items.add(subExpression(argument));
     }
     return Sx.node(Sx.NEVER_BREAK, items);
   }
@@ -262,29 +277,14 @@ final class ModelLayout {
       items.add(Sx.text(number(n)));
     }
     for (Formula operand : m.operands()) {
-      items.add(formula(operand));
+      items.add(subFormula(operand));
     }
     return Sx.node(1 + m.numbers().size(), items);
   }
 
-  /** One-line text of a small tree, for pieces glued to other text. */
+  /** One-line text of a tree, for pieces glued to other text. */
   static void appendFlat(Sx sx, StringBuilder sb) {
-    if (sx instanceof Sx.Text t) {
-      sb.append(t.text());
-    } else if (sx instanceof Sx.Pair p) {
-      sb.append(p.key()).append(' ');
-      appendFlat(p.value(), sb);
-    } else {
-      Sx.Node n = (Sx.Node) sx;
-      sb.append('(');
-      for (int i = 0; i < n.items().size(); i++) {
-        if (i > 0) {
-          sb.append(' ');
-        }
-        appendFlat(n.items().get(i), sb);
-      }
-      sb.append(')');
-    }
+    LayoutPrinter.appendFlat(sx, sb);
   }
 
   /** The hierarchies are sealed; this only fires if a record is added to the model and not here. */

@@ -5,14 +5,15 @@ import java.util.BitSet;
 import java.util.HashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.Type;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 import org.pddls.planner.PlanningException;
 
@@ -33,13 +34,7 @@ final class Universe {
   private final Map<String, Integer> functionIds = new HashMap<>();
 
   Universe(Domain domain, Problem problem) {
-    Map<String, Set<String>> parents = new HashMap<>();
-    for (TypedName type : domain.types()) {
-      Set<String> ps = parents.computeIfAbsent(key(type.name()), k -> new LinkedHashSet<>());
-      if (type.type() != null) {
-        type.type().names().forEach(n -> ps.add(key(n)));
-      }
-    }
+    TypeHierarchy hierarchy = TypeHierarchy.of(domain);
     Map<String, List<Type>> declared = new HashMap<>();
     List<TypedName> all = new ArrayList<>(domain.constants());
     all.addAll(problem.objects());
@@ -54,10 +49,10 @@ final class Universe {
     for (TypedName object : all) {
       int id = objectIds.get(key(object.name()));
       Set<String> types = new LinkedHashSet<>();
-      types.add("object");
+      types.add(TypeHierarchy.OBJECT);
       if (object.type() != null) {
         for (String name : object.type().names()) {
-          addAncestors(key(name), parents, types);
+          types.addAll(hierarchy.selfAndAncestors(name));
         }
       }
       for (String t : types) {
@@ -72,17 +67,8 @@ final class Universe {
     }
   }
 
-  private static void addAncestors(String type, Map<String, Set<String>> parents, Set<String> out) {
-    if (!out.add(type)) {
-      return;
-    }
-    for (String parent : parents.getOrDefault(type, Set.of())) {
-      addAncestors(parent, parents, out);
-    }
-  }
-
   static String key(String name) {
-    return name.toLowerCase(Locale.ROOT);
+    return PddlNames.key(name);
   }
 
   int objectCount() {

@@ -2,6 +2,7 @@ package org.pddls.planner.validate.internal;
 
 import java.util.HashMap;
 import java.util.Map;
+import org.pddls.core.model.PddlNames;
 
 /** The objects bound to variables (keys lower-cased, with their {@code ?}) while a formula is evaluated. */
 final class Bindings {
@@ -9,20 +10,20 @@ final class Bindings {
 
   /** Binds {@code variable}; returns the value it shadowed (null if none), for {@link #restore}. */
   Integer bind(String variable, int object) {
-    return values.put(Names.key(variable), object);
+    return values.put(PddlNames.key(variable), object);
   }
 
   void restore(String variable, Integer previous) {
     if (previous == null) {
-      values.remove(Names.key(variable));
+      values.remove(PddlNames.key(variable));
     } else {
-      values.put(Names.key(variable), previous);
+      values.put(PddlNames.key(variable), previous);
     }
   }
 
   /** The bound object, or -1 when the variable is free. */
   int get(String variable) {
-    Integer value = values.get(Names.key(variable));
+    Integer value = values.get(PddlNames.key(variable));
     return value == null ? -1 : value;
   }
 }

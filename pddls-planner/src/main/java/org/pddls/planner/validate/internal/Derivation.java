@@ -12,6 +12,7 @@ import org.pddls.core.model.Formula;
 import org.pddls.core.model.Imply;
 import org.pddls.core.model.Not;
 import org.pddls.core.model.Or;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Quantified;
 import org.pddls.core.model.TypedName;
 import org.pddls.planner.UnsupportedFeatureException;
@@ -81,13 +82,13 @@ final class Derivation {
   /** Groups the rules by stratum: level(p) ≥ level(q) when p uses q, > when p uses q negated. */
   private static List<List<DerivedPredicate>> stratify(Model model) {
     Map<String, Integer> level = new HashMap<>();
-    model.derived.forEach(rule -> level.put(Names.key(rule.predicate()), 0));
+    model.derived.forEach(rule -> level.put(PddlNames.key(rule.predicate()), 0));
     int limit = level.size();
     boolean changed = true;
     while (changed) {
       changed = false;
       for (DerivedPredicate rule : model.derived) {
-        String head = Names.key(rule.predicate());
+        String head = PddlNames.key(rule.predicate());
         List<Use> uses = new ArrayList<>();
         uses(rule.body(), true, uses);
         for (Use use : uses) {
@@ -109,7 +110,7 @@ final class Derivation {
     }
     List<List<DerivedPredicate>> strata = new ArrayList<>();
     for (DerivedPredicate rule : model.derived) {
-      int at = level.get(Names.key(rule.predicate()));
+      int at = level.get(PddlNames.key(rule.predicate()));
       while (strata.size() <= at) {
         strata.add(new ArrayList<>());
       }
@@ -122,7 +123,7 @@ final class Derivation {
   /** Collects the predicate occurrences of {@code formula} with their polarity. */
   private static void uses(Formula formula, boolean positive, List<Use> out) {
     if (formula instanceof Atom atom) {
-      out.add(new Use(Names.key(atom.predicate()), positive));
+      out.add(new Use(PddlNames.key(atom.predicate()), positive));
     } else if (formula instanceof Not not) {
       uses(not.operand(), !positive, out);
     } else if (formula instanceof And and) {

@@ -16,6 +16,7 @@ import org.pddls.core.model.Not;
 import org.pddls.core.model.NumberLiteral;
 import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.Or;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Quantified;
 import org.pddls.core.model.SpecialValue;
 import org.pddls.core.model.Term;
@@ -94,8 +95,8 @@ final class FormulaText {
         List<String> names = variable.type().names();
         out.append(" - ").append(names.size() == 1 ? names.get(0) : "(either " + String.join(" ", names) + ")");
       }
-      if (shadowed.add(Names.key(variable.name()))) {
-        added.add(Names.key(variable.name()));
+      if (shadowed.add(PddlNames.key(variable.name()))) {
+        added.add(PddlNames.key(variable.name()));
       }
     }
     out.append(") ");
@@ -115,7 +116,7 @@ final class FormulaText {
 
   private void term(Term term, StringBuilder out) {
     if (term instanceof Variable variable) {
-      int bound = shadowed.contains(Names.key(variable.name())) ? -1 : bindings.get(variable.name());
+      int bound = shadowed.contains(PddlNames.key(variable.name())) ? -1 : bindings.get(variable.name());
       out.append(bound < 0 ? variable.name() : model.objectName(bound));
     } else if (term instanceof ObjectName name) {
       int id = model.objects.find(name.name());

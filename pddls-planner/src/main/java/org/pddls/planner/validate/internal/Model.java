@@ -8,6 +8,7 @@ import org.pddls.core.model.DerivedPredicate;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.DurativeAction;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.Structure;
 import org.pddls.core.model.TypedName;
@@ -22,9 +23,9 @@ final class Model {
   /** The function whose final value is a plan's cost under {@code :action-costs}. */
   static final String TOTAL_COST = "total-cost";
 
-  final Names objects = new Names();
-  final Names predicates = new Names();
-  final Names functions = new Names();
+  final NameIds objects = new NameIds();
+  final NameIds predicates = new NameIds();
+  final NameIds functions = new NameIds();
   final TypeTable types;
   private final Map<String, Action> actions = new HashMap<>();
   private final Map<String, FunctionDeclaration> functionDeclarations = new HashMap<>();
@@ -38,10 +39,10 @@ final class Model {
     domain.predicates().forEach(p -> predicates.intern(p.name()));
     for (FunctionDeclaration function : domain.functions()) {
       functions.intern(function.name());
-      functionDeclarations.put(Names.key(function.name()), function);
+      functionDeclarations.put(PddlNames.key(function.name()), function);
     }
     for (Action action : domain.actions()) {
-      actions.putIfAbsent(Names.key(action.name()), action);
+      actions.putIfAbsent(PddlNames.key(action.name()), action);
     }
     derived = domain.structures().stream()
         .filter(DerivedPredicate.class::isInstance).map(DerivedPredicate.class::cast).toList();
@@ -76,11 +77,11 @@ final class Model {
 
   /** The action named {@code name} (any case), or null. */
   Action action(String name) {
-    return actions.get(Names.key(name));
+    return actions.get(PddlNames.key(name));
   }
 
   boolean declaresFunction(String name) {
-    return functionDeclarations.containsKey(Names.key(name));
+    return functionDeclarations.containsKey(PddlNames.key(name));
   }
 
   String objectName(int id) {

@@ -1,16 +1,13 @@
 package org.pddls.planner.validate.internal;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.BitSet;
-import java.util.Deque;
 import java.util.HashMap;
-import java.util.HashSet;
-import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Type;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 
 /**
@@ -19,22 +16,15 @@ import org.pddls.core.model.TypedName;
  * {@code a} and of {@code b}, as a parameter type and as a parent type alike.
  */
 final class TypeTable {
-  private static final String OBJECT = "object";
+  private static final String OBJECT = TypeHierarchy.OBJECT;
 
-  private final Map<String, Set<String>> parents = new HashMap<>();
+  private final TypeHierarchy hierarchy;
   private final Map<String, BitSet> members = new HashMap<>();
   private final Map<List<String>, int[]> domains = new HashMap<>();
   private final BitSet all = new BitSet();
 
   TypeTable(List<TypedName> typeDeclarations) {
-    for (TypedName declaration : typeDeclarations) {
-      Set<String> up = parents.computeIfAbsent(Names.key(declaration.name()), k -> new LinkedHashSet<>());
-      if (declaration.type() != null) {
-        for (String parent : declaration.type().names()) {
-          up.add(Names.key(parent));
-        }
-      }
-    }
+    hierarchy = TypeHierarchy.of(typeDeclarations);
   }
 
   /** Records that {@code object} is declared with {@code type} (null: no type, i.e. {@code object}). */
@@ -45,23 +35,11 @@ final class TypeTable {
       return;
     }
     for (String name : type.names()) {
-      for (String ancestor : ancestorsOf(Names.key(name))) {
+      for (String ancestor : hierarchy.selfAndAncestors(name)) {
         members.computeIfAbsent(ancestor, k -> new BitSet()).set(object);
       }
     }
     domains.clear();
-  }
-
-  private Set<String> ancestorsOf(String type) {
-    Set<String> seen = new HashSet<>();
-    Deque<String> todo = new ArrayDeque<>(List.of(type));
-    while (!todo.isEmpty()) {
-      String next = todo.pop();
-      if (seen.add(next)) {
-        todo.addAll(parents.getOrDefault(next, Set.of()));
-      }
-    }
-    return seen;
   }
 
   /** True when {@code object} is of {@code type}; a null type (none written) admits every object. */
@@ -70,7 +48,7 @@ final class TypeTable {
       return all.get(object);
     }
     for (String name : type.names()) {
-      BitSet set = members.get(Names.key(name));
+      BitSet set = members.get(PddlNames.key(name));
       if (set != null && set.get(object)) {
         return true;
       }
@@ -80,7 +58,7 @@ final class TypeTable {
 
   /** The ids of every object of {@code type}, ascending; what a quantified variable ranges over. */
   int[] objectsOf(Type type) {
-    List<String> key = type == null ? List.of() : type.names().stream().map(Names::key).toList();
+    List<String> key = type == null ? List.of() : type.names().stream().map(PddlNames::key).toList();
     return domains.computeIfAbsent(key, k -> {
       if (k.isEmpty()) {
         return all.stream().toArray();

@@ -9,4 +9,15 @@ public record Action(
   public Action {
     parameters = List.copyOf(parameters);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

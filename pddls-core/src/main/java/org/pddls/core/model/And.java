@@ -7,4 +7,15 @@ public record And(List<Formula> operands, SourceSpan span) implements Formula {
   public And {
     operands = List.copyOf(operands);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -8,4 +8,15 @@ public record Arithmetic(String operator, List<NumericExpression> operands, Sour
   public Arithmetic {
     operands = List.copyOf(operands);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -17,4 +17,15 @@ public record Atom(String predicate, List<Term> arguments, SourceSpan span)
             .toList(),
         SourceSpan.NONE);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -6,4 +6,16 @@ package org.pddls.core.model;
  * {@code f} and {@code g}, and the checker knows them.
  */
 public record Comparison(String operator, Expression left, Expression right, SourceSpan span)
-    implements Formula {}
+    implements Formula {
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
+}

@@ -18,4 +18,15 @@ public record Context(List<ContextEntry> entries, SourceSpan span) {
         .map(ContextReference.class::cast)
         .toList();
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -1,4 +1,16 @@
 package org.pddls.core.model;
 
 /** A context document named by IRI or file name, as JSON-LD's {@code "@context": "..."}. */
-public record ContextReference(IriRef document, SourceSpan span) implements ContextEntry {}
+public record ContextReference(IriRef document, SourceSpan span) implements ContextEntry {
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
+}

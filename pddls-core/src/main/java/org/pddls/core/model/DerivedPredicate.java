@@ -13,4 +13,15 @@ public record DerivedPredicate(String predicate, List<TypedName> parameters, For
   public String name() {
     return predicate;
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

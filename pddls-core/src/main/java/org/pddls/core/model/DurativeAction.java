@@ -14,4 +14,15 @@ public record DurativeAction(
   public DurativeAction {
     parameters = List.copyOf(parameters);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -2,4 +2,16 @@ package org.pddls.core.model;
 
 /** {@code (= (f ...) value)} in an initial state: a number, or an object for an object fluent. */
 public record FluentAssignment(FunctionTerm function, Expression value, SourceSpan span)
-    implements InitElement {}
+    implements InitElement {
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
+}

@@ -5,4 +5,16 @@ package org.pddls.core.model;
  * object fluent the value is a term or {@code undefined}; a continuous effect uses {@code #t} in the value.
  */
 public record FluentUpdate(String operator, FunctionTerm target, Expression value, SourceSpan span)
-    implements Effect {}
+    implements Effect {
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
+}

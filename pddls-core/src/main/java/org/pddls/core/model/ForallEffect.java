@@ -7,4 +7,15 @@ public record ForallEffect(List<TypedName> variables, Effect effect, SourceSpan 
   public ForallEffect {
     variables = List.copyOf(variables);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

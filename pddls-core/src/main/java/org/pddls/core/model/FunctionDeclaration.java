@@ -19,4 +19,15 @@ public record FunctionDeclaration(String name, List<TypedName> parameters, Type 
   public boolean isNumeric() {
     return type == null || (type instanceof Type.Primitive p && p.name().equalsIgnoreCase("number"));
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -1,4 +1,16 @@
 package org.pddls.core.model;
 
 /** {@code (imply φ ψ)}. */
-public record Imply(Formula antecedent, Formula consequent, SourceSpan span) implements Formula {}
+public record Imply(Formula antecedent, Formula consequent, SourceSpan span) implements Formula {
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
+}

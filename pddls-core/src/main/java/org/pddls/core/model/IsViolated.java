@@ -1,4 +1,16 @@
 package org.pddls.core.model;
 
 /** {@code (is-violated preference)} in a metric. */
-public record IsViolated(String preference, SourceSpan span) implements NumericExpression {}
+public record IsViolated(String preference, SourceSpan span) implements NumericExpression {
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
+}

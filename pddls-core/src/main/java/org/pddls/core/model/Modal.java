@@ -13,4 +13,15 @@ public record Modal(String operator, List<BigDecimal> numbers, List<Formula> ope
     numbers = List.copyOf(numbers);
     operands = List.copyOf(operands);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

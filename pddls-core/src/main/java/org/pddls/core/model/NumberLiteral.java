@@ -7,4 +7,15 @@ public record NumberLiteral(BigDecimal value, SourceSpan span) implements Numeri
   public static NumberLiteral of(String text) {
     return new NumberLiteral(new BigDecimal(text), SourceSpan.NONE);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

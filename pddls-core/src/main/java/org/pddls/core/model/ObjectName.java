@@ -5,4 +5,15 @@ public record ObjectName(String name, SourceSpan span) implements Term {
   public static ObjectName of(String name) {
     return new ObjectName(name, SourceSpan.NONE);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -11,4 +11,15 @@ public record PredicateDeclaration(String name, List<TypedName> parameters, Sour
   public int arity() {
     return parameters.size();
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

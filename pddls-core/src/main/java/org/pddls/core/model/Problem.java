@@ -146,4 +146,15 @@ public record Problem(
           name, domain, requirements, context, objects, init, goal, constraints, metric, length, span);
     }
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -8,4 +8,15 @@ public record Quantified(Quantifier quantifier, List<TypedName> variables, Formu
   public Quantified {
     variables = List.copyOf(variables);
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

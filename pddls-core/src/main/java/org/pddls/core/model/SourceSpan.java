@@ -4,9 +4,9 @@ import java.util.Objects;
 
 /**
  * Where a construct was written: file, first line and column, last line and column (all 1-based, columns
- * count characters). Positions are metadata, not meaning: two spans are always equal to each other, so that
- * a model written by the canonical writer and parsed again equals the model it came from. Compare the
- * fields themselves when the position matters.
+ * count characters). Two spans are equal when they are the same place. Positions are metadata, not meaning:
+ * model constructs leave their spans out of their own equality, so that a model written by the canonical
+ * writer and parsed again equals the model it came from.
  */
 public record SourceSpan(String file, int line, int column, int endLine, int endColumn) {
 
@@ -29,16 +29,6 @@ public record SourceSpan(String file, int line, int column, int endLine, int end
   public String label() {
     String f = file.isEmpty() ? "<input>" : file;
     return isKnown() ? f + ":" + line + ":" + column : f;
-  }
-
-  @Override
-  public boolean equals(Object o) {
-    return o instanceof SourceSpan;
-  }
-
-  @Override
-  public int hashCode() {
-    return 0;
   }
 
   @Override

@@ -19,4 +19,15 @@ public record SpecialValue(Kind kind, SourceSpan span) implements NumericExpress
       return keyword;
     }
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -14,4 +14,15 @@ public record TypedName(String name, Type type, SourceSpan span) {
   public boolean hasType() {
     return type != null;
   }
+
+  /** The same construct, wherever it was written: positions are not compared. */
+  @Override
+  public boolean equals(Object o) {
+    return Structural.equal(this, o);
+  }
+
+  @Override
+  public int hashCode() {
+    return Structural.hash(this);
+  }
 }

@@ -1,6 +1,7 @@
 package org.pddls.core.parser;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
@@ -8,8 +9,10 @@ import org.pddls.core.model.Action;
 import org.pddls.core.model.And;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
+import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Term;
+import org.pddls.core.model.Variable;
 
 /** Positions are 1-based, end at the last character, and count tabs and non-ASCII letters as one column. */
 class SourceSpanTest {
@@ -50,5 +53,25 @@ class SourceSpanTest {
     String text = "(define (problem p) (:domain d) (:init (été à) (q)))";
     var p = PddlParser.create().parseProblem(text, "u.pddl", x -> {});
     assertSpan(p.init().get(1).span(), 1, 48, 1, 50);
+  }
+
+  @Test
+  void spansAtDifferentPlacesAreDifferent() {
+    SourceSpan a = SourceSpan.at("d.pddl", 1, 2);
+    SourceSpan b = SourceSpan.at("d.pddl", 3, 4);
+    assertEquals(2, java.util.Set.of(a, b).size());
+    assertNotEquals(a, b);
+    assertEquals(a, SourceSpan.at("d.pddl", 1, 2));
+    assertNotEquals(a, SourceSpan.at("e.pddl", 1, 2));
+  }
+
+  @Test
+  void constructsWrittenInDifferentPlacesAreStillEqual() {
+    Atom here = new Atom("on", List.of(new ObjectName("a", SourceSpan.at("p.pddl", 1, 5))), SourceSpan.at("p.pddl", 1, 1));
+    Atom there = new Atom("on", List.of(new ObjectName("a", SourceSpan.at("q.pddl", 7, 9))), SourceSpan.at("q.pddl", 7, 5));
+    assertEquals(here, there);
+    assertEquals(here.hashCode(), there.hashCode());
+    assertNotEquals(here, new Atom("on", List.of(new ObjectName("b", SourceSpan.NONE)), SourceSpan.NONE));
+    assertNotEquals(here, new Atom("on", List.of(new Variable("?a", SourceSpan.NONE)), SourceSpan.NONE));
   }
 }

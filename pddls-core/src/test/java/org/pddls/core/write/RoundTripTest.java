@@ -83,8 +83,9 @@ class RoundTripTest {
     String text = "(define (problem deep) (:domain d) (:goal " + goal + "))";
     PddlDocument model = PARSER.parse(text, "deep", ErrorHandler.silent());
     String written = PDDLS.write(model);
-    // Compared as text: the records' own equals recurses as deep as the formula.
-    assertEquals(written, PDDLS.write(PARSER.parse(written, "deep", ErrorHandler.silent())));
+    PddlDocument reparsed = PARSER.parse(written, "deep", ErrorHandler.silent());
+    assertEquals(model, reparsed);
+    assertEquals(model.hashCode(), reparsed.hashCode());
     assertEquals(goal, PddlWriter.formula(((Problem) model).goal()));
   }
 

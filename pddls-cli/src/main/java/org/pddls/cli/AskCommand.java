@@ -235,18 +235,13 @@ final class AskCommand extends CliCommand {
       return null;
     }
     try {
-      PddlDocument d = input.read(file, reporter);
-      if (kind.isInstance(d)) {
-        return kind.cast(d);
-      }
-      reporter.error(file.toString(), "wrong-document",
-          "is a " + (d instanceof Domain ? "domain" : "problem") + ", not a " + kind.getSimpleName().toLowerCase(Locale.ROOT),
-          "check the order of --domain and --problem");
+      return input.read(file, kind, "check the order of --domain and --problem", reporter);
     } catch (InputException e) {
       reporter.report(e);
     }
     return null;
   }
+
 
   // --- literals -------------------------------------------------------------------------------------
 

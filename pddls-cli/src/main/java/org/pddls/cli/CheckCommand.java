@@ -12,6 +12,7 @@ import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.PddlDocument;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.ParserSettings;
@@ -85,7 +86,7 @@ final class CheckCommand extends CliCommand {
           }
         } else if (p.document() instanceof Problem problem) {
           checkProblem(problem, p.file(), domains, checker, reporter);
-          checkProblemContext(problem, domains.get(key(problem.domain())), contexts, reporter);
+          checkProblemContext(problem, problem.domainAmong(domains.values()).orElse(null), contexts, reporter);
         }
       } catch (InputException e) {
         reporter.report(e);
@@ -108,7 +109,7 @@ final class CheckCommand extends CliCommand {
 
   private static void checkProblem(
       Problem problem, Path file, Map<String, Domain> domains, ModelChecker checker, Reporter reporter) {
-    Domain domain = domains.get(key(problem.domain()));
+    Domain domain = problem.domainAmong(domains.values()).orElse(null);
     if (domain != null) {
       checker.check(problem, domain, reporter);
       return;
@@ -137,7 +138,7 @@ final class CheckCommand extends CliCommand {
   private static Map<String, Domain> domainsByName(List<Parsed> parsed, Reporter reporter) {
     Map<String, Domain> domains = new LinkedHashMap<>();
     for (Parsed p : parsed) {
-      if (p.document() instanceof Domain d && domains.putIfAbsent(key(d.name()), d) != null) {
+      if (p.document() instanceof Domain d && domains.putIfAbsent(PddlNames.key(d.name()), d) != null) {
         reporter.warning(
             p.file().toString(),
             "duplicate-domain",
@@ -146,10 +147,6 @@ final class CheckCommand extends CliCommand {
       }
     }
     return domains;
-  }
-
-  private static String key(String name) {
-    return name.toLowerCase(Locale.ROOT);
   }
 
   private static String plural(int n) {

@@ -6,6 +6,7 @@ import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.io.DocumentFormat;
+import org.pddls.core.io.DocumentKinds;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.ParserSettings;
@@ -29,6 +30,11 @@ final class InputFiles {
   /** Reads one file with the format its name selects; bad input ends in an {@link InputException}. */
   PddlDocument read(Path file, ErrorHandler handler) {
     return read(file, formats.forFileOrNull(file), handler);
+  }
+
+  /** Reads one file that must hold {@code kind}; the other kind is an error {@code wrong-kind} with {@code hint}. */
+  <T extends PddlDocument> T read(Path file, Class<T> kind, String hint, ErrorHandler handler) {
+    return DocumentKinds.expect(kind, read(file, handler), hint);
   }
 
   PddlDocument read(Path file, DocumentFormat format, ErrorHandler handler) {

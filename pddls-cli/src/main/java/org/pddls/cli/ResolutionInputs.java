@@ -143,9 +143,7 @@ final class ResolutionInputs {
       return List.of();
     }
     ContextResolver contexts = contextOptions.resolver();
-    Domain primary = read.domains().stream()
-        .filter(d -> d.name().equalsIgnoreCase(read.problem().domain()))
-        .findFirst().orElse(read.domains().get(0));
+    Domain primary = read.problem().domainAmong(read.domains()).orElse(read.domains().get(0));
     List<LinkedNames> names = new ArrayList<>();
     names.add(contexts.resolve(read.problem(), primary, reporter));
     read.domains().stream().filter(d -> d != primary).forEach(d -> names.add(contexts.resolve(d, reporter)));
@@ -154,16 +152,13 @@ final class ResolutionInputs {
 
   private static <T extends PddlDocument> T read(InputFiles input, Path file, Class<T> kind, Reporter reporter) {
     try {
-      PddlDocument d = input.read(file, reporter);
-      if (kind.isInstance(d)) {
-        return kind.cast(d);
-      }
-      reporter.error(file.toString(), "wrong-kind",
-          "is a " + (d instanceof Domain ? "domain" : "problem") + ", not a " + kind.getSimpleName().toLowerCase(),
-          kind == Domain.class ? "give it with --problem" : "give it with --domain");
+      return input.read(file, kind, kind == Domain.class
+          ? "the file is not a domain: give it with --problem"
+          : "the file is not a problem: give it with --domain", reporter);
     } catch (InputException e) {
       reporter.report(e);
     }
     return null;
   }
+
 }

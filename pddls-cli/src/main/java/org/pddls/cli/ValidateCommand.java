@@ -9,7 +9,6 @@ import org.pddls.core.check.CheckSettings;
 import org.pddls.core.check.ModelChecker;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.Domain;
-import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.ParserSettings;
@@ -50,16 +49,8 @@ final class ValidateCommand extends CliCommand {
   @Override
   protected int run(Reporter reporter) {
     InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
-    PddlDocument d = input.read(domainFile, reporter);
-    PddlDocument p = input.read(problemFile, reporter);
-    if (!(d instanceof Domain domain)) {
-      reporter.error(domainFile.toString(), "wrong-kind", "is a problem, not a domain", "give the domain first");
-      return ExitCodes.BAD_INPUT;
-    }
-    if (!(p instanceof Problem problem)) {
-      reporter.error(problemFile.toString(), "wrong-kind", "is a domain, not a problem", "give the problem second");
-      return ExitCodes.BAD_INPUT;
-    }
+    Domain domain = input.read(domainFile, Domain.class, "give the domain first", reporter);
+    Problem problem = input.read(problemFile, Problem.class, "give the problem second", reporter);
     ModelChecker checker = ModelChecker.create(CheckSettings.LENIENT);
     checker.check(domain, reporter);
     checker.check(problem, domain, reporter);

@@ -1,8 +1,10 @@
 package org.pddls.core.model;
 
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.List;
 import java.util.Objects;
+import java.util.Optional;
 
 /**
  * A PDDL 3.1 problem, with the PDDLS {@code :context}. Immutable; build one with {@link #builder(String,
@@ -33,6 +35,16 @@ public record Problem(
 
   public static Builder builder(String name, String domain) {
     return new Builder(name, domain);
+  }
+
+  /** Whether this problem's {@code (:domain ...)} names {@code domain} (names compare without case). */
+  public boolean isFor(Domain domain) {
+    return PddlNames.same(this.domain, domain.name());
+  }
+
+  /** Of {@code domains}, the first one this problem names. */
+  public Optional<Domain> domainAmong(Collection<Domain> domains) {
+    return domains.stream().filter(this::isFor).findFirst();
   }
 
   public Builder toBuilder() {

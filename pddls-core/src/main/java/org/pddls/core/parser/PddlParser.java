@@ -1,9 +1,9 @@
 package org.pddls.core.parser;
 
 import java.nio.file.Path;
-import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.SyntaxException;
+import org.pddls.core.io.DocumentKinds;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.Problem;
@@ -67,20 +67,13 @@ public final class PddlParser {
   }
 
   private static <T extends PddlDocument> T expect(Class<T> kind, PddlDocument document, ErrorHandler handler) {
-    if (kind.isInstance(document)) {
-      return kind.cast(document);
+    try {
+      return DocumentKinds.expect(kind, document, "pass the " + DocumentKinds.kindName(kind) + " file here");
+    } catch (SyntaxException e) {
+      if (handler != null) {
+        e.errors().forEach(handler::report);
+      }
+      throw e;
     }
-    String wanted = kind == Domain.class ? "domain" : "problem";
-    String found = document instanceof Domain ? "domain" : "problem";
-    Diagnostic d =
-        Diagnostic.error(
-            document.span(),
-            "wrong-document-kind",
-            "expected a " + wanted + ", found " + found + " '" + document.name() + "'",
-            "pass the " + wanted + " file here");
-    if (handler != null) {
-      handler.report(d);
-    }
-    throw new SyntaxException(java.util.List.of(d));
   }
 }

@@ -292,7 +292,7 @@ class PositiveParseTest {
         assertThrows(
             SyntaxException.class,
             () -> parser.parseDomain("(define (problem p) (:domain d))", "p.pddl", x -> {}));
-    assertEquals("wrong-document-kind", e.errors().get(0).code());
+    assertEquals("wrong-kind", e.errors().get(0).code());
     assertTrue(e.getMessage().contains("expected a domain, found problem 'p'"), e.getMessage());
   }
 

@@ -160,12 +160,7 @@ public final class ResolutionRun {
 
   private List<Domain> primaryFirst(List<Domain> domains, Problem problem) {
     List<Domain> ordered = new ArrayList<>();
-    for (Domain d : domains) {
-      if (d.name().equalsIgnoreCase(problem.domain())) {
-        ordered.add(d);
-        break;
-      }
-    }
+    problem.domainAmong(domains).ifPresent(ordered::add);
     if (ordered.isEmpty()) {
       if (domains.size() == 1) {
         diags.report(Diagnostic.warning(problem.span(), "resolve-domain-name",

@@ -38,7 +38,7 @@ public final class ProblemChecker {
   public static void check(Problem problem, Domain domain, DiagnosticCollector collector, boolean strict) {
     Reporter report = new Reporter(collector, strict);
     DomainChecker.unknownRequirements(problem.requirements(), problem.span(), report);
-    if (!PddlNames.key(problem.domain()).equals(PddlNames.key(domain.name()))) {
+    if (!problem.isFor(domain)) {
       report.error(
           problem.span(),
           "domain-mismatch",

@@ -23,6 +23,7 @@ import org.pddls.core.model.Formula;
 import org.pddls.core.model.Not;
 import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.PddlDocument;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
@@ -261,7 +262,7 @@ final class AskCommand extends CliCommand {
     }
     int before = reporter.errorCount();
     PredicateDeclaration declared = domain == null ? null : domain.predicates().stream()
-        .filter(p -> p.name().equalsIgnoreCase(atom.predicate())).findFirst().orElse(null);
+        .filter(p -> PddlNames.same(p.name(), atom.predicate())).findFirst().orElse(null);
     if (domain == null) {
       reporter.error(where, "no-iri", "'" + atom.predicate() + "' has no IRI: no context was given",
           "give --domain (and --problem) whose :context maps the names");
@@ -332,8 +333,8 @@ final class AskCommand extends CliCommand {
   }
 
   private static boolean declares(Problem problem, Domain domain, String name) {
-    return problem.objects().stream().map(TypedName::name).anyMatch(name::equalsIgnoreCase)
-        || domain.constants().stream().map(TypedName::name).anyMatch(name::equalsIgnoreCase);
+    return problem.objects().stream().map(TypedName::name).anyMatch(n -> PddlNames.same(n, name))
+        || domain.constants().stream().map(TypedName::name).anyMatch(n -> PddlNames.same(n, name));
   }
 
   // --- answers --------------------------------------------------------------------------------------

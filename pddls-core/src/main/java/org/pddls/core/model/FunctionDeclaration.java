@@ -17,7 +17,7 @@ public record FunctionDeclaration(String name, List<TypedName> parameters, Type 
 
   /** True unless the function is declared with an object type. */
   public boolean isNumeric() {
-    return type == null || (type instanceof Type.Primitive p && p.name().equalsIgnoreCase("number"));
+    return type == null || (type instanceof Type.Primitive p && PddlNames.same(p.name(), "number"));
   }
 
   /** The same construct, wherever it was written: positions are not compared. */

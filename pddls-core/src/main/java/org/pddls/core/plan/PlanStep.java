@@ -1,8 +1,8 @@
 package org.pddls.core.plan;
 
 import java.util.List;
-import java.util.Locale;
 import java.util.Objects;
+import org.pddls.core.model.PddlNames;
 
 /**
  * One step of a sequential plan: a ground action, named as in the domain, with its object arguments in
@@ -38,11 +38,11 @@ public record PlanStep(String action, List<String> arguments) {
     if (!(other instanceof PlanStep step) || step.arguments.size() != arguments.size()) {
       return false;
     }
-    if (!step.action.equalsIgnoreCase(action)) {
+    if (!PddlNames.same(step.action, action)) {
       return false;
     }
     for (int i = 0; i < arguments.size(); i++) {
-      if (!step.arguments.get(i).equalsIgnoreCase(arguments.get(i))) {
+      if (!PddlNames.same(step.arguments.get(i), arguments.get(i))) {
         return false;
       }
     }
@@ -51,9 +51,9 @@ public record PlanStep(String action, List<String> arguments) {
 
   @Override
   public int hashCode() {
-    int hash = action.toLowerCase(Locale.ROOT).hashCode();
+    int hash = PddlNames.key(action).hashCode();
     for (String argument : arguments) {
-      hash = 31 * hash + argument.toLowerCase(Locale.ROOT).hashCode();
+      hash = 31 * hash + PddlNames.key(argument).hashCode();
     }
     return hash;
   }

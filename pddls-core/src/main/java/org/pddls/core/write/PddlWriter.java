@@ -1,5 +1,6 @@
 package org.pddls.core.write;
 
+import java.util.function.UnaryOperator;
 import org.pddls.core.model.Effect;
 import org.pddls.core.model.Expression;
 import org.pddls.core.model.Formula;
@@ -53,6 +54,20 @@ public final class PddlWriter {
   /** A formula (an atom is one) on one line: {@code (on a b)}, {@code (and (p ?x) (not (q)))}. */
   public static String formula(Formula formula) {
     return FlatText.formula(formula);
+  }
+
+  /**
+   * A formula on one line with its free variables and its objects renamed (a literal under a binding:
+   * {@code (clear c)} for {@code (clear ?to)}); variables a quantifier binds inside it keep their names.
+   */
+  public static String formula(Formula formula, UnaryOperator<String> freeVariables, UnaryOperator<String> objects) {
+    return FlatText.formula(formula, freeVariables, objects);
+  }
+
+  /** An expression on one line with its free variables and its objects renamed. */
+  public static String expression(
+      Expression expression, UnaryOperator<String> freeVariables, UnaryOperator<String> objects) {
+    return FlatText.expression(expression, freeVariables, objects);
   }
 
   /** An effect on one line. */

@@ -3,9 +3,9 @@ package org.pddls.jena.context;
 import jakarta.json.JsonValue;
 import java.util.Collections;
 import java.util.LinkedHashMap;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import org.pddls.core.model.PddlNames;
 
 /**
  * The IRIs a {@code :context} gives the names of a domain, or of a problem seen with its domain. Immutable.
@@ -56,7 +56,7 @@ public final class LinkedNames {
   }
 
   private static NameKey fold(NameKey k) {
-    return new NameKey(k.kind(), k.name().toLowerCase(Locale.ROOT));
+    return new NameKey(k.kind(), PddlNames.key(k.name()));
   }
 
   /** Equal when they bind the same names (case kept) to the same IRIs and came from equal contexts. */

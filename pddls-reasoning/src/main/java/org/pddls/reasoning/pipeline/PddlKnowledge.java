@@ -69,7 +69,7 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
     Set<String> individuals = new LinkedHashSet<>();
     for (TypedName t : things) {
       List<String> types = t.hasType() ? t.type().names() : List.of("object");
-      typeOf.put(key(t.name()), t.type());
+      typeOf.put(PddlNames.key(t.name()), t.type());
       Optional<String> iri = objectIri(names, t.name());
       if (iri.isEmpty()) {
         continue;
@@ -100,7 +100,7 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
       for (TypedName param : p.parameters()) {
         List<Node> fit = new ArrayList<>();
         for (TypedName t : things) {
-          if (hierarchy.fits(typeOf.get(key(t.name())), param.type())) {
+          if (hierarchy.fits(typeOf.get(PddlNames.key(t.name())), param.type())) {
             objectIri(names, t.name()).ifPresent(i -> fit.add(NodeFactory.createURI(i)));
           }
         }
@@ -144,7 +144,4 @@ public record PddlKnowledge(Graph facts, List<PredicateSignature> signatures, Se
     return names.iriOf(SymbolKind.OBJECT, name).or(() -> names.iriOf(SymbolKind.CONSTANT, name));
   }
 
-  private static String key(String name) {
-    return PddlNames.key(name);
-  }
 }

@@ -5,7 +5,6 @@ import java.util.Arrays;
 import java.util.HashMap;
 import java.util.HashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
@@ -18,6 +17,7 @@ import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.InitElement;
 import org.pddls.core.model.ObjectName;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Term;
@@ -67,10 +67,10 @@ final class AddedFacts {
             names = false;
             break;
           }
-          key = (key << 32) | (idOf(o.name().toLowerCase(Locale.ROOT)) + 1L);
+          key = (key << 32) | (idOf(PddlNames.key(o.name())) + 1L);
         }
         if (names) {
-          present.computeIfAbsent(a.predicate().toLowerCase(Locale.ROOT), k -> new HashSet<>()).add(mix(key));
+          present.computeIfAbsent(PddlNames.key(a.predicate()), k -> new HashSet<>()).add(mix(key));
         }
       }
     }
@@ -82,7 +82,7 @@ final class AddedFacts {
       if (iri.isEmpty() || p.arity() < 1 || p.arity() > 2) {
         continue;
       }
-      String lower = p.name().toLowerCase(Locale.ROOT);
+      String lower = PddlNames.key(p.name());
       boolean dynamic = changed.contains(lower);
       Set<Long> taken = new HashSet<>(present.getOrDefault(lower, Set.of()));
       Node pn = ResolutionRun.uri(iri.get());
@@ -158,7 +158,7 @@ final class AddedFacts {
       }
       out.put(key, new AddedFact(atom, fact.predicate(), iris,
           new Provenance.Established(fact.predicate(), fact.rule().id(), 1),
-          changed.contains(p.name().toLowerCase(Locale.ROOT))));
+          changed.contains(PddlNames.key(p.name()))));
     }
     return List.copyOf(out.values());
   }
@@ -179,7 +179,7 @@ final class AddedFacts {
     for (Term t : atom.arguments()) {
       key.append(' ').append(t instanceof ObjectName o ? o.name() : t.toString());
     }
-    return key.toString().toLowerCase(Locale.ROOT);
+    return PddlNames.key(key.toString());
   }
 
   private record Found(String predicate, Argument a, Argument b, AddedFact fact) {}
@@ -220,7 +220,7 @@ final class AddedFacts {
         return NONE;
       }
       String name = objectRenaming.name(SymbolKind.OBJECT, declared);
-      return new Argument(iri, name, ObjectName.of(name), idOf(name.toLowerCase(Locale.ROOT)));
+      return new Argument(iri, name, ObjectName.of(name), idOf(PddlNames.key(name)));
     });
   }
 

@@ -16,6 +16,7 @@ import org.pddls.core.model.DerivedPredicate;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.DurativeAction;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.Structure;
@@ -78,8 +79,7 @@ public final class DomainMerger {
       d.functions().forEach(f -> putFirst(functions, r.function(f).name(), r.function(f)));
       for (Structure s : d.structures()) {
         Structure renamed = r.structure(s);
-        String key = (renamed instanceof DerivedPredicate dp ? "derived " + dp.predicate() : renamed.name())
-            .toLowerCase(Locale.ROOT);
+        String key = PddlNames.key(renamed instanceof DerivedPredicate dp ? "derived " + dp.predicate() : renamed.name());
         Structure first = structures.putIfAbsent(key, renamed);
         if (first != null && !first.equals(renamed) && !(renamed instanceof DerivedPredicate)) {
           handler.report(Diagnostic.warning(s.span(), "resolve-action-kept",
@@ -104,7 +104,7 @@ public final class DomainMerger {
   }
 
   private static <T> void putFirst(Map<String, T> map, String name, T value) {
-    map.putIfAbsent(name.toLowerCase(Locale.ROOT), value);
+    map.putIfAbsent(PddlNames.key(name), value);
   }
 
   private Renaming declare(Domain d, LinkedNames names) {
@@ -133,7 +133,7 @@ public final class DomainMerger {
   private void declare(SymbolKind kind, String name, Optional<String> iri, int arity, SourceSpan span, Renaming r) {
     Map<String, Symbol> names = byName.computeIfAbsent(kind, k -> new HashMap<>());
     Map<String, Symbol> iris = byIri.computeIfAbsent(kind, k -> new HashMap<>());
-    String key = name.toLowerCase(Locale.ROOT);
+    String key = PddlNames.key(name);
     String canonical = iri.map(equivalences::canonical).orElse(null);
     Symbol sameName = names.get(key);
     Symbol sameIri = canonical == null ? null : iris.get(canonical);
@@ -155,7 +155,7 @@ public final class DomainMerger {
     } else if (target.iri() == null && canonical != null) {
       // The name met first had no IRI: it takes this one.
       target = new Symbol(target.name(), iri.get(), arity, target.span());
-      names.put(target.name().toLowerCase(Locale.ROOT), target);
+      names.put(PddlNames.key(target.name()), target);
       iris.put(canonical, target);
     }
     names.putIfAbsent(key, target);
@@ -188,7 +188,7 @@ public final class DomainMerger {
     namesOf.forEach((kind, byTarget) -> byTarget.forEach((target, sources) -> {
       Set<String> distinct = new LinkedHashSet<>();
       sources.forEach(s -> {
-        if (distinct.stream().noneMatch(s::equalsIgnoreCase)) {
+        if (distinct.stream().noneMatch(d -> PddlNames.same(d, s))) {
           distinct.add(s);
         }
       });

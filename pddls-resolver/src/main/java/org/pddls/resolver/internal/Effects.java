@@ -1,7 +1,6 @@
 package org.pddls.resolver.internal;
 
 import java.util.HashSet;
-import java.util.Locale;
 import java.util.Set;
 import org.pddls.core.model.Action;
 import org.pddls.core.model.AndEffect;
@@ -11,6 +10,7 @@ import org.pddls.core.model.Domain;
 import org.pddls.core.model.DurativeAction;
 import org.pddls.core.model.Effect;
 import org.pddls.core.model.ForallEffect;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Structure;
 import org.pddls.core.model.TimedEffect;
 import org.pddls.core.model.WhenEffect;
@@ -34,9 +34,9 @@ final class Effects {
 
   private static void collect(Effect e, Set<String> out) {
     if (e instanceof Atom a) {
-      out.add(a.predicate().toLowerCase(Locale.ROOT));
+      out.add(PddlNames.key(a.predicate()));
     } else if (e instanceof Delete d) {
-      out.add(d.atom().predicate().toLowerCase(Locale.ROOT));
+      out.add(PddlNames.key(d.atom().predicate()));
     } else if (e instanceof AndEffect a) {
       a.effects().forEach(x -> collect(x, out));
     } else if (e instanceof ForallEffect f) {

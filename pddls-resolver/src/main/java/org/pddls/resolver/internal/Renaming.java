@@ -3,7 +3,6 @@ package org.pddls.resolver.internal;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import org.pddls.core.model.Action;
 import org.pddls.core.model.And;
@@ -32,6 +31,7 @@ import org.pddls.core.model.NumberLiteral;
 import org.pddls.core.model.NumericExpression;
 import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.Or;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Preference;
 import org.pddls.core.model.Quantified;
@@ -58,8 +58,8 @@ public final class Renaming {
 
   /** Records that {@code from} is written {@code to}; a name renamed to itself is ignored. */
   public void put(SymbolKind kind, String from, String to) {
-    if (!from.equalsIgnoreCase(to)) {
-      map.computeIfAbsent(normal(kind), k -> new HashMap<>()).put(key(from), to);
+    if (!PddlNames.same(from, to)) {
+      map.computeIfAbsent(normal(kind), k -> new HashMap<>()).put(PddlNames.key(from), to);
     }
   }
 
@@ -69,16 +69,13 @@ public final class Renaming {
 
   public String name(SymbolKind kind, String name) {
     Map<String, String> m = map.get(normal(kind));
-    return m == null ? name : m.getOrDefault(key(name), name);
+    return m == null ? name : m.getOrDefault(PddlNames.key(name), name);
   }
 
   private static SymbolKind normal(SymbolKind kind) {
     return kind == SymbolKind.CONSTANT ? SymbolKind.OBJECT : kind;
   }
 
-  private static String key(String name) {
-    return name.toLowerCase(Locale.ROOT);
-  }
 
   // --- declarations ---------------------------------------------------------------------------------
 

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.pddls.core.model.Domain;
+import org.pddls.core.model.PddlNames;
 
 /**
  * The output domain's requirements: the union of the merged domains' (lower case, first-seen order) without
@@ -28,7 +29,7 @@ final class Requirements {
     }
     boolean fluents = r.contains(":fluents");
     boolean numeric = d.functions().stream()
-        .anyMatch(f -> f.isNumeric() && !(r.contains(":action-costs") && f.name().equalsIgnoreCase("total-cost")));
+        .anyMatch(f -> f.isNumeric() && !(r.contains(":action-costs") && PddlNames.same(f.name(), "total-cost")));
     if (numeric && !fluents && !r.contains(":numeric-fluents")) {
       r.add(":numeric-fluents");
     }

@@ -150,7 +150,7 @@ public final class ResolutionRun {
       bindings.forEach((k, iri) -> {
         boolean object = k.kind() == SymbolKind.OBJECT || k.kind() == SymbolKind.CONSTANT;
         String name = object ? objectRenaming.name(k.kind(), k.name()) : k.name();
-        if (name.equalsIgnoreCase(k.name()) == own) {
+        if (PddlNames.same(name, k.name()) == own) {
           out.putIfAbsent(new NameKey(k.kind(), name), iri);
         }
       });

@@ -70,7 +70,7 @@ public final class DocumentWriter {
     header(p.requirements(), p.context());
     typedSection(":objects", p.objects());
     // :init is mandatory in PDDL, so it is written even when empty.
-    streamedSection(":init", p.init(), ModelLayout::init);
+    streamedSection(":init", p.init(), ModelLayout.AS_WRITTEN::init);
     formulaSection(":goal", p.goal());
     formulaSection(":constraints", p.constraints());
     metric(p.metric());
@@ -109,7 +109,7 @@ public final class DocumentWriter {
 
   private void formulaSection(String keyword, Formula formula) {
     if (formula != null) {
-      section(Sx.node(2, Sx.text(keyword), ModelLayout.formula(formula)));
+      section(Sx.node(2, Sx.text(keyword), ModelLayout.AS_WRITTEN.formula(formula)));
     }
   }
 
@@ -145,7 +145,7 @@ public final class DocumentWriter {
               2,
               Sx.text(":metric"),
               Sx.text(metric.optimization().keyword()),
-              ModelLayout.expression(metric.expression())));
+              ModelLayout.AS_WRITTEN.expression(metric.expression())));
     }
   }
 
@@ -175,23 +175,23 @@ public final class DocumentWriter {
           2,
           Sx.text(":derived"),
           ModelLayout.declaration(d.predicate(), d.parameters()),
-          ModelLayout.formula(d.body()));
+          ModelLayout.AS_WRITTEN.formula(d.body()));
     }
     List<Sx> items = new ArrayList<>();
     if (s instanceof Action a) {
       items.add(Sx.text(":action"));
       items.add(Sx.text(a.name()));
       items.add(new Sx.Pair(":parameters", ModelLayout.typedList(a.parameters())));
-      optional(items, ":precondition", a.precondition(), ModelLayout::formula);
-      optional(items, ":effect", a.effect(), ModelLayout::effect);
+      optional(items, ":precondition", a.precondition(), ModelLayout.AS_WRITTEN::formula);
+      optional(items, ":effect", a.effect(), ModelLayout.AS_WRITTEN::effect);
     } else {
       DurativeAction a = (DurativeAction) s;
       items.add(Sx.text(":durative-action"));
       items.add(Sx.text(a.name()));
       items.add(new Sx.Pair(":parameters", ModelLayout.typedList(a.parameters())));
-      optional(items, ":duration", a.duration(), ModelLayout::formula);
-      optional(items, ":condition", a.condition(), ModelLayout::formula);
-      optional(items, ":effect", a.effect(), ModelLayout::effect);
+      optional(items, ":duration", a.duration(), ModelLayout.AS_WRITTEN::formula);
+      optional(items, ":condition", a.condition(), ModelLayout.AS_WRITTEN::formula);
+      optional(items, ":effect", a.effect(), ModelLayout.AS_WRITTEN::effect);
     }
     return Sx.broken(2, items);
   }

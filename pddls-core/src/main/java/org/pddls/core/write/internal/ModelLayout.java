@@ -51,37 +51,45 @@ final class ModelLayout {
   private static final String OBJECT = "object";
   private static final String NUMBER = "number";
 
-  private ModelLayout() {}
+  /** The layout of constructs as written. */
+  static final ModelLayout AS_WRITTEN = new ModelLayout(Naming.AS_WRITTEN);
+
+  private final Naming naming;
+
+  ModelLayout(Naming naming) {
+    this.naming = naming;
+  }
 
   // A nested construct is laid out when printed (see Sx.Lazy); atoms and names, most of a model, at once.
-  private static Sx subFormula(Formula f) {
+  private Sx subFormula(Formula f) {
     return f instanceof Atom a ? atom(a) : Sx.lazy(() -> formula(f));
   }
 
-  private static Sx subEffect(Effect e) {
+  private Sx subEffect(Effect e) {
     return e instanceof Atom a ? atom(a) : Sx.lazy(() -> effect(e));
   }
 
-  private static Sx subExpression(Expression e) {
+  private Sx subExpression(Expression e) {
     return e instanceof Variable || e instanceof ObjectName || e instanceof NumberLiteral
         ? expression(e)
         : Sx.lazy(() -> expression(e));
   }
 
-  static Sx formula(Formula f) {
+  Sx formula(Formula f) {
     if (f instanceof Atom a) {
       return atom(a);
     } else if (f instanceof Not n) {
       return Sx.node(2, Sx.text("not"), subFormula(n.operand()));
     } else if (f instanceof And a) {
-      return operator("and", a.operands().stream().map(ModelLayout::subFormula).toList());
+      return operator("and", a.operands().stream().map(this::subFormula).toList());
     } else if (f instanceof Or o) {
-      return operator("or", o.operands().stream().map(ModelLayout::subFormula).toList());
+      return operator("or", o.operands().stream().map(this::subFormula).toList());
     } else if (f instanceof Imply i) {
       return Sx.node(2, Sx.text("imply"), subFormula(i.antecedent()), subFormula(i.consequent()));
     } else if (f instanceof Quantified q) {
       return Sx.node(
-          2, Sx.text(q.quantifier().keyword()), typedList(q.variables()), subFormula(q.body()));
+          2, Sx.text(q.quantifier().keyword()), typedList(q.variables()),
+          new ModelLayout(naming.binding(q.variables())).subFormula(q.body()));
     } else if (f instanceof Comparison c) {
       return Sx.node(2, Sx.text(c.operator()), subExpression(c.left()), subExpression(c.right()));
     } else if (f instanceof Preference p) {
@@ -96,15 +104,16 @@ final class ModelLayout {
     throw unknown(f);
   }
 
-  static Sx effect(Effect e) {
+  Sx effect(Effect e) {
     if (e instanceof Atom a) {
       return atom(a);
     } else if (e instanceof Delete d) {
       return Sx.node(2, Sx.text("not"), atom(d.atom()));
     } else if (e instanceof AndEffect a) {
-      return operator("and", a.effects().stream().map(ModelLayout::subEffect).toList());
+      return operator("and", a.effects().stream().map(this::subEffect).toList());
     } else if (e instanceof ForallEffect f) {
-      return Sx.node(2, Sx.text("forall"), typedList(f.variables()), subEffect(f.effect()));
+      return Sx.node(2, Sx.text("forall"), typedList(f.variables()),
+          new ModelLayout(naming.binding(f.variables())).subEffect(f.effect()));
     } else if (e instanceof WhenEffect w) {
       return Sx.node(2, Sx.text("when"), subFormula(w.condition()), subEffect(w.effect()));
     } else if (e instanceof FluentUpdate u) {
@@ -115,17 +124,17 @@ final class ModelLayout {
     throw unknown(e);
   }
 
-  static Sx expression(Expression e) {
+  Sx expression(Expression e) {
     if (e instanceof Variable v) {
-      return Sx.text(v.name());
+      return Sx.text(naming.variable(v.name()));
     } else if (e instanceof ObjectName o) {
-      return Sx.text(o.name());
+      return Sx.text(naming.object(o.name()));
     } else if (e instanceof FunctionTerm f) {
       return application(f.function(), f.arguments());
     } else if (e instanceof NumberLiteral n) {
       return Sx.text(number(n.value()));
     } else if (e instanceof Arithmetic a) {
-      return operator(a.operator(), a.operands().stream().map(ModelLayout::subExpression).toList());
+      return operator(a.operator(), a.operands().stream().map(this::subExpression).toList());
     } else if (e instanceof SpecialValue s) {
       return Sx.text(s.kind().keyword());
     } else if (e instanceof IsViolated v) {
@@ -134,7 +143,7 @@ final class ModelLayout {
     throw unknown(e);
   }
 
-  static Sx init(InitElement e) {
+  Sx init(InitElement e) {
     if (e instanceof Atom a) {
       return atom(a);
     } else if (e instanceof Not n) {
@@ -240,13 +249,13 @@ final class ModelLayout {
   }
 
   /** Atoms are most of a large problem: one piece of text each, unless an argument is an object fluent. */
-  private static Sx atom(Atom a) {
+  private Sx atom(Atom a) {
     StringBuilder sb = new StringBuilder(16 + 8 * a.arguments().size()).append('(').append(a.predicate());
     for (org.pddls.core.model.Term t : a.arguments()) {
       if (t instanceof Variable v) {
-        sb.append(' ').append(v.name());
+        sb.append(' ').append(naming.variable(v.name()));
       } else if (t instanceof ObjectName o) {
-        sb.append(' ').append(o.name());
+        sb.append(' ').append(naming.object(o.name()));
       } else {
         return application(a.predicate(), a.arguments());
       }
@@ -254,7 +263,7 @@ final class ModelLayout {
     return Sx.text(sb.append(')').toString());
   }
 
-  private static Sx application(String head, List<? extends Expression> arguments) {
+  private Sx application(String head, List<? extends Expression> arguments) {
     List<Sx> items = new ArrayList<>(arguments.size() + 1);
     items.add(Sx.text(head));
     for (Expression argument : arguments) {
@@ -270,7 +279,7 @@ final class ModelLayout {
     return Sx.node(1, items);
   }
 
-  private static Sx modal(Modal m) {
+  private Sx modal(Modal m) {
     List<Sx> items = new ArrayList<>();
     items.add(Sx.text(m.operator()));
     for (BigDecimal n : m.numbers()) {

@@ -22,6 +22,7 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Context;
 import org.pddls.core.model.ContextEntry;
 import org.pddls.core.model.ContextReference;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.TermMapping;
 import org.pddls.jena.context.ContextException;
@@ -69,7 +70,7 @@ public final class Resolution {
 
     Map<String, List<String>> folded = new HashMap<>();
     for (String t : terms) {
-      folded.computeIfAbsent(t.toLowerCase(Locale.ROOT), k -> new ArrayList<>()).add(t);
+      folded.computeIfAbsent(PddlNames.key(t), k -> new ArrayList<>()).add(t);
     }
     Map<NameKey, String> probeOf = new LinkedHashMap<>();
     Map<Rule, List<String>> probes = new EnumMap<>(Rule.class);
@@ -161,7 +162,7 @@ public final class Resolution {
     if (terms.contains(name)) {
       return name;
     }
-    List<String> candidates = folded.getOrDefault(name.toLowerCase(Locale.ROOT), List.of());
+    List<String> candidates = folded.getOrDefault(PddlNames.key(name), List.of());
     if (candidates.size() == 1) {
       diagnostics.report(
           Diagnostic.warning(

@@ -3,10 +3,10 @@ package org.pddls.planner.external.internal;
 import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.regex.Pattern;
 import org.pddls.core.model.Domain;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.TypedName;
 import org.pddls.core.plan.Plan;
@@ -30,9 +30,9 @@ public final class PlanReader {
   private final Map<String, String> objects = new HashMap<>();
 
   public PlanReader(Domain domain, Problem problem) {
-    domain.actions().forEach(action -> actions.put(key(action.name()), action.name()));
+    domain.actions().forEach(action -> actions.put(PddlNames.key(action.name()), action.name()));
     for (List<TypedName> names : List.of(domain.constants(), problem.objects())) {
-      names.forEach(object -> objects.put(key(object.name()), object.name()));
+      names.forEach(object -> objects.put(PddlNames.key(object.name()), object.name()));
     }
   }
 
@@ -66,13 +66,10 @@ public final class PlanReader {
 
   private Plan restore(Plan plan) {
     List<PlanStep> steps = plan.steps().stream()
-        .map(step -> new PlanStep(actions.getOrDefault(key(step.action()), step.action()),
-            step.arguments().stream().map(argument -> objects.getOrDefault(key(argument), argument)).toList()))
+        .map(step -> new PlanStep(actions.getOrDefault(PddlNames.key(step.action()), step.action()),
+            step.arguments().stream().map(argument -> objects.getOrDefault(PddlNames.key(argument), argument)).toList()))
         .toList();
     return new Plan(steps, plan.cost());
   }
 
-  private static String key(String name) {
-    return name.toLowerCase(Locale.ROOT);
-  }
 }

@@ -4,6 +4,7 @@ import java.util.List;
 import org.pddls.core.model.FunctionTerm;
 import org.pddls.core.model.Metric;
 import org.pddls.core.model.Optimization;
+import org.pddls.core.model.PddlNames;
 import org.pddls.planner.internal.task.NumericEffect.Kind;
 
 /**
@@ -46,7 +47,7 @@ enum CostModel {
     }
     boolean minimizesTotalCost = metric.optimization() == Optimization.MINIMIZE
         && metric.expression() instanceof FunctionTerm t && t.arguments().isEmpty()
-        && t.function().equalsIgnoreCase("total-cost");
+        && PddlNames.same(t.function(), "total-cost");
     return minimizesTotalCost ? COST : VARIABLE;
   }
 

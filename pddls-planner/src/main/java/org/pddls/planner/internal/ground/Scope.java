@@ -5,6 +5,7 @@ import java.util.BitSet;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.TypedName;
 import org.pddls.planner.PlanningException;
 
@@ -25,7 +26,7 @@ final class Scope {
     int[] slots = new int[variables.size()];
     for (int i = 0; i < slots.length; i++) {
       TypedName v = variables.get(i);
-      String k = Universe.key(v.name());
+      String k = PddlNames.key(v.name());
       slots[i] = types.size();
       types.add(universe.objectsOf(v.type()));
       names.add(v.name());
@@ -48,7 +49,7 @@ final class Scope {
   }
 
   int slot(String variable) {
-    Integer slot = visible.get(Universe.key(variable));
+    Integer slot = visible.get(PddlNames.key(variable));
     if (slot == null) {
       throw new PlanningException("variable '" + variable + "' is not bound by a parameter or quantifier");
     }

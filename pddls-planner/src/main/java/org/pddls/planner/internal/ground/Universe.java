@@ -39,7 +39,7 @@ final class Universe {
     List<TypedName> all = new ArrayList<>(domain.constants());
     all.addAll(problem.objects());
     for (TypedName object : all) {
-      String k = key(object.name());
+      String k = PddlNames.key(object.name());
       if (!objectIds.containsKey(k)) {
         objectIds.put(k, objectNames.size());
         objectNames.add(object.name());
@@ -47,7 +47,7 @@ final class Universe {
       declared.computeIfAbsent(k, x -> new ArrayList<>()).add(object.type());
     }
     for (TypedName object : all) {
-      int id = objectIds.get(key(object.name()));
+      int id = objectIds.get(PddlNames.key(object.name()));
       Set<String> types = new LinkedHashSet<>();
       types.add(TypeHierarchy.OBJECT);
       if (object.type() != null) {
@@ -67,9 +67,6 @@ final class Universe {
     }
   }
 
-  static String key(String name) {
-    return PddlNames.key(name);
-  }
 
   int objectCount() {
     return objectNames.size();
@@ -80,7 +77,7 @@ final class Universe {
   }
 
   int object(String name) {
-    Integer id = objectIds.get(key(name));
+    Integer id = objectIds.get(PddlNames.key(name));
     if (id == null) {
       throw new PlanningException("undeclared object or constant '" + name + "'");
     }
@@ -95,7 +92,7 @@ final class Universe {
       return result;
     }
     for (String name : type.names()) {
-      String k = key(name);
+      String k = PddlNames.key(name);
       if (k.equals("object")) {
         result.set(0, objectNames.size());
       } else {
@@ -109,7 +106,7 @@ final class Universe {
   }
 
   int predicate(String name, int arity) {
-    String k = key(name);
+    String k = PddlNames.key(name);
     Integer id = predicateIds.get(k);
     if (id == null) {
       id = predicateNames.size();
@@ -133,7 +130,7 @@ final class Universe {
   }
 
   int function(String name) {
-    return functionIds.computeIfAbsent(key(name), k -> {
+    return functionIds.computeIfAbsent(PddlNames.key(name), k -> {
       functionNames.add(name);
       return functionNames.size() - 1;
     });
@@ -141,7 +138,7 @@ final class Universe {
 
   /** -1 when the function is not declared (e.g. total-cost of a domain that does not use it). */
   int findFunction(String name) {
-    return functionIds.getOrDefault(key(name), -1);
+    return functionIds.getOrDefault(PddlNames.key(name), -1);
   }
 
   String functionName(int id) {

@@ -9,6 +9,7 @@ import org.pddls.core.model.Formula;
 import org.pddls.core.model.Imply;
 import org.pddls.core.model.Not;
 import org.pddls.core.model.Or;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Quantified;
 import org.pddls.core.model.Term;
 import org.pddls.core.model.TypedName;
@@ -90,7 +91,7 @@ final class Quantification {
 
   private static int indexOf(List<TypedName> variables, String name) {
     for (int i = 0; i < variables.size(); i++) {
-      if (variables.get(i).name().equalsIgnoreCase(name)) {
+      if (PddlNames.same(variables.get(i).name(), name)) {
         return i;
       }
     }

@@ -74,11 +74,6 @@ public final class TypeHierarchy {
     return parents.containsKey(PddlNames.key(type));
   }
 
-  /** The parents written for a type (empty for {@code object}, an undeclared type, or none written). */
-  public Set<String> parents(String type) {
-    return parents.getOrDefault(PddlNames.key(type), Set.of());
-  }
-
   /** The strict ancestors, through every parent ({@code object} only where written). */
   public Set<String> ancestors(String type) {
     return ancestors.computeIfAbsent(PddlNames.key(type), k -> closure(k, parents));

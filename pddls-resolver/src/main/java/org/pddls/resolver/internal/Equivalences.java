@@ -29,14 +29,6 @@ public final class Equivalences {
     return this;
   }
 
-  /** Adds the equivalence links of {@code graph} whose subject is {@code iri}. */
-  public void addFrom(Graph graph, String iri) {
-    Node s = org.apache.jena.graph.NodeFactory.createURI(iri);
-    for (Node p : LINKS) {
-      graph.find(s, p, Node.ANY).forEachRemaining(this::add);
-    }
-  }
-
   private void add(Triple t) {
     if (t.getSubject().isURI() && t.getObject().isURI()) {
       union(t.getSubject().getURI(), t.getObject().getURI(), "owl:" + t.getPredicate().getLocalName());

@@ -68,10 +68,6 @@ final class Universe {
   }
 
 
-  int objectCount() {
-    return objectNames.size();
-  }
-
   String objectName(int id) {
     return objectNames.get(id);
   }

@@ -19,14 +19,7 @@ public record Context(List<ContextEntry> entries, SourceSpan span) {
         .toList();
   }
 
-  /** The same construct, wherever it was written: positions are not compared. */
-  @Override
-  public boolean equals(Object o) {
-    return Structural.equal(this, o);
-  }
-
-  @Override
-  public int hashCode() {
-    return Structural.hash(this);
-  }
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -14,14 +14,7 @@ public record DerivedPredicate(String predicate, List<TypedName> parameters, For
     return predicate;
   }
 
-  /** The same construct, wherever it was written: positions are not compared. */
-  @Override
-  public boolean equals(Object o) {
-    return Structural.equal(this, o);
-  }
-
-  @Override
-  public int hashCode() {
-    return Structural.hash(this);
-  }
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -8,14 +8,7 @@ public record ForallEffect(List<TypedName> variables, Effect effect, SourceSpan 
     variables = List.copyOf(variables);
   }
 
-  /** The same construct, wherever it was written: positions are not compared. */
-  @Override
-  public boolean equals(Object o) {
-    return Structural.equal(this, o);
-  }
-
-  @Override
-  public int hashCode() {
-    return Structural.hash(this);
-  }
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -20,14 +20,7 @@ public record FunctionDeclaration(String name, List<TypedName> parameters, Type 
     return type == null || (type instanceof Type.Primitive p && PddlNames.same(p.name(), "number"));
   }
 
-  /** The same construct, wherever it was written: positions are not compared. */
-  @Override
-  public boolean equals(Object o) {
-    return Structural.equal(this, o);
-  }
-
-  @Override
-  public int hashCode() {
-    return Structural.hash(this);
-  }
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -5,14 +5,7 @@ import java.math.BigDecimal;
 /** {@code (at time literal)}: a timed initial literal. */
 public record TimedLiteral(BigDecimal time, InitElement literal, SourceSpan span) implements InitElement {
 
-  /** The same construct, wherever it was written: positions are not compared. */
-  @Override
-  public boolean equals(Object o) {
-    return Structural.equal(this, o);
-  }
-
-  @Override
-  public int hashCode() {
-    return Structural.hash(this);
-  }
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

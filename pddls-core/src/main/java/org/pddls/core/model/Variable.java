@@ -6,14 +6,7 @@ public record Variable(String name, SourceSpan span) implements Term {
     return new Variable(name, SourceSpan.NONE);
   }
 
-  /** The same construct, wherever it was written: positions are not compared. */
-  @Override
-  public boolean equals(Object o) {
-    return Structural.equal(this, o);
-  }
-
-  @Override
-  public int hashCode() {
-    return Structural.hash(this);
-  }
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -67,4 +67,22 @@ class ValidateCommandTest {
     assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
     assertTrue(r.err().contains("no such file"), r::toString);
   }
+
+  /** What the parser and the planner take for a name, the validator takes too: one definition of a name. */
+  @Test
+  void thePlannersOwnPlanOverNamesBeyondAsciiIsValid() throws IOException {
+    Path d = Files.writeString(dir.resolve("café.pddl"), """
+        (define (domain café) (:requirements :strips)
+          (:predicates (servi ?x) (prêt ?x))
+          (:action servir :parameters (?x) :precondition (prêt ?x) :effect (servi ?x)))
+        """);
+    Path p = Files.writeString(dir.resolve("commande.pddl"),
+        "(define (problem commande) (:domain café) (:objects crème) (:init (prêt crème)) (:goal (servi crème)))");
+    CliRun planned = CliRun.run("plan", "--domain", d.toString(), "--problem", p.toString());
+    assertEquals(0, planned.exitCode(), planned::toString);
+    Path plan = Files.writeString(dir.resolve("plan.txt"), planned.out());
+    CliRun r = CliRun.run("validate", d.toString(), p.toString(), plan.toString());
+    assertEquals(0, r.exitCode(), r::toString);
+    assertEquals("plan valid (1 step, cost 1)\n", r.out());
+  }
 }

@@ -11,6 +11,7 @@ import org.pddls.core.model.FunctionTerm;
 import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.Term;
 import org.pddls.jena.json.JsonWriter;
+import org.pddls.jena.rdf.PddlVocabulary;
 import org.pddls.reasoning.pipeline.Provenance;
 
 /**
@@ -21,11 +22,6 @@ import org.pddls.reasoning.pipeline.Provenance;
  * over the same input give byte-identical files that diff well.
  */
 public final class ResolutionReport {
-
-  /** The vocabulary's IRIs, as in {@code ontologies/pddls.ttl}. */
-  public static final String PDDLS = "uri:pddls#";
-
-  public static final String PDDL = "uri:pddl#";
 
   private final Resolution resolution;
 
@@ -164,8 +160,8 @@ public final class ResolutionReport {
     private void context() {
       w.key("@context").beginObject();
       w.key("@version").value(1.1);
-      term("pddl", PDDL);
-      term("pddls", PDDLS);
+      term("pddl", PddlVocabulary.PDDL);
+      term("pddls", PddlVocabulary.PDDLS);
       term("xsd", "http://www.w3.org/2001/XMLSchema#");
       for (String kind : List.of("Resolution", "AddedFact", "FilledType", "Unification", "Asserted", "Inferred",
           "Established")) {

@@ -9,4 +9,8 @@ public record Action(
   public Action {
     parameters = List.copyOf(parameters);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

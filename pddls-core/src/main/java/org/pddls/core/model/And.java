@@ -7,4 +7,8 @@ public record And(List<Formula> operands, SourceSpan span) implements Formula {
   public And {
     operands = List.copyOf(operands);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -8,4 +8,8 @@ public record Arithmetic(String operator, List<NumericExpression> operands, Sour
   public Arithmetic {
     operands = List.copyOf(operands);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -17,4 +17,8 @@ public record Atom(String predicate, List<Term> arguments, SourceSpan span)
             .toList(),
         SourceSpan.NONE);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

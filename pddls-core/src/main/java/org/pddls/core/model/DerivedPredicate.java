@@ -13,4 +13,8 @@ public record DerivedPredicate(String predicate, List<TypedName> parameters, For
   public String name() {
     return predicate;
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -14,4 +14,8 @@ public record DurativeAction(
   public DurativeAction {
     parameters = List.copyOf(parameters);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

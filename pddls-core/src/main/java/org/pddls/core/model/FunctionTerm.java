@@ -8,4 +8,8 @@ public record FunctionTerm(String function, List<Term> arguments, SourceSpan spa
   public FunctionTerm {
     arguments = List.copyOf(arguments);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

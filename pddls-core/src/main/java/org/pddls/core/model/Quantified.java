@@ -8,4 +8,8 @@ public record Quantified(Quantifier quantifier, List<TypedName> variables, Formu
   public Quantified {
     variables = List.copyOf(variables);
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -19,4 +19,8 @@ public record SpecialValue(Kind kind, SourceSpan span) implements NumericExpress
       return keyword;
     }
   }
+
+  // The same construct wherever it was written: Structural leaves positions out.
+  @Override public boolean equals(Object o) { return Structural.equal(this, o); }
+  @Override public int hashCode() { return Structural.hash(this); }
 }

@@ -5,14 +5,15 @@ import java.util.BitSet;
 import java.util.HashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.FunctionDeclaration;
+import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.Type;
+import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 import org.pddls.planner.PlanningException;
 
@@ -33,18 +34,12 @@ final class Universe {
   private final Map<String, Integer> functionIds = new HashMap<>();
 
   Universe(Domain domain, Problem problem) {
-    Map<String, Set<String>> parents = new HashMap<>();
-    for (TypedName type : domain.types()) {
-      Set<String> ps = parents.computeIfAbsent(key(type.name()), k -> new LinkedHashSet<>());
-      if (type.type() != null) {
-        type.type().names().forEach(n -> ps.add(key(n)));
-      }
-    }
+    TypeHierarchy hierarchy = TypeHierarchy.of(domain);
     Map<String, List<Type>> declared = new HashMap<>();
     List<TypedName> all = new ArrayList<>(domain.constants());
     all.addAll(problem.objects());
     for (TypedName object : all) {
-      String k = key(object.name());
+      String k = PddlNames.key(object.name());
       if (!objectIds.containsKey(k)) {
         objectIds.put(k, objectNames.size());
         objectNames.add(object.name());
@@ -52,12 +47,12 @@ final class Universe {
       declared.computeIfAbsent(k, x -> new ArrayList<>()).add(object.type());
     }
     for (TypedName object : all) {
-      int id = objectIds.get(key(object.name()));
+      int id = objectIds.get(PddlNames.key(object.name()));
       Set<String> types = new LinkedHashSet<>();
-      types.add("object");
+      types.add(TypeHierarchy.OBJECT);
       if (object.type() != null) {
         for (String name : object.type().names()) {
-          addAncestors(key(name), parents, types);
+          types.addAll(hierarchy.selfAndAncestors(name));
         }
       }
       for (String t : types) {
@@ -72,29 +67,13 @@ final class Universe {
     }
   }
 
-  private static void addAncestors(String type, Map<String, Set<String>> parents, Set<String> out) {
-    if (!out.add(type)) {
-      return;
-    }
-    for (String parent : parents.getOrDefault(type, Set.of())) {
-      addAncestors(parent, parents, out);
-    }
-  }
-
-  static String key(String name) {
-    return name.toLowerCase(Locale.ROOT);
-  }
-
-  int objectCount() {
-    return objectNames.size();
-  }
 
   String objectName(int id) {
     return objectNames.get(id);
   }
 
   int object(String name) {
-    Integer id = objectIds.get(key(name));
+    Integer id = objectIds.get(PddlNames.key(name));
     if (id == null) {
       throw new PlanningException("undeclared object or constant '" + name + "'");
     }
@@ -109,7 +88,7 @@ final class Universe {
       return result;
     }
     for (String name : type.names()) {
-      String k = key(name);
+      String k = PddlNames.key(name);
       if (k.equals("object")) {
         result.set(0, objectNames.size());
       } else {
@@ -123,7 +102,7 @@ final class Universe {
   }
 
   int predicate(String name, int arity) {
-    String k = key(name);
+    String k = PddlNames.key(name);
     Integer id = predicateIds.get(k);
     if (id == null) {
       id = predicateNames.size();
@@ -147,7 +126,7 @@ final class Universe {
   }
 
   int function(String name) {
-    return functionIds.computeIfAbsent(key(name), k -> {
+    return functionIds.computeIfAbsent(PddlNames.key(name), k -> {
       functionNames.add(name);
       return functionNames.size() - 1;
     });
@@ -155,7 +134,7 @@ final class Universe {
 
   /** -1 when the function is not declared (e.g. total-cost of a domain that does not use it). */
   int findFunction(String name) {
-    return functionIds.getOrDefault(key(name), -1);
+    return functionIds.getOrDefault(PddlNames.key(name), -1);
   }
 
   String functionName(int id) {

@@ -56,8 +56,8 @@
     <!-- The shared scenarios in src/test (used by several modules) and the IPC corpus. -->
     <pddls.fixtures>${maven.multiModuleProjectDirectory}/src/test/resources</pddls.fixtures>
     <pddls.corpus>${maven.multiModuleProjectDirectory}/../shared/corpus</pddls.corpus>
-    <!-- The seed implementation's own inputs (demo2), compared against where present. -->
-    <pddls.seed>${maven.multiModuleProjectDirectory}/../shared/peer/ibm-pddls-demo2</pddls.seed>
+    <!-- IBM's implementation's own inputs (demo2), compared against where present. -->
+    <pddls.peer>${maven.multiModuleProjectDirectory}/../shared/peer/ibm-pddls-demo2</pddls.peer>
     <!-- Slow suites (JUnit tag "slow") run only with -Pslow. -->
     <pddls.excludedGroups>slow</pddls.excludedGroups>
     <pddls.target>target</pddls.target>
@@ -290,7 +290,7 @@
             <systemPropertyVariables>
               <pddls.fixtures>${pddls.fixtures}</pddls.fixtures>
               <pddls.corpus>${pddls.corpus}</pddls.corpus>
-              <pddls.seed>${pddls.seed}</pddls.seed>
+              <pddls.peer>${pddls.peer}</pddls.peer>
             </systemPropertyVariables>
             <excludedGroups>${pddls.excludedGroups}</excludedGroups>
             <trimStackTrace>true</trimStackTrace>
@@ -305,7 +305,7 @@
             <systemPropertyVariables>
               <pddls.fixtures>${pddls.fixtures}</pddls.fixtures>
               <pddls.corpus>${pddls.corpus}</pddls.corpus>
-              <pddls.seed>${pddls.seed}</pddls.seed>
+              <pddls.peer>${pddls.peer}</pddls.peer>
             </systemPropertyVariables>
             <excludedGroups>${pddls.excludedGroups}</excludedGroups>
             <trimStackTrace>true</trimStackTrace>

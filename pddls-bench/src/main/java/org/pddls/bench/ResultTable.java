@@ -8,7 +8,7 @@ import java.util.Optional;
 /**
  * Prints the outcomes as plain text: one row per case and contender, the speed-up against the reference
  * (PDDL4J) on the same case, and the linearity check on the generated problems (time per MB of the largest
- * against the smallest; linear parsing keeps the ratio near 1, the brief allows up to 2).
+ * against the smallest; linear parsing keeps the ratio near 1, a ratio up to 2 is the bound we hold it to).
  */
 public final class ResultTable {
 

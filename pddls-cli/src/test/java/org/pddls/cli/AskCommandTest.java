@@ -80,12 +80,12 @@ class AskCommandTest {
   }
 
   @Test
-  void seedDemo2EstablishesInsertableByItsSparqlRule() {
-    Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);
-    CliRun r = CliRun.run("ask", "--kb", Fixtures.SEED.resolve("hole_onto.ttl").toString(),
-        "--kb", Fixtures.SEED.resolve("objects.ttl").toString(),
-        "--domain", Fixtures.SEED.resolve("demo2_domain.pddls").toString(),
-        "--problem", Fixtures.SEED.resolve("demo2_problem.pddls").toString(),
+  void peerDemo2EstablishesInsertableByItsSparqlRule() {
+    Assumptions.assumeTrue(Files.isDirectory(Fixtures.PEER), "IBM's demo2 not found at " + Fixtures.PEER);
+    CliRun r = CliRun.run("ask", "--kb", Fixtures.PEER.resolve("hole_onto.ttl").toString(),
+        "--kb", Fixtures.PEER.resolve("objects.ttl").toString(),
+        "--domain", Fixtures.PEER.resolve("demo2_domain.pddls").toString(),
+        "--problem", Fixtures.PEER.resolve("demo2_problem.pddls").toString(),
         "(insertable CylindricalPillar_1 CylindricalHole_4)", "(insertable SquarePillar_3 SquareHole_6)");
     assertEquals(0, r.exitCode(), r::toString);
     List<String> lines = r.out().lines().toList();

@@ -8,8 +8,8 @@ import java.util.List;
 /** The shared scenarios of the top-level src/test/resources (surefire passes its folder as pddls.fixtures). */
 final class Fixtures {
 
-  /** The seed's implementation's own inputs (tests that need them skip where the folder is absent). */
-  static final Path SEED = Path.of(System.getProperty("pddls.seed", "../../shared/peer/ibm-pddls-demo2"));
+  /** IBM's implementation's own inputs (tests that need them skip where the folder is absent). */
+  static final Path PEER = Path.of(System.getProperty("pddls.peer", "../../shared/peer/ibm-pddls-demo2"));
 
   private Fixtures() {}
 
@@ -34,9 +34,9 @@ final class Fixtures {
           "--problem", Fixtures.path("two-vendors", "problem.pddls"),
           "--kb", ontology("two-vendors-alignment.ttl"));
       case "demo2" -> List.of(
-          "--domain", SEED.resolve("demo2_domain.pddls").toString(),
-          "--problem", SEED.resolve("demo2_problem.pddls").toString(),
-          "--kb", SEED.resolve("hole_onto.ttl").toString(), "--kb", SEED.resolve("objects.ttl").toString());
+          "--domain", PEER.resolve("demo2_domain.pddls").toString(),
+          "--problem", PEER.resolve("demo2_problem.pddls").toString(),
+          "--kb", PEER.resolve("hole_onto.ttl").toString(), "--kb", PEER.resolve("objects.ttl").toString());
       default -> throw new IllegalArgumentException(name);
     };
   }

@@ -90,7 +90,7 @@ class PlanCommandTest {
 
   @Test
   void theSeedsDemo2IsUnsolvableAndSaysWhichPillarIsStuck() {
-    Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);
+    Assumptions.assumeTrue(Files.isDirectory(Fixtures.PEER), "IBM's demo2 not found at " + Fixtures.PEER);
     CliRun r = plan("demo2");
     assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
     assertTrue(r.err().contains("no reachable action involves SquarePillar_3"), r::toString);

@@ -26,7 +26,7 @@ import org.pddls.jena.context.ContextResolver;
 
 /**
  * {@code pddls resolve} on the README's examples: the paper's pegs and holes, stacking, two vendors' domains
- * aligned by an ontology, the seed's demo2; the output passes {@code pddls check} (and VAL where installed);
+ * aligned by an ontology, IBM's demo2; the output passes {@code pddls check} (and VAL where installed);
  * bad input leaves no folder behind.
  */
 class ResolveCommandTest {
@@ -37,7 +37,7 @@ class ResolveCommandTest {
 
   private Resolved resolve(String name) throws IOException {
     if (name.equals("demo2")) {
-      Assumptions.assumeTrue(Files.isDirectory(Fixtures.SEED), "seed demo2 not found at " + Fixtures.SEED);
+      Assumptions.assumeTrue(Files.isDirectory(Fixtures.PEER), "IBM's demo2 not found at " + Fixtures.PEER);
     }
     Path out = dir.resolve(name);
     List<String> args = new ArrayList<>(List.of("resolve", "--out", out.toString()));
@@ -105,7 +105,7 @@ class ResolveCommandTest {
   }
 
   @Test
-  void seedDemo2AddsExactlyTheSeedsTwoFactsAndKeepsTheNumbers() throws IOException {
+  void peerDemo2AddsExactlyIbmsTwoFactsAndKeepsTheNumbers() throws IOException {
     Resolved r = resolve("demo2");
     assertEquals(List.of("(insertable CylindricalPillar_1 CylindricalHole_4)", "(insertable TriangularPillar_2 TriangularHole_5)"),
         addedFacts(r.problem()).stream().sorted().toList(), r.problem());

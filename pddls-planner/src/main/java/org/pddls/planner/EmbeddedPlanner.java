@@ -105,7 +105,7 @@ public final class EmbeddedPlanner implements Planner {
 
   /**
    * Objects no reachable action takes as an argument: when a goal is out of reach, these are usually why
-   * (the seed's demo2: no hole fits SquarePillar_3, so it can never be inserted).
+   * (IBM's demo2: no hole fits SquarePillar_3, so it can never be inserted).
    */
   private static String idleObjects(Problem problem, GroundTask task) {
     java.util.Set<String> used = new java.util.TreeSet<>(String.CASE_INSENSITIVE_ORDER);

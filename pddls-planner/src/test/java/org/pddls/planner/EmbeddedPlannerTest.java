@@ -52,7 +52,7 @@ class EmbeddedPlannerTest {
           :effect (and (not (available ?p)) (not (available ?h)) (increase (inserted) 1))))
       """;
 
-  /** As the seed's demo2 after resolution: the square pillar fits no hole, so three can never be inserted. */
+  /** As IBM's demo2 after resolution: the square pillar fits no hole, so three can never be inserted. */
   private static final String PEGS_STUCK = """
       (define (problem stuck) (:domain pegs)
         (:objects Round_1 Square_3 - pillar RoundHole_4 TriHole_6 - hole)

@@ -19,18 +19,18 @@ import org.pddls.core.write.PddlWriter;
 import org.pddls.core.write.WriterSettings;
 import org.pddls.reasoning.pipeline.Provenance;
 
-/** The paper's examples and the seed's own inputs, resolved end to end. */
+/** The paper's examples and IBM's demo2 inputs, resolved end to end. */
 class ExamplesTest {
 
-  private static final Path SEED = Path.of("/work/shared/peer/ibm-pddls-demo2");
+  private static final Path PEER = Path.of(System.getProperty("pddls.peer", "../../shared/peer/ibm-pddls-demo2"));
 
   @Test
-  void seedDemo2AddsExactlyTheSeedsTwoFactsWarnsAndKeepsTheNumericParts() throws Exception {
-    Assumptions.assumeTrue(Files.isDirectory(SEED), "the seed's inputs are absent: " + SEED);
-    Domain domain = Inputs.domain(SEED.resolve("demo2_domain.pddls"));
-    Problem problem = Inputs.problem(SEED.resolve("demo2_problem.pddls"));
+  void peerDemo2AddsExactlyIbmsTwoFactsWarnsAndKeepsTheNumericParts() throws Exception {
+    Assumptions.assumeTrue(Files.isDirectory(PEER), "IBM's demo2 inputs are absent: " + PEER);
+    Domain domain = Inputs.domain(PEER.resolve("demo2_domain.pddls"));
+    Problem problem = Inputs.problem(PEER.resolve("demo2_problem.pddls"));
     List<Diagnostic> seen = new ArrayList<>();
-    Resolution r = Inputs.resolver(Inputs.kb(SEED.resolve("hole_onto.ttl"), SEED.resolve("objects.ttl")))
+    Resolution r = Inputs.resolver(Inputs.kb(PEER.resolve("hole_onto.ttl"), PEER.resolve("objects.ttl")))
         .resolve(List.of(domain), problem, seen::add);
 
     assertEquals(List.of("(insertable CylindricalPillar_1 CylindricalHole_4)",

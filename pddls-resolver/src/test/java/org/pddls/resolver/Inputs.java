@@ -21,7 +21,7 @@ import org.pddls.core.write.WriterSettings;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
 
-/** Test inputs: files of the repository and the seed, inline PDDLS and Turtle; the output's check. */
+/** Test inputs: files of the repository and IBM's implementation, inline PDDLS and Turtle; the output's check. */
 public final class Inputs {
   private Inputs() {}
 

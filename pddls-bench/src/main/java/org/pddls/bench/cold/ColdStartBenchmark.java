@@ -81,7 +81,7 @@ public final class ColdStartBenchmark {
       contenders.add(new Contender("IBM pddlsc", List.of(ibm.toString()), Map.of(), true));
     }
 
-    Path demo = root.resolve(System.getProperty("pddls.seed", "../shared/peer/ibm-pddls-demo2")).normalize();
+    Path demo = root.resolve(System.getProperty("pddls.peer", "../shared/peer/ibm-pddls-demo2")).normalize();
     Path scenarios = root.resolve("src/test/resources/scenarios");
     Path ontologies = root.resolve("ontologies/examples");
     List<ColdCase> cases = new ArrayList<>();

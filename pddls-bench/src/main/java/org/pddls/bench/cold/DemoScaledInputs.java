@@ -13,7 +13,7 @@ import org.pddls.bench.generate.PegsAndHolesGenerator;
 /**
  * IBM's demo2 scaled to N pillars and N holes, in demo2's own form so that IBM's {@code pddlsc} reads it too:
  * demo2's domain, a problem like demo2's (every pillar {@code available}, every hole {@code clear}, the two
- * counters) and the knowledge of {@link PegsAndHolesGenerator} (the seed's T-box and SPARQL rule, the objects'
+ * counters) and the knowledge of {@link PegsAndHolesGenerator} (IBM's T-box and SPARQL rule, the objects'
  * shapes and sizes) as N-Triples.
  */
 final class DemoScaledInputs {

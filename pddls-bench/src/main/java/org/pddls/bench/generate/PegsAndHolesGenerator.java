@@ -15,8 +15,8 @@ import org.apache.jena.vocabulary.RDF;
 
 /**
  * The scaled pegs-and-holes scenario: N pillars and N holes, each of one of three section shapes (circle,
- * square, equilateral triangle) and of a size 1–9, drawn from a seeded random generator, over the seed's
- * T-box (section shapes stated on the classes) with the seed's SPARQL rule, a SHACL-AF variant of it, and a
+ * square, equilateral triangle) and of a size 1–9, drawn from a seeded random generator, over IBM's
+ * T-box (section shapes stated on the classes) with IBM's SPARQL rule, a SHACL-AF variant of it, and a
  * pair shape. The object IRIs are sequential ({@code uri:cril/scaled/Pillar_1, ...}). Deterministic for a
  * seed; {@link #expectedInsertable()} counts the facts independently, in plain Java.
  */
@@ -114,7 +114,7 @@ public final class PegsAndHolesGenerator {
                    [ sh:prefix "rdfs" ; sh:namespace "http://www.w3.org/2000/01/rdf-schema#"^^xsd:anyURI ] .
       """;
 
-  /** The seed's rule, as hole_onto.ttl writes it. */
+  /** IBM's rule, as hole_onto.ttl writes it. */
   private static final String SPARQL_RULE = """
       a:insertable pddls:establishedWith \"\"\"PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>
         PREFIX cril_shapes: <uri:cril/shapes#>

@@ -29,7 +29,7 @@ import org.pddls.planner.UnsupportedFeatureException;
 import org.pddls.planner.external.FastDownwardPlanner;
 
 /**
- * Issue 6, "Performance": our embedded planner (in this JVM, warmed up) against Fast Downward lama-first (a
+ * Our embedded planner (in this JVM, warmed up) against Fast Downward lama-first (a
  * process per problem) on the classical part of the IPC corpus, both with the same time limit; every plan
  * is judged by VAL. Prints a row per problem as it finishes, then the summary; exits 1 when any plan is
  * invalid. Options: {@link PlannerOptions}.

@@ -5,7 +5,7 @@ import java.util.OptionalDouble;
 import org.pddls.bench.Samples;
 
 /**
- * The figures issue 6 asks for, computed from the rows: coverage of both planners, the time and plan-length
+ * The planner's figures, computed from the rows: coverage of both planners, the time and plan-length
  * ratios over the problems both solved, invalid plans, and the problems only one of them solved.
  *
  * @param coverageRatio our coverage over Fast Downward's (empty when Fast Downward solved nothing)
@@ -19,7 +19,7 @@ record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble
     OptionalDouble medianLengthRatio, int oursInvalid, int fdInvalid, List<String> onlyOurs,
     List<String> onlyFd, List<String> unchecked) {
 
-  /** Issue 6's targets: coverage at least 90 % of Fast Downward's, median time at most 3x, no invalid plan. */
+  /** The targets: coverage at least 90 % of Fast Downward's, median time at most 3x, no invalid plan. */
   static final double COVERAGE_TARGET = 0.90;
   static final double TIME_RATIO_TARGET = 3.0;
 

@@ -5,7 +5,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.OptionalDouble;
 
-/** Prints the rows as they come and the summary with the targets beside the figures. */
+/** Prints the rows as they come and the summary with the targets beside the figures. */
 final class PlannerTable {
 
   private static final String ROW = "%-58s | %-11s %9s %6s %8s %-3s %-3s | %-11s %9s %6s %8s %-3s | %7s%n";

@@ -16,7 +16,7 @@ import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
 /**
- * The seed's {@code insertable} rule evaluated by hand, with neither Jena nor SPARQL: the expected facts of
+ * IBM's {@code insertable} rule evaluated by hand, with neither Jena nor SPARQL: the expected facts of
  * a scaled pegs-and-holes knowledge file, read as plain N-Triples lines. The rule's meaning: a pillar and a
  * hole are insertable when their classes (subclasses of {@code Pillar} and {@code Hole}) state the same
  * section shape and the hole's size is at least the pillar's. Subclass chains are followed, so a deeper

@@ -9,7 +9,7 @@ import java.util.Locale;
 import org.pddls.bench.Harness;
 
 /**
- * Resolve benchmark (issue 5, "Performance"): the scaled pegs and holes for each N and the paper's examples,
+ * Resolve benchmark: the scaled pegs and holes for each N and the paper's examples,
  * each resolved
  * <ul>
  *   <li>cold: {@code java -jar pddls-cli.jar resolve ... --out DIR} in a fresh JVM per run (and through the

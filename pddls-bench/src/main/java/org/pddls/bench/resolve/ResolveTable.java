@@ -10,25 +10,25 @@ import org.pddls.bench.Cells;
  * Prints the resolve benchmark as plain text: per case the cold wall time of {@code java -jar} (median of
  * the runs, and the range), the peak RSS (median), the cold wall time through the {@code pddls} launcher
  * (AppCDS, median), the warm library's prepare time and resolve p50/p95 (and how many samples),
- * the facts added and expected, and the seed implementation's time for the same N where the issue gives one.
+ * the facts added and expected, and IBM's implementation's time for the same N where it was measured.
  */
 final class ResolveTable {
 
   private static final String ROW = "%-16s %11s %18s %7s %12s %11s %11s %11s %4s %10s %10s %-4s %7s %7s%n";
-  /** The seed's implementation on a 2-core machine (issue 5): N -> seconds. */
-  static final Map<Integer, Double> SEED_SECONDS = Map.of(10, 1.0, 100, 1.75, 300, 7.2, 1000, 67.5);
+  /** IBM's implementation on a 2-core machine (measured on IBM's tool): N -> seconds. */
+  static final Map<Integer, Double> IBM_SECONDS = Map.of(10, 1.0, 100, 1.75, 300, 7.2, 1000, 67.5);
 
   private ResolveTable() {}
 
   static void print(List<ResolveRow> rows, PrintStream out) {
     out.printf(Locale.ROOT, ROW, "case", "cold wall s", "(min-max, runs)", "RSS MB", "launcher s", "prepare ms", "warm p50 ms",
-        "warm p95 ms", "n", "facts", "expected", "OK", "seed s", "x seed");
+        "warm p95 ms", "n", "facts", "expected", "OK", "IBM s", "x IBM");
     for (ResolveRow r : rows) {
       if (r.cold() == null && r.warm() == null) {
         out.printf(Locale.ROOT, "%-16s n/a: %s%n", r.input().name(), r.failure());
         continue;
       }
-      Double seed = SEED_SECONDS.get(r.input().size());
+      Double seed = IBM_SECONDS.get(r.input().size());
       out.printf(Locale.ROOT, ROW, r.input().name(),
           r.cold() == null ? "-" : seconds(r.cold().median()),
           r.cold() == null ? "-" : "(" + seconds(r.cold().min()) + "-" + seconds(r.cold().max()) + ", "

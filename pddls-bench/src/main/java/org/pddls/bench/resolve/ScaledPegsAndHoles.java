@@ -14,7 +14,7 @@ import org.pddls.bench.generate.PegsAndHolesGenerator;
 
 /**
  * Writes the scaled pegs-and-holes inputs of size N as files: the knowledge ({@link PegsAndHolesGenerator}
- * with the seed's SPARQL rule, as N-Triples) and a PDDLS problem listing every pillar and hole, bound to its
+ * with IBM's SPARQL rule, as N-Triples) and a PDDLS problem listing every pillar and hole, bound to its
  * IRI, all {@code available}; the domain is the paper's (scenario pegs-and-holes). The expected facts come
  * from {@link InsertablePairs} over the written file, and must agree with the generator's own count.
  */
@@ -41,7 +41,7 @@ public final class ScaledPegsAndHoles {
           + expected.size() + " pairs from the knowledge file, " + g.expectedInsertable() + " from the generator");
     }
     return new ResolveCase("scaled N=" + n, n, List.of(domain), problem, List.of(kb), expected,
-        "seed's rule evaluated in plain Java over " + kb.getFileName() + " (= generator's count)");
+        "IBM's rule evaluated in plain Java over " + kb.getFileName() + " (= generator's count)");
   }
 
   private static String problemText(PegsAndHolesGenerator g) {

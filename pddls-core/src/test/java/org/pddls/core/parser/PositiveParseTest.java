@@ -297,11 +297,11 @@ class PositiveParseTest {
   }
 
   @Test
-  void seedExamplesParse() throws Exception {
-    java.nio.file.Path seed = java.nio.file.Path.of(System.getProperty("pddls.corpus", "/nonexistent"), "..", "peer", "ibm-pddls-demo2");
-    org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isDirectory(seed), "seed examples absent: " + seed);
-    Domain d = parser.parseDomain(seed.resolve("demo2_domain.pddls"), x -> {});
-    Problem p = parser.parseProblem(seed.resolve("demo2_problem.pddls"), x -> {});
+  void peerExamplesParse() throws Exception {
+    java.nio.file.Path peer = java.nio.file.Path.of(System.getProperty("pddls.corpus", "/nonexistent"), "..", "peer", "ibm-pddls-demo2");
+    org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.isDirectory(peer), "IBM's demo2 inputs absent: " + peer);
+    Domain d = parser.parseDomain(peer.resolve("demo2_domain.pddls"), x -> {});
+    Problem p = parser.parseProblem(peer.resolve("demo2_problem.pddls"), x -> {});
     assertEquals("pick-n-insert", d.actions().get(0).name());
     assertEquals(IriRef.bare("uri:cril/action/clear"), d.context().termMappings().get(0).iri());
     assertEquals("planners-demo2", p.domain());

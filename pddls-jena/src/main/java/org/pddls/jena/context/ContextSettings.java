@@ -32,7 +32,7 @@ public record ContextSettings(
     Set<String> knownSchemes,
     SSLContext sslContext) {
 
-  /** Schemes of absolute IRIs seen in practice; {@code uri} is the seed's. */
+  /** Schemes of absolute IRIs seen in practice; {@code uri} is IBM's. */
   public static final Set<String> DEFAULT_SCHEMES =
       Set.of(
           "http", "https", "urn", "uri", "file", "mailto", "tag", "data", "info", "ftp", "ws", "wss",

@@ -19,7 +19,7 @@ class ContextResolverTest {
   private final List<Diagnostic> seen = new ArrayList<>();
 
   @Test
-  void seedStyleTermsBindPredicatesActionsAndObjects() {
+  void ibmStyleTermsBindPredicatesActionsAndObjects() {
     Domain d =
         Fixtures.demoDomain(
             Fixtures.context(

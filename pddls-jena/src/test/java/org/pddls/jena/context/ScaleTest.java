@@ -17,7 +17,7 @@ import org.pddls.core.model.TermMapping;
 import org.pddls.core.model.TypedName;
 
 /**
- * Objects by the hundred thousand, bound the seed's way (one term each) and by a prefix: prints the time
+ * Objects by the hundred thousand, bound IBM's way (one term each) and by a prefix: prints the time
  * per size so that a reader sees it grows about linearly. No timing assertion (see pddls-bench).
  */
 @Tag("slow")

@@ -15,7 +15,7 @@ import org.pddls.core.parser.PddlParser;
 
 /**
  * The inputs every round trip is tested on: each domain and problem file of the IPC corpus's MANIFEST.tsv
- * (system property {@code pddls.corpus}), the seed's files in {@code ../peer/ibm-pddls-demo2} beside the
+ * (system property {@code pddls.corpus}), IBM's files in {@code ../peer/ibm-pddls-demo2} beside the
  * corpus, and the shared scenarios (system property {@code pddls.fixtures}). Absent sources give nothing;
  * tests say so.
  */
@@ -64,7 +64,7 @@ public final class Examples {
     return new ArrayList<>(files);
   }
 
-  /** The seed's inputs and the shared scenarios. */
+  /** IBM's inputs and the shared scenarios. */
   public static List<Path> exampleFiles() {
     List<Path> out = new ArrayList<>();
     if (corpus() != null) {

@@ -24,12 +24,12 @@ import org.pddls.planner.PlanningResult.NoPlanReason;
 import org.pddls.planner.PlanningResult;
 
 /**
- * The real ENHSP (pip install up-enhsp, or PDDLS_ENHSP) on the seed's numeric demo2, parsed as PDDLS
+ * The real ENHSP (pip install up-enhsp, or PDDLS_ENHSP) on IBM's numeric demo2, parsed as PDDLS
  * (its {@code :context} is dropped when written as plain PDDL); skipped when absent.
  */
 class EnhspIntegrationTest {
 
-  /** The seed's inputs sit beside the corpus: {@code ../shared/peer/ibm-pddls-demo2}. */
+  /** IBM's inputs sit beside the corpus: {@code ../shared/peer/ibm-pddls-demo2}. */
   private static final Path DEMO2 = Path.of(System.getProperty("pddls.corpus", "../shared/corpus"))
       .resolveSibling("peer").resolve("ibm-pddls-demo2");
   private static EnhspPlanner installed;
@@ -47,7 +47,7 @@ class EnhspIntegrationTest {
   }
 
   private static Domain demo2Domain() {
-    assumeTrue(Files.isRegularFile(DEMO2.resolve("demo2_domain.pddls")), "the seed's demo2 is not at " + DEMO2);
+    assumeTrue(Files.isRegularFile(DEMO2.resolve("demo2_domain.pddls")), "IBM's demo2 is not at " + DEMO2);
     return Tasks.domain(DEMO2.resolve("demo2_domain.pddls"));
   }
 

@@ -24,13 +24,13 @@ import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.PddlParser;
 
 /**
- * The seed's demo2 (PDDLS with {@code :context}; {@code increase} and a numeric goal) as a numeric case:
+ * IBM's demo2 (PDDLS with {@code :context}; {@code increase} and a numeric goal) as a numeric case:
  * as given it has no {@code insertable} facts (the resolver adds them); with the five the comments list,
  * SquarePillar_3 fits only CylindricalHole_4, which CylindricalPillar_1 needs too, so at most two pillars
  * go in and the goal (three) is unmet; asked for two, the plan is valid.
  */
 class Demo2ValidationTest {
-  private static final Path DEMO2 = Path.of(System.getProperty("pddls.seed", "../../shared/peer/ibm-pddls-demo2"));
+  private static final Path DEMO2 = Path.of(System.getProperty("pddls.peer", "../../shared/peer/ibm-pddls-demo2"));
   private static Domain domain;
   private static Problem asGiven;
   private static Problem resolved;
@@ -39,7 +39,7 @@ class Demo2ValidationTest {
   @BeforeAll
   static void parse() {
     Path domainFile = DEMO2.resolve("demo2_domain.pddls");
-    assumeTrue(Files.isRegularFile(domainFile), "the seed's demo2 is absent (" + DEMO2 + ")");
+    assumeTrue(Files.isRegularFile(domainFile), "IBM's demo2 is absent (" + DEMO2 + ")");
     PddlParser parser = PddlParser.create();
     DiagnosticCollector diagnostics = new DiagnosticCollector(ErrorHandler.silent());
     domain = parser.parseDomain(domainFile, diagnostics);

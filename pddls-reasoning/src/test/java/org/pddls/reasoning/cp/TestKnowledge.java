@@ -14,7 +14,7 @@ public final class TestKnowledge {
 
   public static final String SHAPES = "uri:cril/shapes#";
   public static final String INSERTABLE = "uri:cril/action/insertable";
-  public static final Path SEED = Path.of("/work/shared/peer/ibm-pddls-demo2");
+  public static final Path PEER = Path.of(System.getProperty("pddls.peer", "../../shared/peer/ibm-pddls-demo2"));
 
   private TestKnowledge() {}
 
@@ -33,9 +33,9 @@ public final class TestKnowledge {
     return Path.of("src/test/resources").resolve(name).toAbsolutePath();
   }
 
-  public static Path seed(String name) {
-    Path p = SEED.resolve(name);
-    Assumptions.assumeTrue(Files.isReadable(p), "the seed's demo2 data is absent: " + p);
+  public static Path peer(String name) {
+    Path p = PEER.resolve(name);
+    Assumptions.assumeTrue(Files.isReadable(p), "IBM's demo2 data is absent: " + p);
     return p;
   }
 

@@ -44,7 +44,7 @@ class AboxFactsTest {
 
   @Test
   void factsTypedByAPunnedClassEntailWhatTheParsedOnesDo() throws IOException {
-    // The seed's ontology types its classes owl:Thing too (shapes:Hole rdf:type owl:Thing): a class that is
+    // IBM's ontology types its classes owl:Thing too (shapes:Hole rdf:type owl:Thing): a class that is
     // also an individual must still give class assertions, the same as the OWL API's parser gives.
     String punned = Files.readString(Stacking.ontology())
         + "\n<" + Stacking.ST + "Pyramid> a <" + OWL.Thing.getURI() + "> .\n";

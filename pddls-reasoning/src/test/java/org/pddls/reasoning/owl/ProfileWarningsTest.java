@@ -23,7 +23,7 @@ class ProfileWarningsTest {
   @Test
   void rdfsStyleKnowledgeOfIbmsDemoGivesNoWarning() {
     KnowledgeBase kb = KnowledgeBase.builder()
-        .add(TestKnowledge.seed("hole_onto.ttl")).add(TestKnowledge.seed("objects.ttl"))
+        .add(TestKnowledge.peer("hole_onto.ttl")).add(TestKnowledge.peer("objects.ttl"))
         .build(org.pddls.core.diag.ErrorHandler.silent());
     assertEquals(List.of(), warnings(kb));
   }

@@ -31,10 +31,10 @@ final class OwlApiFixtures {
   }
 
   /** A file of IBM's demo2; the test is skipped, saying why, when the folder is absent. */
-  static Path seed(String name) {
-    String dir = System.getProperty("pddls.seed", "../../shared/peer/ibm-pddls-demo2");
+  static Path peer(String name) {
+    String dir = System.getProperty("pddls.peer", "../../shared/peer/ibm-pddls-demo2");
     Path p = Path.of(dir).resolve(name).toAbsolutePath().normalize();
-    Assumptions.assumeTrue(Files.isReadable(p), "IBM's demo2 files are absent (system property pddls.seed): " + p);
+    Assumptions.assumeTrue(Files.isReadable(p), "IBM's demo2 files are absent (system property pddls.peer): " + p);
     return p;
   }
 

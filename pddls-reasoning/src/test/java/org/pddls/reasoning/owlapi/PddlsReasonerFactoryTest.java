@@ -9,7 +9,7 @@ import static org.pddls.reasoning.owlapi.OwlApiFixtures.INSERTABLE;
 import static org.pddls.reasoning.owlapi.OwlApiFixtures.demo2;
 import static org.pddls.reasoning.owlapi.OwlApiFixtures.example;
 import static org.pddls.reasoning.owlapi.OwlApiFixtures.load;
-import static org.pddls.reasoning.owlapi.OwlApiFixtures.seed;
+import static org.pddls.reasoning.owlapi.OwlApiFixtures.peer;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -169,9 +169,9 @@ class PddlsReasonerFactoryTest {
 
   @Test
   void ibmDemo2AsTheOwlApiParsesIt() {
-    OWLOntology demo2 = load(seed("hole_onto.ttl"), seed("objects.ttl"));
+    OWLOntology demo2 = load(peer("hole_onto.ttl"), peer("objects.ttl"));
     assertFalse(demo2.containsObjectPropertyInSignature(INSERTABLE.getIRI()),
-        "the seed does not declare insertable an object property");
+        "IBM's example does not declare insertable an object property");
     OWLReasoner reasoner = new PddlsReasonerFactory().createReasoner(demo2);
     Set<OWLNamedIndividual> values = values(reasoner, PILLAR_1, INSERTABLE);
     assertEquals(Set.of(HOLE_4), values);

@@ -10,7 +10,7 @@ import org.pddls.core.model.PddlNames;
  * The output domain's requirements: the union of the merged domains' (lower case, first-seen order) without
  * {@code :semantics}, plus {@code :typing} when types are declared and no requirement implies it, so that a
  * merge of a typed and an untyped vendor domain stays valid, and {@code :numeric-fluents} /
- * {@code :object-fluents} when functions are declared without them (the seed's demo2 uses numeric fluents
+ * {@code :object-fluents} when functions are declared without them (IBM's demo2 uses numeric fluents
  * under {@code :strips :adl :typing}; strict checkers and planners want them declared).
  */
 final class Requirements {

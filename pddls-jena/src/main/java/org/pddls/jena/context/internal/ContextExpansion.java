@@ -84,7 +84,7 @@ public final class ContextExpansion {
       probes.computeIfAbsent(n.key().kind().rule(), r -> new ArrayList<>()).add(probe);
     }
     // A defined term expands the same under every rule (term lookup comes first), so a term that is also
-    // a name is not probed twice: half the work when a context maps every object, as the seed's do.
+    // a name is not probed twice: half the work when a context maps every object, as IBM's do.
     Map<String, Rule> termProbe = new HashMap<>();
     probeOf.forEach((key, probe) -> termProbe.putIfAbsent(probe, key.kind().rule()));
     for (String term : mappings.keySet()) {

@@ -10,7 +10,7 @@ import org.pddls.planner.internal.task.NumericExpr;
 /**
  * Exact relaxed reachability over the ground actions (delete effects and negative conditions ignored).
  * A numeric condition counts as reachable once it holds initially or once a reachable effect changes one
- * of the variables it reads (optimistic, as the brief asks); a condition over variables nothing changes
+ * of the variables it reads (optimistic: a relaxation must not lose a reachable atom); a condition over variables nothing changes
  * is decided by the initial values. Counter-based, linear in the size of the task.
  */
 final class GroundExploration {

@@ -17,13 +17,13 @@ import org.pddls.core.model.Problem;
 import org.pddls.planner.internal.task.GroundTask;
 
 /**
- * The seed's demo2: {@code increase} and a numeric goal (as many pillars inserted as there are to insert).
+ * IBM's demo2: {@code increase} and a numeric goal (as many pillars inserted as there are to insert).
  * With its own data no {@code insertable} fact holds, so the goal is relaxed-unreachable; with the
  * resolver's facts (every pillar fits some hole, SquarePillar_3 not SquareHole_6) it is not.
  */
 class Demo2GroundingTest {
 
-  static final Path DEMO2 = Path.of(System.getProperty("pddls.seed", "../../shared/peer/ibm-pddls-demo2"));
+  static final Path DEMO2 = Path.of(System.getProperty("pddls.peer", "../../shared/peer/ibm-pddls-demo2"));
   static final String GOAL = "(= (number-of-pillars-inserted) (number-of-pillars-to-insert))";
 
   Domain domain;
@@ -32,7 +32,7 @@ class Demo2GroundingTest {
   @BeforeEach
   void parse() {
     Path d = DEMO2.resolve("demo2_domain.pddls");
-    Assumptions.assumeTrue(Files.isRegularFile(d), "the seed's demo2 is not at " + DEMO2 + "; skipping");
+    Assumptions.assumeTrue(Files.isRegularFile(d), "IBM's demo2 is not at " + DEMO2 + "; skipping");
     domain = Pddl.domain(d);
     problem = Pddl.problem(DEMO2.resolve("demo2_problem.pddls"));
   }

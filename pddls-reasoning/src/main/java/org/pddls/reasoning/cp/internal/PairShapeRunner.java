@@ -25,7 +25,7 @@ import org.topbraid.shacl.validation.ValidationResult;
 import org.topbraid.shacl.validation.ValidationUtil;
 
 /**
- * The seed's pair-shape style: each candidate argument tuple is reified as a node {@code _:t a
+ * IBM's pair-shape style: each candidate argument tuple is reified as a node {@code _:t a
  * pddl:parameters; pddl:param1 a1; pddl:param2 a2 ...} and validated against the shape with TopBraid; the
  * fact holds when the node conforms.
  *

@@ -21,11 +21,11 @@ import org.apache.jena.sparql.util.Context;
 
 /**
  * ARQ's standard optimizer for rule queries, with two changes that keep every answer and cut the time of
- * rules like the seed's {@code insertable} query (at the scaled pegs and holes, N = 1000):
+ * rules like IBM's {@code insertable} query (at the scaled pegs and holes, N = 1000):
  * <ul>
  *   <li>Basic graph patterns are put in ARQ's own fixed-weight order (the order its stage generator applies at
  *       execution) <em>before</em> filters are placed. ARQ places a filter right after the triple that binds
- *       its last variable, in the order written, which splits the pattern there: the seed's query binds both
+ *       its last variable, in the order written, which splits the pattern there: IBM's query binds both
  *       sizes before joining the holes' section shape, so {@code FILTER (?hole_size >= ?pillar_size)} ran on
  *       every pillar × hole pair (10⁶) and the shape join came after. In join order the shape comes first and
  *       the filter sees the 3·10⁵ same-shape pairs. A pattern's order never changes its solutions (only their

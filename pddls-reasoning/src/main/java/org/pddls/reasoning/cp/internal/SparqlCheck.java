@@ -47,7 +47,7 @@ final class SparqlCheck {
 
   private static final int REMEMBERED = 64;
   // The outcomes of the last texts checked: a warm resolver evaluates the same rules on every call, and
-  // parsing, compiling and walking the seed's query was a sixth of a warm resolution of the paper's pegs and
+  // parsing, compiling and walking IBM's query was a sixth of a warm resolution of the paper's pegs and
   // holes. A pure function of (text, rule name), so answers from memory are the answers.
   private static final Map<List<String>, Outcome> RECENT = new LinkedHashMap<>(128, 0.75f, true) {
     @Override

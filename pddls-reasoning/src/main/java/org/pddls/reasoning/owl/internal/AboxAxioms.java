@@ -101,7 +101,7 @@ final class AboxAxioms {
         df.getOWLNamedIndividual(IRI.create(s.getURI())), df.getOWLNamedIndividual(IRI.create(o.getURI())));
   }
 
-  // Punning (OWL 2 DL lets one IRI name a class and an individual, as the seed's ontology does with
+  // Punning (OWL 2 DL lets one IRI name a class and an individual, as IBM's ontology does with
   // shapes:Hole, a class typed owl:Thing) does not make these forms ambiguous; only a second kind of the same
   // role would (a property both object and data property, a class also a datatype).
   private boolean individualOrUnknown(String iri) {

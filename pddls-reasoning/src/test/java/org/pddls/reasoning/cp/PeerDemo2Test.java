@@ -11,12 +11,12 @@ import org.junit.jupiter.api.Test;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 
-/** The seed's demo2 knowledge, unchanged: its SPARQL rule, and its rule naming a misspelt shape. */
-class SeedDemo2Test {
+/** IBM's demo2 knowledge, unchanged: its SPARQL rule, and its rule naming a misspelt shape. */
+class PeerDemo2Test {
 
   @Test
-  void establishesExactlyTheSeedsTwoFactsAndWarnsAboutTheMisspeltShape() {
-    Graph data = TestKnowledge.load(TestKnowledge.seed("hole_onto.ttl"), TestKnowledge.seed("objects.ttl"));
+  void establishesExactlyIbmsTwoFactsAndWarnsAboutTheMisspeltShape() {
+    Graph data = TestKnowledge.load(TestKnowledge.peer("hole_onto.ttl"), TestKnowledge.peer("objects.ttl"));
     List<Diagnostic> seen = new java.util.ArrayList<>();
     CpResult result = ConditionalPredicates.create()
         .evaluate(data, List.of(PredicateSignature.of(TestKnowledge.INSERTABLE, 2)), seen::add);
@@ -35,7 +35,7 @@ class SeedDemo2Test {
 
   @Test
   void sameFactsOverOwlInferredTriples() {
-    Graph data = TestKnowledge.load(TestKnowledge.seed("hole_onto.ttl"), TestKnowledge.seed("objects.ttl"));
+    Graph data = TestKnowledge.load(TestKnowledge.peer("hole_onto.ttl"), TestKnowledge.peer("objects.ttl"));
     Graph all = org.pddls.reasoning.pipeline.internal.Materializers.jenaOwlMicro().infer(data);
     org.apache.jena.graph.GraphUtil.addInto(all, data);
     CpResult result = ConditionalPredicates.create()

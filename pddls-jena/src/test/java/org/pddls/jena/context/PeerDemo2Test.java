@@ -15,8 +15,8 @@ import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
 import org.pddls.core.parser.PddlParser;
 
-/** The seed implementation's demo2 inputs, parsed and resolved unchanged. */
-class SeedDemo2Test {
+/** IBM's implementation's demo2 inputs, parsed and resolved unchanged. */
+class PeerDemo2Test {
 
   private static final Path DEMO2 = Path.of(System.getProperty("pddls.corpus", "../shared/corpus"))
       .resolveSibling("peer").resolve("ibm-pddls-demo2");
@@ -26,7 +26,7 @@ class SeedDemo2Test {
     Path domainFile = DEMO2.resolve("demo2_domain.pddls");
     Path problemFile = DEMO2.resolve("demo2_problem.pddls");
     Assumptions.assumeTrue(
-        Files.isReadable(domainFile) && Files.isReadable(problemFile), "seed demo2 files absent: " + DEMO2);
+        Files.isReadable(domainFile) && Files.isReadable(problemFile), "IBM's demo2 files absent: " + DEMO2);
     List<Diagnostic> seen = new ArrayList<>();
     PddlParser parser = PddlParser.create();
     Domain domain = parser.parseDomain(domainFile, seen::add);

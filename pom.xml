@@ -164,6 +164,11 @@
         <groupId>net.sourceforge.owlapi</groupId>
         <artifactId>owlapi-apibinding</artifactId>
         <version>${owlapi.version}</version>
+        <exclusions>
+          <!-- The RDF4J (Rio) parsers bring jsonld-java and its Apache httpclient (clashing versions, and a
+               JSON-LD loader that fetches): the OWL API's own parsers cover every format read here. -->
+          <exclusion><groupId>net.sourceforge.owlapi</groupId><artifactId>owlapi-rio</artifactId></exclusion>
+        </exclusions>
       </dependency>
       <dependency>
         <groupId>net.sourceforge.owlapi</groupId>

@@ -41,7 +41,6 @@ import org.pddls.reasoning.ReasoningSettings;
 import org.pddls.reasoning.cp.CpException;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.kb.KnowledgeBase;
-import org.pddls.reasoning.kb.KnowledgeSettings;
 import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
 import org.pddls.reasoning.pipeline.Provenance;
@@ -158,11 +157,7 @@ final class AskCommand extends CliCommand {
   private List<String> reason(List<Question> questions, Domain domain, Problem problem, LinkedNames names,
       Duration timeout, Deadline deadline, Reporter cli) {
     ErrorHandler reporter = new TimeoutReports(cli, "--timeout", timeout);
-    KnowledgeSettings.Builder ks = KnowledgeSettings.builder();
-    if (contextOptions.catalog != null) {
-      ks.catalog(contextOptions.catalog);
-    }
-    KnowledgeBase kb = KnowledgeBase.builder().settings(ks.build()).deadline(deadline).addAll(kbFiles).build(reporter);
+    KnowledgeBase kb = contextOptions.knowledge(kbFiles, deadline, reporter);
     KnowledgeReasoner reasoner = KnowledgeReasoner.builder().knowledge(kb)
         .settings(ReasoningSettings.builder().bounds(timeout, deadline).build())
         .build(reporter);

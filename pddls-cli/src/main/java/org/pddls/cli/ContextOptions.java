@@ -3,11 +3,15 @@ package org.pddls.cli;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.jena.context.ContextResolver;
 import org.pddls.jena.context.ContextSettings;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.KnowledgeSettings;
 import picocli.CommandLine.Option;
 
 /**
@@ -55,5 +59,20 @@ final class ContextOptions {
 
   ContextResolver resolver() {
     return ContextResolver.create(settings());
+  }
+
+  /**
+   * The knowledge in {@code files}, read by {@code deadline} with this command's catalog (which maps
+   * {@code owl:imports} as it maps context references); empty when there are none.
+   */
+  KnowledgeBase knowledge(List<Path> files, Deadline deadline, ErrorHandler handler) {
+    if (files.isEmpty()) {
+      return KnowledgeBase.empty();
+    }
+    KnowledgeSettings.Builder settings = KnowledgeSettings.builder();
+    if (catalog != null) {
+      settings.catalog(catalog);
+    }
+    return KnowledgeBase.builder().settings(settings.build()).deadline(deadline).addAll(files).build(handler);
   }
 }

@@ -18,7 +18,6 @@ import org.pddls.jena.context.LinkedNames;
 import org.pddls.reasoning.cp.CpException;
 import org.pddls.reasoning.cp.CpSettings;
 import org.pddls.reasoning.kb.KnowledgeBase;
-import org.pddls.reasoning.kb.KnowledgeSettings;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
 import org.pddls.reasoning.pipeline.PipelineSettings;
@@ -78,15 +77,9 @@ final class ResolutionInputs {
   }
 
   KnowledgeBase knowledge(Deadline deadline, ErrorHandler reporter) {
-    if (kbFiles.isEmpty()) {
-      return KnowledgeBase.empty();
-    }
-    KnowledgeSettings.Builder ks = KnowledgeSettings.builder();
-    if (contextOptions.catalog != null) {
-      ks.catalog(contextOptions.catalog);
-    }
-    return KnowledgeBase.builder().settings(ks.build()).deadline(deadline).addAll(kbFiles).build(reporter);
+    return contextOptions.knowledge(kbFiles, deadline, reporter);
   }
+
 
   ResolverSettings settings(Duration timeout, Deadline deadline) {
     return ResolverSettings.builder()

@@ -14,7 +14,7 @@ public final class DomainChecker {
 
   /** Reports every finding to {@code collector}; the caller throws at the end of the pass. */
   public static void check(Domain domain, DiagnosticCollector collector, boolean strict) {
-    Reporter report = new Reporter(collector, strict);
+    Findings report = new Findings(collector, strict);
     unknownRequirements(domain.requirements(), domain.span(), report);
     TypeHierarchy types = TypeHierarchy.of(domain);
     Pass pass =
@@ -41,7 +41,7 @@ public final class DomainChecker {
     return symbols;
   }
 
-  static void unknownRequirements(List<String> requirements, SourceSpan span, Reporter report) {
+  static void unknownRequirements(List<String> requirements, SourceSpan span, Findings report) {
     for (String r : requirements) {
       if (!Requirements.isKnown(r)) {
         report.warning(

@@ -10,7 +10,7 @@ import org.pddls.core.model.TypeHierarchy;
  */
 final class Pass {
 
-  final Reporter report;
+  final Findings report;
   final Requirements requirements;
   final TypeHierarchy types;
   final Symbols symbols;
@@ -19,7 +19,7 @@ final class Pass {
   /** In a problem, names in formulas are objects or constants; in a domain, constants only. */
   final boolean problem;
 
-  Pass(Reporter report, Requirements requirements, TypeHierarchy types, Symbols symbols, boolean problem) {
+  Pass(Findings report, Requirements requirements, TypeHierarchy types, Symbols symbols, boolean problem) {
     this.report = report;
     this.requirements = requirements;
     this.types = types;

@@ -36,7 +36,7 @@ public final class ProblemChecker {
   }
 
   public static void check(Problem problem, Domain domain, DiagnosticCollector collector, boolean strict) {
-    Reporter report = new Reporter(collector, strict);
+    Findings report = new Findings(collector, strict);
     DomainChecker.unknownRequirements(problem.requirements(), problem.span(), report);
     if (!problem.isFor(domain)) {
       report.error(

@@ -11,13 +11,13 @@ import org.pddls.core.model.SourceSpan;
  * warning by default and an error in strict mode. A missing requirement is reported once per document, at
  * its first use, rather than at every use.
  */
-final class Reporter {
+final class Findings {
 
   private final DiagnosticCollector collector;
   private final boolean strict;
   private final Set<String> missingRequirementsReported = new HashSet<>();
 
-  Reporter(DiagnosticCollector collector, boolean strict) {
+  Findings(DiagnosticCollector collector, boolean strict) {
     this.collector = collector;
     this.strict = strict;
   }

@@ -6,8 +6,8 @@ import java.util.Arrays;
  * The lazy search's open list: entries (a parent state and an action packed in a long) by their
  * parent's h, first-in first-out among equal h. Greedy h_FF values are small whole numbers, so entries
  * go into one bucket per value — 8 bytes an entry and O(1) per operation, where a heap of (key, tie,
- * order, payload) took 32 bytes and O(log n): on tasks with hundreds of successors per state the open
- * lists hold tens of millions of entries, and the heap ran out of a 4 GB heap (child-snack 2). Keys that
+ * order, payload) needs four times the memory and O(log n): on tasks with hundreds of successors per state
+ * the open lists hold tens of millions of entries. Keys that
  * are not small whole numbers (numeric goals can make h fractional) go to a heap beside the buckets.
  */
 final class BucketOpenList {

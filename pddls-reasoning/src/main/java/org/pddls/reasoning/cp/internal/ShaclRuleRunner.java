@@ -22,7 +22,7 @@ import org.topbraid.shacl.rules.RuleUtil;
  * <p>The rules run over the union of data and inferences, so a later rule sees what an earlier one inferred.
  * TopBraid builds that union itself when given no inferences model, but then stores the inferences in Jena's
  * default graph (GraphMem2Fast), whose triple sets collapse on the poorly spread hash codes of triples
- * between sequentially numbered IRIs (the scaled pegs and holes at N = 1000: 24.5 s). So the union is built
+ * between sequentially numbered IRIs (as the scaled pegs and holes' are). So the union is built
  * here, the way TopBraid builds it, around an inferences graph of our own ({@code Graphs}). The data graph is
  * wrapped read-only: nothing is written to it.
  */

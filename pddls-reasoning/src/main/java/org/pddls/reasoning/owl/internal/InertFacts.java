@@ -26,10 +26,9 @@ import org.semanticweb.owlapi.model.OWLEntity;
  * super-property, inverse, domain, range, chain, characteristic, key, disjointness or assertion) and no
  * other extra triple mentions either. In a consistent ontology such an assertion entails only itself (and
  * {@code owl:topObjectProperty(a, b)}, true anyway); it cannot make the ontology inconsistent; and the
- * materialization never reports it, since it is asserted. At the scaled pegs and holes (N = 1000) these are
- * the 177,665 {@code insertable} facts the SPARQL rule established: the second HermiT pass no longer writes
- * them to N-Triples, parses them with the OWL API and loads them into HermiT. As soon as the ontology says
- * anything about {@code p}, its facts are pushed as before.
+ * materialization never reports it, since it is asserted. Rules that establish many facts of a predicate no
+ * axiom mentions (the scaled pegs and holes' {@code insertable}) so spare the second HermiT pass from
+ * loading them. As soon as the ontology says anything about {@code p}, its facts are pushed to HermiT.
  *
  * <p>Not for entailment questions: there the fact asked about may be one of the extra facts.
  */

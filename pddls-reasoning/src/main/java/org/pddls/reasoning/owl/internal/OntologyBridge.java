@@ -33,9 +33,9 @@ import org.semanticweb.owlapi.rdf.rdfxml.parser.OWLRDFConsumer;
 /**
  * Jena graph → OWL API ontology, through the OWL API's own RDF-to-OWL mapping: the triples are handed to
  * its RDF consumer (the part of its RDF/XML and Turtle parsers that maps triples to axioms) one by one, as
- * its Turtle parser would hand them, blank nodes named as that parser names them. (It used to write the
- * graph as N-Triples for the Turtle parser to read back: three quarters of a second of a cold start at the
- * scaled pegs and holes, N = 1000, and an empty graph, which the parsers refuse as unparsable, failed.)
+ * its Turtle parser would hand them, blank nodes named as that parser names them. No text is
+ * written and parsed back: that would cost a large knowledge base's cold start dearly, and the parsers refuse
+ * an empty document, which an empty graph would be.
  * {@code owl:imports} triples are left out: the knowledge base already merged the import closure.
  */
 final class OntologyBridge {

@@ -13,8 +13,8 @@ import org.semanticweb.owlapi.model.OWLAxiom;
  * The last few materializations of a warm reasoner, so that the same question asked again is answered
  * without HermiT: a control loop re-resolving an unchanged scene asks OWL → CP → OWL's two steps again and
  * again, and since the two steps push different extra axioms (the second one has the established facts),
- * each call used to swap HermiT's ABox twice (a full reload when HermiT cannot apply the change
- * incrementally, e.g. with nominals). A materialization is a function of the base (fixed), the extra axioms
+ * without this each call would swap HermiT's ABox twice (a full reload when HermiT cannot apply the
+ * change incrementally, e.g. with nominals). A materialization is a function of the base (fixed), the extra axioms
  * HermiT is given, the individuals and properties asked about, and the caller's graph (what it asserts is
  * left out of the answer): all four are compared exactly. Only small caller graphs are kept (a copy each).
  */

@@ -36,9 +36,8 @@ public final class PipelineRun {
   private final PipelineSettings settings;
   private final StageDiagnostics reporter;
   // Not Jena 5's default GraphMem2Fast: its linear-probing triple sets take the raw Triple.hashCode
-  // (s>>1 ^ p ^ o<<1), which for sequentially numbered IRIs gives few distinct values (166,667
-  // Pillar_i insertable Hole_j triples: 34,370 hashes), and adding the 177,665 established facts of the
-  // scaled pegs and holes (N = 1000) took 16 s there against 0.3 s in GraphMem2Basic. See Graphs.
+  // (s>>1 ^ p ^ o<<1), which for sequentially numbered IRIs gives few distinct values, so adding many
+  // established facts between numbered individuals degrades to linear probing over long runs. See Graphs.
   private final Graph graph = Graphs.newGraph();
   // Holds every triple of the graph, so it answers "already there?" without asking the graph.
   private final Map<Triple, Provenance> provenance = new TripleLedger();

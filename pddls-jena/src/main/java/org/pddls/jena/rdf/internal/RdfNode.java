@@ -1,35 +1,66 @@
 package org.pddls.jena.rdf.internal;
 
+import java.math.BigDecimal;
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
-import org.apache.jena.rdf.model.Literal;
 import org.apache.jena.rdf.model.Property;
 import org.apache.jena.rdf.model.RDFNode;
 import org.apache.jena.rdf.model.Resource;
 import org.apache.jena.rdf.model.Statement;
 import org.apache.jena.vocabulary.RDF;
+import org.pddls.core.model.SourceSpan;
+import org.pddls.jena.json.internal.DecodeNode;
+import org.pddls.jena.json.internal.Keys;
+import org.pddls.jena.json.internal.Tokens;
 
 /**
- * One node of the graph being read as a model construct: its single values, lists and symbols by property,
- * each shape error reported with what the node is. RDF may hold extra triples (an ontology merged in);
- * they are not errors.
+ * One node of the graph being read as a model construct: its single values, lists and symbols by property
+ * (the IRI of the PDDL-JSON key), each shape error an {@code rdf-} error that says what the node is (RDF has
+ * no positions to give). RDF may hold extra triples (an ontology merged in); they are not errors, and kinds
+ * are the nodes' {@code rdf:type}s, so nothing is checked at {@link #finish} or {@link #expectKind}.
  */
-final class RdfNode {
+final class RdfNode implements DecodeNode {
   private final GraphReader reader;
-  final Resource resource;
+  private final RDFNode value;
   private final String what;
 
-  RdfNode(GraphReader reader, Resource resource, String what) {
+  RdfNode(GraphReader reader, RDFNode value, String what) {
     this.reader = reader;
-    this.resource = resource;
+    this.value = value;
     this.what = what;
   }
 
+  private Resource resource() {
+    return value.asResource();
+  }
+
+  @Override
+  public SourceSpan span() {
+    return reader.span();
+  }
+
+  @Override
+  public DecodeNode construct(String what) {
+    if (value.isResource()) {
+      return new RdfNode(reader, value, what);
+    }
+    reader.error("rdf-wrong-shape", "expected " + what + ", found the literal " + value, "");
+    return null;
+  }
+
+  @Override
+  public DecodeNode declaration(String kind, String what) {
+    return construct(what);
+  }
+
+  @Override
+  public DecodeNode either() {
+    return construct("an either type");
+  }
+
   /** The single value of the property, or null when absent (two values are an error). */
-  RDFNode get(Property p) {
-    List<Statement> all = resource.listProperties(p).toList();
+  private RDFNode get(Property p) {
+    List<Statement> all = resource().listProperties(p).toList();
     if (all.size() > 1) {
       reader.error("rdf-ambiguous", what + " has " + all.size() + " values of " + p.getLocalName(),
           "give it one value");
@@ -37,11 +68,41 @@ final class RdfNode {
     return all.isEmpty() ? null : all.get(0).getObject();
   }
 
-  boolean has(Property p) {
-    return resource.hasProperty(p);
+  @Override
+  public boolean has(String key) {
+    return resource().hasProperty(Terms.p(key));
   }
 
-  String string(Property p, boolean required) {
+  @Override
+  public boolean present(String key) {
+    return has(key);
+  }
+
+  @Override
+  public DecodeNode member(String key) {
+    RDFNode v = get(Terms.p(key));
+    return v == null ? null : new RdfNode(reader, v, null);
+  }
+
+  @Override
+  public List<DecodeNode> items(String key) {
+    List<DecodeNode> out = new ArrayList<>();
+    for (RDFNode v : list(key)) {
+      out.add(new RdfNode(reader, v, null));
+    }
+    return out;
+  }
+
+  /** The items of the RDF list the property points to; absent means empty. */
+  private List<RDFNode> list(String key) {
+    Property p = Terms.p(key);
+    RDFNode head = get(p);
+    return head == null ? List.of() : reader.items(head, what + "'s " + p.getLocalName());
+  }
+
+  @Override
+  public String string(String key, boolean required) {
+    Property p = Terms.p(key);
     RDFNode v = get(p);
     if (v == null) {
       if (required) {
@@ -56,13 +117,15 @@ final class RdfNode {
     return null;
   }
 
-  /** The string checked as a token of the kind (see {@link GraphReader#checked}). */
-  String token(Property p, String key, boolean required, org.pddls.jena.json.internal.Tokens.Kind kind) {
-    return reader.checked(string(p, required), resource, key, kind);
+  @Override
+  public String token(String key, boolean required, Tokens.Kind kind) {
+    return reader.checked(string(key, required), value, key, kind);
   }
 
   /** The PDDL name of the symbol the property points to. */
-  String symbol(Property p, boolean required) {
+  @Override
+  public String name(String key, boolean required) {
+    Property p = Terms.p(key);
     RDFNode v = get(p);
     if (v == null) {
       if (required) {
@@ -73,16 +136,94 @@ final class RdfNode {
     return reader.symbolName(v);
   }
 
-  /** The items of the RDF list the property points to; absent means empty. */
-  List<RDFNode> list(Property p) {
-    RDFNode head = get(p);
-    return head == null ? List.of() : reader.items(head, what + "'s " + p.getLocalName());
+  @Override
+  public List<String> tokens(String key, Tokens.Kind kind) {
+    List<String> out = new ArrayList<>();
+    for (RDFNode v : list(key)) {
+      if (v.isLiteral()) {
+        String s = reader.checked(v.asLiteral().getLexicalForm(), value, key, kind);
+        if (s != null) {
+          out.add(s);
+        }
+      } else {
+        reader.error("rdf-wrong-shape", "the items of " + key + " must be literals", "");
+      }
+    }
+    return out;
+  }
+
+  @Override
+  public List<String> names(String key) {
+    List<String> out = new ArrayList<>();
+    for (RDFNode v : list(key)) {
+      String s = reader.symbolName(v);
+      if (s != null) {
+        out.add(s);
+      }
+    }
+    return out;
+  }
+
+  @Override
+  public boolean isSymbol() {
+    return value.isURIResource();
+  }
+
+  @Override
+  public String symbol() {
+    return reader.symbolName(value);
+  }
+
+  @Override
+  public boolean isNumber() {
+    return value.isLiteral();
+  }
+
+  @Override
+  public BigDecimal number() {
+    return reader.decimal(value);
+  }
+
+  @Override
+  public BigDecimal decimal(String key) {
+    RDFNode v = get(Terms.p(key));
+    return v == null ? null : reader.decimal(v);
+  }
+
+  @Override
+  public List<BigDecimal> decimals(String key) {
+    List<BigDecimal> out = new ArrayList<>();
+    for (RDFNode v : list(key)) {
+      BigDecimal d = reader.decimal(v);
+      if (d != null) {
+        out.add(d);
+      }
+    }
+    return out;
+  }
+
+  @Override
+  public Integer integer(String key) {
+    RDFNode v = get(Terms.p(key));
+    if (v == null) {
+      return null;
+    }
+    if (v.isLiteral()) {
+      try {
+        return Integer.valueOf(v.asLiteral().getLexicalForm());
+      } catch (NumberFormatException e) {
+        // reported below
+      }
+    }
+    reader.error("rdf-wrong-shape", "the " + key + " must be an integer, found " + v, "");
+    return null;
   }
 
   /** The kind: the node's rdf:type in the PDDL or PDDLS vocabulary, as a compact name, or null. */
-  String kind() {
+  @Override
+  public String kind() {
     String found = null;
-    for (Statement s : resource.listProperties(RDF.type).toList()) {
+    for (Statement s : resource().listProperties(RDF.type).toList()) {
       if (!s.getObject().isURIResource()) {
         continue;
       }
@@ -98,17 +239,52 @@ final class RdfNode {
     return found;
   }
 
-  static Literal literalOrNull(RDFNode n) {
-    return n != null && n.isLiteral() ? n.asLiteral() : null;
+  @Override
+  public String requiredKind() {
+    String k = kind();
+    if (k == null) {
+      reader.error("rdf-no-kind", "a node " + value + " has no rdf:type of the PDDL vocabulary",
+          "type it, e.g. a pddl:Atom");
+    }
+    return k;
   }
 
-  static <T> List<T> nonNull(List<T> items) {
-    List<T> out = new ArrayList<>();
-    for (T t : items) {
-      if (t != null) {
-        out.add(t);
-      }
+  @Override
+  public void expectKind(String kind) {
+    // A node's extra rdf:types (an ontology's classes) are not errors.
+  }
+
+  @Override
+  public void unknownKind(String kind, String what, String expected) {
+    if (kind != null) {
+      reader.error("rdf-unknown-kind", kind + " is not " + what, "see ontologies/pddl.ttl");
     }
-    return out;
+  }
+
+  @Override
+  public void badValue(String key, String value) {
+    switch (key) {
+      case Keys.FORM -> reader.error("rdf-bad-value", "unknown IRI form \"" + value + "\"",
+          "use \"angle\" or \"quoted\", or none for bare");
+      case Keys.WHEN -> reader.error("rdf-bad-value", "unknown time specifier \"" + value + "\"",
+          "use \"at start\", \"at end\" or \"over all\"");
+      default -> reader.error("rdf-bad-value", "unknown optimization \"" + value + "\"", "use minimize or maximize");
+    }
+  }
+
+  @Override
+  public void misplaced(Misplaced where, String key) {
+    switch (where) {
+      case ARGUMENT -> reader.error("rdf-wrong-shape", "an argument is a number",
+          "arguments are objects, variables or function terms");
+      case TARGET -> reader.error("rdf-wrong-shape", "the " + key + " of an update must be a pddl:FunctionTerm", "");
+      case OPERAND -> reader.error("rdf-wrong-shape", "an arithmetic operand is an object or variable",
+          "use a numeric expression");
+    }
+  }
+
+  @Override
+  public void finish() {
+    // Extra triples are not errors in RDF.
   }
 }

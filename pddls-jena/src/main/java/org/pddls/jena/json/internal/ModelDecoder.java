@@ -60,10 +60,10 @@ public final class ModelDecoder {
   }
 
   private static ContextEntry contextEntry(DecodeNode v) {
-    DecodeNode n = v.construct("a context entry");
-    if (n == null) {
-      return null;
-    }
+    return within(v.construct("a context entry"), ModelDecoder::contextEntryOf);
+  }
+
+  private static ContextEntry contextEntryOf(DecodeNode n) {
     String kind = n.kind();
     ContextEntry e;
     if (Kind.CONTEXT_REFERENCE.equals(kind) || (kind == null && n.has(DOCUMENT))) {
@@ -77,7 +77,6 @@ public final class ModelDecoder {
       n.unknownKind(kind, "a context entry", "pddls:TermMapping or pddls:ContextReference");
       e = null;
     }
-    n.finish();
     return e;
   }
 
@@ -96,14 +95,11 @@ public final class ModelDecoder {
   }
 
   private static TypedName typed(DecodeNode v, String kind, String what, String nameKey, String typeKey) {
-    DecodeNode n = v.declaration(kind, what);
-    if (n == null) {
-      return null;
-    }
-    String name = nameKey.equals(VARIABLE) ? n.token(nameKey, true, Tokens.Kind.VARIABLE) : n.name(nameKey, true);
-    Type type = optional(n, typeKey, ModelDecoder::type);
-    n.finish();
-    return name == null ? null : new TypedName(name, type, n.span());
+    return within(v.declaration(kind, what), n -> {
+      String name = nameKey.equals(VARIABLE) ? n.token(nameKey, true, Tokens.Kind.VARIABLE) : n.name(nameKey, true);
+      Type type = optional(n, typeKey, ModelDecoder::type);
+      return name == null ? null : new TypedName(name, type, n.span());
+    });
   }
 
   private static TypedName parameter(DecodeNode v) {
@@ -115,45 +111,33 @@ public final class ModelDecoder {
       String name = v.symbol();
       return name == null ? null : new Type.Primitive(name);
     }
-    DecodeNode n = v.either();
-    if (n == null) {
-      return null;
-    }
-    List<String> members = n.names(EITHER);
-    n.finish();
-    return new Type.Either(members);
+    return within(v.either(), n -> new Type.Either(n.names(EITHER)));
   }
 
   private static PredicateDeclaration predicate(DecodeNode v) {
-    DecodeNode n = v.construct("a predicate declaration");
-    if (n == null) {
-      return null;
-    }
-    n.expectKind(Kind.PREDICATE);
-    String name = n.name(PREDICATE, true);
-    List<TypedName> params = list(n, PARAMETERS, ModelDecoder::parameter);
-    n.finish();
-    return name == null ? null : new PredicateDeclaration(name, params, n.span());
+    return within(v.construct("a predicate declaration"), n -> {
+      n.expectKind(Kind.PREDICATE);
+      String name = n.name(PREDICATE, true);
+      List<TypedName> params = list(n, PARAMETERS, ModelDecoder::parameter);
+      return name == null ? null : new PredicateDeclaration(name, params, n.span());
+    });
   }
 
   private static FunctionDeclaration function(DecodeNode v) {
-    DecodeNode n = v.construct("a function declaration");
-    if (n == null) {
-      return null;
-    }
-    n.expectKind(Kind.FUNCTION);
-    String name = n.name(FUNCTION, true);
-    List<TypedName> params = list(n, PARAMETERS, ModelDecoder::parameter);
-    Type type = optional(n, OF_TYPE, ModelDecoder::type);
-    n.finish();
-    return name == null ? null : new FunctionDeclaration(name, params, type, n.span());
+    return within(v.construct("a function declaration"), n -> {
+      n.expectKind(Kind.FUNCTION);
+      String name = n.name(FUNCTION, true);
+      List<TypedName> params = list(n, PARAMETERS, ModelDecoder::parameter);
+      Type type = optional(n, OF_TYPE, ModelDecoder::type);
+      return name == null ? null : new FunctionDeclaration(name, params, type, n.span());
+    });
   }
 
   private static Structure structure(DecodeNode v) {
-    DecodeNode n = v.construct("a structure");
-    if (n == null) {
-      return null;
-    }
+    return within(v.construct("a structure"), ModelDecoder::structureOf);
+  }
+
+  private static Structure structureOf(DecodeNode n) {
     String kind = n.requiredKind();
     Structure s = null;
     if (Kind.ACTION.equals(kind)) {
@@ -177,21 +161,16 @@ public final class ModelDecoder {
     } else {
       n.unknownKind(kind, "a structure", "pddl:Action, pddl:DurativeAction or pddl:DerivedPredicate");
     }
-    n.finish();
     return s;
   }
 
   // ---- formulas
 
   private static Formula formula(DecodeNode v) {
-    DecodeNode n = v.construct("a formula");
-    if (n == null) {
-      return null;
-    }
-    String kind = n.requiredKind();
-    Formula f = kind == null ? null : formula(n, kind);
-    n.finish();
-    return f;
+    return within(v.construct("a formula"), n -> {
+      String kind = n.requiredKind();
+      return kind == null ? null : formula(n, kind);
+    });
   }
 
   private static Formula formula(DecodeNode n, String kind) {
@@ -240,14 +219,10 @@ public final class ModelDecoder {
   }
 
   private static Atom atomValue(DecodeNode v) {
-    DecodeNode n = v.construct("an atom");
-    if (n == null) {
-      return null;
-    }
-    n.expectKind(Kind.ATOM);
-    Atom a = atom(n);
-    n.finish();
-    return a;
+    return within(v.construct("an atom"), n -> {
+      n.expectKind(Kind.ATOM);
+      return atom(n);
+    });
   }
 
   private static TimeSpecifier when(DecodeNode n) {
@@ -266,14 +241,10 @@ public final class ModelDecoder {
   // ---- effects
 
   private static Effect effect(DecodeNode v) {
-    DecodeNode n = v.construct("an effect");
-    if (n == null) {
-      return null;
-    }
-    String kind = n.requiredKind();
-    Effect e = kind == null ? null : effect(n, kind);
-    n.finish();
-    return e;
+    return within(v.construct("an effect"), n -> {
+      String kind = n.requiredKind();
+      return kind == null ? null : effect(n, kind);
+    });
   }
 
   private static Effect effect(DecodeNode n, String kind) {
@@ -344,14 +315,10 @@ public final class ModelDecoder {
       String name = v.symbol();
       return name == null ? null : new ObjectName(name, v.span());
     }
-    DecodeNode n = v.construct("a term or expression");
-    if (n == null) {
-      return null;
-    }
-    String kind = n.requiredKind();
-    Expression x = kind == null ? null : expression(n, kind);
-    n.finish();
-    return x;
+    return within(v.construct("a term or expression"), n -> {
+      String kind = n.requiredKind();
+      return kind == null ? null : expression(n, kind);
+    });
   }
 
   private static Expression expression(DecodeNode n, String kind) {
@@ -383,10 +350,10 @@ public final class ModelDecoder {
   // ---- problems
 
   private static InitElement init(DecodeNode v) {
-    DecodeNode n = v.construct("an initial state element");
-    if (n == null) {
-      return null;
-    }
+    return within(v.construct("an initial state element"), ModelDecoder::initOf);
+  }
+
+  private static InitElement initOf(DecodeNode n) {
     String kind = n.requiredKind();
     InitElement e = null;
     if (Kind.ATOM.equals(kind)) {
@@ -403,15 +370,14 @@ public final class ModelDecoder {
       n.unknownKind(kind, "an initial state element",
           "pddl:Atom, pddl:Not, pddl:FluentAssignment or pddl:TimedLiteral");
     }
-    n.finish();
     return e;
   }
 
   private static Metric metric(DecodeNode v) {
-    DecodeNode n = v.construct("a metric");
-    if (n == null) {
-      return null;
-    }
+    return within(v.construct("a metric"), ModelDecoder::metricOf);
+  }
+
+  private static Metric metricOf(DecodeNode n) {
     n.expectKind(Kind.METRIC);
     String o = n.string(OPTIMIZATION, true);
     Optimization opt = null;
@@ -423,23 +389,27 @@ public final class ModelDecoder {
     if (o != null && opt == null) {
       n.badValue(OPTIMIZATION, o);
     }
-    Metric m = new Metric(opt, optional(n, EXPRESSION, ModelDecoder::numeric), n.span());
-    n.finish();
-    return m;
+    return new Metric(opt, optional(n, EXPRESSION, ModelDecoder::numeric), n.span());
   }
 
   private static Length length(DecodeNode v) {
-    DecodeNode n = v.construct("a length");
-    if (n == null) {
-      return null;
-    }
-    n.expectKind(Kind.LENGTH);
-    Length l = new Length(n.integer(SERIAL), n.integer(PARALLEL), n.span());
-    n.finish();
-    return l;
+    return within(v.construct("a length"), n -> {
+      n.expectKind(Kind.LENGTH);
+      return new Length(n.integer(SERIAL), n.integer(PARALLEL), n.span());
+    });
   }
 
   // ---- members
+
+  /** The construct read by the body, then its unread members reported; null when it is no construct. */
+  private static <T> T within(DecodeNode n, Function<DecodeNode, T> body) {
+    if (n == null) {
+      return null;
+    }
+    T t = body.apply(n);
+    n.finish();
+    return t;
+  }
 
   private static <T> List<T> list(DecodeNode n, String key, Function<DecodeNode, T> item) {
     List<T> out = new ArrayList<>();

@@ -3,6 +3,7 @@ package org.pddls.jena.rdf.internal;
 import java.math.BigDecimal;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Function;
 import org.apache.jena.rdf.model.Property;
 import org.apache.jena.rdf.model.RDFNode;
 import org.apache.jena.rdf.model.Resource;
@@ -103,11 +104,8 @@ final class RdfNode implements DecodeNode {
   @Override
   public String string(String key, boolean required) {
     Property p = Terms.p(key);
-    RDFNode v = get(p);
+    RDFNode v = required(p, required);
     if (v == null) {
-      if (required) {
-        reader.error("rdf-missing", what + " has no " + p.getLocalName(), "add the " + p.getURI() + " triple");
-      }
       return null;
     }
     if (v.isLiteral()) {
@@ -115,6 +113,15 @@ final class RdfNode implements DecodeNode {
     }
     reader.error("rdf-wrong-shape", "the " + p.getLocalName() + " of " + what + " must be a literal", "");
     return null;
+  }
+
+  /** The single value of the property, or null (reported when required). */
+  private RDFNode required(Property p, boolean required) {
+    RDFNode v = get(p);
+    if (v == null && required) {
+      reader.error("rdf-missing", what + " has no " + p.getLocalName(), "add the " + p.getURI() + " triple");
+    }
+    return v;
   }
 
   @Override
@@ -125,40 +132,33 @@ final class RdfNode implements DecodeNode {
   /** The PDDL name of the symbol the property points to. */
   @Override
   public String name(String key, boolean required) {
-    Property p = Terms.p(key);
-    RDFNode v = get(p);
-    if (v == null) {
-      if (required) {
-        reader.error("rdf-missing", what + " has no " + p.getLocalName(), "add the " + p.getURI() + " triple");
-      }
-      return null;
-    }
-    return reader.symbolName(v);
+    RDFNode v = required(Terms.p(key), required);
+    return v == null ? null : reader.symbolName(v);
   }
 
   @Override
   public List<String> tokens(String key, Tokens.Kind kind) {
-    List<String> out = new ArrayList<>();
-    for (RDFNode v : list(key)) {
+    return each(key, v -> {
       if (v.isLiteral()) {
-        String s = reader.checked(v.asLiteral().getLexicalForm(), value, key, kind);
-        if (s != null) {
-          out.add(s);
-        }
-      } else {
-        reader.error("rdf-wrong-shape", "the items of " + key + " must be literals", "");
+        return reader.checked(v.asLiteral().getLexicalForm(), value, key, kind);
       }
-    }
-    return out;
+      reader.error("rdf-wrong-shape", "the items of " + key + " must be literals", "");
+      return null;
+    });
   }
 
   @Override
   public List<String> names(String key) {
-    List<String> out = new ArrayList<>();
+    return each(key, reader::symbolName);
+  }
+
+  /** The items of the list the property points to, each converted; those that failed are left out. */
+  private <T> List<T> each(String key, Function<RDFNode, T> convert) {
+    List<T> out = new ArrayList<>();
     for (RDFNode v : list(key)) {
-      String s = reader.symbolName(v);
-      if (s != null) {
-        out.add(s);
+      T t = convert.apply(v);
+      if (t != null) {
+        out.add(t);
       }
     }
     return out;
@@ -192,14 +192,7 @@ final class RdfNode implements DecodeNode {
 
   @Override
   public List<BigDecimal> decimals(String key) {
-    List<BigDecimal> out = new ArrayList<>();
-    for (RDFNode v : list(key)) {
-      BigDecimal d = reader.decimal(v);
-      if (d != null) {
-        out.add(d);
-      }
-    }
-    return out;
+    return each(key, reader::decimal);
   }
 
   @Override

@@ -39,8 +39,9 @@ final class PlannerOptions {
   boolean optimal;
 
   @Option(names = "--search", paramLabel = "ALGORITHM",
-      description = "Embedded planner: greedy (default; best-first with h_FF and helpful actions), wastar"
-          + " (weighted A* with h_FF, see --weight) or astar (optimal, as --optimal).")
+      description = "Embedded planner: greedy (default; best-first with h_FF and helpful actions), lama"
+          + " (lama-first: h_FF and landmark counts alternated), wastar (weighted A* with h_FF, see --weight)"
+          + " or astar (optimal, as --optimal).")
   String search;
 
   @Option(names = "--weight", paramLabel = "W", defaultValue = "2",
@@ -64,12 +65,13 @@ final class PlannerOptions {
     }
     SearchAlgorithm chosen = switch (search.toLowerCase(Locale.ROOT)) {
       case "greedy" -> SearchAlgorithm.GREEDY;
+      case "lama" -> SearchAlgorithm.LAMA;
       case "wastar" -> SearchAlgorithm.WEIGHTED_ASTAR;
       case "astar" -> SearchAlgorithm.ASTAR;
       default -> null;
     };
     if (chosen == null) {
-      reporter.error("--search", "bad-search", "unknown search '" + search + "'", "use greedy, wastar or astar");
+      reporter.error("--search", "bad-search", "unknown search '" + search + "'", "use greedy, lama, wastar or astar");
     } else if (optimal && chosen != SearchAlgorithm.ASTAR) {
       reporter.error("--optimal", "bad-planner-option", "--optimal is --search astar, not " + search, "");
       return null;

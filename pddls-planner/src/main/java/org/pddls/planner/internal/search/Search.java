@@ -7,7 +7,8 @@ import org.pddls.planner.internal.task.GroundTask;
 
 /**
  * The embedded planner's heuristic search over a ground task: {@code GREEDY} is lazy greedy
- * best-first search with h_FF and helpful actions, {@code WEIGHTED_ASTAR} eager weighted A* with h_FF,
+ * best-first search with h_FF and helpful actions, {@code LAMA} lama-first's lazy greedy search with h_FF and
+ * landmark counts, {@code WEIGHTED_ASTAR} eager weighted A* with h_FF,
  * {@code ASTAR} eager A* with the admissible h_max (optimal cost). Every search is complete: when it
  * runs out of states it has proved that no plan exists.
  */
@@ -30,6 +31,8 @@ public final class Search {
         // (cost + 1) lost barman-1 (timeout after 60 s, solved in 2 s counting actions), the well-known
         // LAMA 2011 finding. Plans still report their real cost; weighted A* and A* use the costs.
         case GREEDY -> new LazyGreedySearch(space, new FfHeuristic(relaxed, CostType.ONE)).run();
+        case LAMA -> new LamaSearch(space, new FfHeuristic(relaxed, CostType.ONE), new LandmarkCountHeuristic(
+            relaxed, LandmarkGraph.build(relaxed, compiled.initialWords, deadline))).run();
         case WEIGHTED_ASTAR -> new EagerSearch(space, new FfHeuristic(relaxed, CostType.NORMAL), settings.weight()).run();
         case ASTAR -> new EagerSearch(space, new MaxHeuristic(relaxed, CostType.NORMAL), 1.0).run();
       };

@@ -1,0 +1,194 @@
+package org.pddls.planner.internal.search;
+
+import org.pddls.planner.PlanningResult.NoPlanReason;
+
+/**
+ * lama-first's search (Richter and Westphal 2010; Fast Downward's {@code lazy_greedy([hff, hlm],
+ * preferred=[hff, hlm])}): lazy greedy best-first search with two heuristics, h_FF and the landmark
+ * count, each with an all-successors and a preferred open list, four lists taken in turn. A successor
+ * is preferred when either heuristic prefers its action in the parent; it is queued with the parent's
+ * two values and evaluated when taken out. Each time either heuristic reaches a new minimum the two
+ * preferred lists get {@value #BOOST} turns ahead (boosting).
+ *
+ * <p>The steps and their invariants are {@link LazyGreedySearch}'s, with two values per state; in
+ * addition {@code reachedLandmarks[id]} holds the landmarks reached on the path to every evaluated
+ * state {@code id}, which the landmark count of its successors starts from.
+ */
+final class LamaSearch {
+
+  private static final int BOOST = 1000;
+  private static final int FF_ALL = 0;
+  private static final int FF_PREFERRED = 1;
+  private static final int LM_ALL = 2;
+  private static final int LM_PREFERRED = 3;
+
+  private final SearchSpace space;
+  private final FfHeuristic ff;
+  private final LandmarkCountHeuristic landmarks;
+  private final CompiledTask task;
+  private final StateRegistry registry;
+  private final BucketOpenList[] lists = {
+      new BucketOpenList(), new BucketOpenList(), new BucketOpenList(), new BucketOpenList()};
+  private final int[] priority = new int[4];
+  private final IntList applicable = new IntList(256);
+  private long[][] reachedLandmarks = new long[1024][];
+  private long[] state;
+  private double[] values;
+  private long[] next;
+  private double[] nextValues;
+  private int current;
+  private double currentFf;
+  private double currentLm;
+  private double bestFf;
+  private double bestLm;
+  private SearchResult result;
+
+  LamaSearch(SearchSpace space, FfHeuristic ff, LandmarkCountHeuristic landmarks) {
+    this.space = space;
+    this.ff = ff;
+    this.landmarks = landmarks;
+    this.task = space.task;
+    this.registry = space.registry;
+  }
+
+  SearchResult run() {
+    if (!start()) {
+      return result;
+    }
+    while (true) {
+      generateSuccessors();
+      if (!fetchNext()) {
+        return result;
+      }
+    }
+  }
+
+  private boolean start() {
+    state = space.newState();
+    values = space.newValues();
+    next = space.newState();
+    nextValues = space.newValues();
+    System.arraycopy(task.initialWords, 0, state, 0, state.length);
+    System.arraycopy(task.initialValues, 0, values, 0, values.length);
+    current = registry.insert(state, values);
+    if (task.isGoal(state, values)) {
+      result = space.found(current);
+      return false;
+    }
+    currentFf = ff.evaluate(state, values);
+    currentLm = landmarks.evaluate(state, null);
+    remember(current, landmarks.reached());
+    space.evaluated();
+    if (currentFf == Evaluator.INFINITE) {
+      result = space.initialDeadEnd();
+      return false;
+    }
+    bestFf = currentFf;
+    bestLm = currentLm;
+    return true;
+  }
+
+  private void generateSuccessors() {
+    space.expanded++;
+    space.generator.applicable(state, values, applicable);
+    long parentBits = (long) current << 32;
+    for (int i = 0; i < applicable.size(); i++) {
+      int a = applicable.get(i);
+      long entry = parentBits | a;
+      lists[FF_ALL].push(currentFf, entry);
+      lists[LM_ALL].push(currentLm, entry);
+      if (ff.isPreferred(a) || landmarks.isPreferred(a)) {
+        lists[FF_PREFERRED].push(currentFf, entry);
+        lists[LM_PREFERRED].push(currentLm, entry);
+      }
+      space.generated++;
+    }
+  }
+
+  private boolean fetchNext() {
+    while (true) {
+      NoPlanReason limit = space.limitReached();
+      if (limit != null) {
+        result = space.limit(limit);
+        return false;
+      }
+      BucketOpenList from = nextList();
+      if (from == null) {
+        result = space.exhausted();
+        return false;
+      }
+      long entry = from.pop();
+      int parent = (int) (entry >>> 32);
+      int action = (int) entry;
+      registry.load(parent, state, values);
+      if (!space.transition.apply(action, state, values, next, nextValues)) {
+        continue;
+      }
+      int id = registry.insert(next, nextValues);
+      if (id < 0) {
+        continue;
+      }
+      registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
+      swapBuffers();
+      if (task.isGoal(state, values)) {
+        result = space.found(id);
+        return false;
+      }
+      double hFf = ff.evaluate(state, values);
+      space.evaluated();
+      if (hFf == Evaluator.INFINITE) {
+        continue;
+      }
+      double hLm = landmarks.evaluate(state, reachedLandmarks[parent]);
+      remember(id, landmarks.reached());
+      boolean progress = false;
+      if (hFf < bestFf) {
+        bestFf = hFf;
+        progress = true;
+      }
+      if (hLm < bestLm) {
+        bestLm = hLm;
+        progress = true;
+      }
+      if (progress) {
+        priority[FF_PREFERRED] -= BOOST;
+        priority[LM_PREFERRED] -= BOOST;
+      }
+      current = id;
+      currentFf = hFf;
+      currentLm = hLm;
+      return true;
+    }
+  }
+
+  /** The non-empty list with the lowest priority count (ties to the first), null when all are empty. */
+  private BucketOpenList nextList() {
+    int chosen = -1;
+    for (int i = 0; i < lists.length; i++) {
+      if (!lists[i].isEmpty() && (chosen < 0 || priority[i] < priority[chosen])) {
+        chosen = i;
+      }
+    }
+    if (chosen < 0) {
+      return null;
+    }
+    priority[chosen]++;
+    return lists[chosen];
+  }
+
+  private void remember(int id, long[] reached) {
+    if (id >= reachedLandmarks.length) {
+      reachedLandmarks = java.util.Arrays.copyOf(reachedLandmarks, Math.max(id + 1, reachedLandmarks.length * 2));
+    }
+    reachedLandmarks[id] = reached;
+  }
+
+  private void swapBuffers() {
+    long[] swap = state;
+    state = next;
+    next = swap;
+    double[] swapValues = values;
+    values = nextValues;
+    nextValues = swapValues;
+  }
+}

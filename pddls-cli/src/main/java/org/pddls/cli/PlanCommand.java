@@ -112,6 +112,15 @@ final class PlanCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     progress.step("planning (" + chosen.name() + ")");
+    // Each better plan of an anytime search, as it comes: the last one printed is the answer.
+    int[] better = {0};
+    planner.betterPlans = found -> {
+      better[0]++;
+      out().printf(Locale.ROOT, "; plan %d: %d step%s, cost %s%n", better[0], found.length(), found.length() == 1 ? "" : "s",
+          PlanText.formatNumber(found.cost().orElse(found.length())));
+      out().print(PlanText.write(found));
+      out().flush();
+    };
     // The planner gets what is left of the deadline (or --search-timeout, if shorter).
     choice = planner.planner(timeout.minusNanos(System.nanoTime() - start), reporter);
     if (choice == null) {

@@ -48,6 +48,14 @@ final class PlannerOptions {
       description = "Embedded planner, --search wastar: f = g + W*h (default: ${DEFAULT-VALUE}).")
   double weight;
 
+  @Option(names = "--anytime",
+      description = "Embedded planner: after the first plan keep searching until the timeout (weighted A*"
+          + " restarted with weights 5, 3, 2, 1, as LAMA), printing each better plan; the last is the answer.")
+  boolean anytime;
+
+  /** Where an anytime search's better plans go; set by the command before it asks for the planner. */
+  java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans = plan -> { };
+
   @Option(names = "--max-states", paramLabel = "N",
       description = "Embedded planner: the most states it stores before giving up (default: no limit;"
           + " --max-memory bounds the search).")
@@ -102,6 +110,15 @@ final class PlannerOptions {
           "configure " + planner + " with its own options, or drop --search");
       return null;
     }
+    if (anytime && !accepts(provider, PlannerOption.SEARCH)) {
+      reporter.error("--anytime", "bad-planner-option", "--anytime is an option of the embedded planner",
+          "drop --anytime or choose --planner embedded");
+      return null;
+    }
+    if (anytime && optimal) {
+      reporter.error("--anytime", "bad-planner-option", "--optimal plans are optimal already", "drop --anytime");
+      return null;
+    }
     if (command != null && !accepts(provider, PlannerOption.COMMAND)) {
       reporter.error("--planner-command", "bad-planner-option", "--planner-command needs --planner command", "");
       return null;
@@ -131,7 +148,7 @@ final class PlannerOptions {
         reporter.error("--weight", "bad-weight", "the weight must be at least 1", "e.g. --weight 2");
         return null;
       }
-      request.search(algorithm).weight(weight);
+      request.search(algorithm).weight(weight).anytime(anytime).betterPlans(betterPlans);
     }
     if (accepts(provider, PlannerOption.COMMAND)) {
       if (command == null || command.isBlank()) {

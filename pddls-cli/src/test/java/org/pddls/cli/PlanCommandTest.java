@@ -98,11 +98,26 @@ class PlanCommandTest {
   }
 
   @ParameterizedTest(name = "--search {0}")
-  @CsvSource({"greedy", "wastar", "astar"})
+  @CsvSource({"greedy", "lama", "wastar", "astar"})
   void everyEmbeddedSearchPlansThePaperExample(String search) {
     CliRun r = plan("pegs-and-holes", "--search", search, "--quiet");
     assertEquals(0, r.exitCode(), r::toString);
     assertEquals("(pick-n-insert CylindricalPillar_1 CylindricalHole_4)\n; cost = 1\n", r.out());
+  }
+
+  @Test
+  void anytimePrintsEachBetterPlanThenTheAnswer() {
+    CliRun r = plan("pegs-and-holes", "--anytime", "--timeout", "20", "--quiet");
+    assertEquals(0, r.exitCode(), r::toString);
+    assertEquals("; plan 1: 1 step, cost 1\n(pick-n-insert CylindricalPillar_1 CylindricalHole_4)\n; cost = 1\n"
+        + "(pick-n-insert CylindricalPillar_1 CylindricalHole_4)\n; cost = 1\n", r.out());
+  }
+
+  @Test
+  void anytimeIsRefusedWithOptimalPlans() {
+    CliRun r = plan("pegs-and-holes", "--anytime", "--optimal");
+    assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("--anytime"), r::toString);
   }
 
   @Test

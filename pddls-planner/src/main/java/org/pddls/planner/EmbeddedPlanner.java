@@ -81,7 +81,8 @@ public final class EmbeddedPlanner implements Planner {
           grounding.unreachableGoals(), statistics(grounded, Duration.ZERO, task, 0, 0, 0));
     }
     long searchStart = System.nanoTime();
-    SearchResult result = Search.run(task, settings, deadline);
+    SearchResult result = Search.run(task, settings, deadline,
+        better -> settings.betterPlans().accept(validated(domain, problem, planOf(task, better))));
     Duration searched = Duration.ofNanos(System.nanoTime() - searchStart);
     if (result instanceof SearchResult.Failed failed) {
       String explanation = failed.reason() == PlanningResult.NoPlanReason.UNSOLVABLE
@@ -91,16 +92,20 @@ public final class EmbeddedPlanner implements Planner {
           statistics(grounded, searched, task, failed.expanded(), failed.evaluated(), failed.generated()));
     }
     SearchResult.Found found = (SearchResult.Found) result;
-    Plan plan = planOf(task, found);
+    Plan plan = validated(domain, problem, planOf(task, found));
+    return new PlanningResult.Solved(plan,
+        statistics(grounded, searched, task, found.expanded(), found.evaluated(), found.generated()));
+  }
+
+  /** The plan with its validated cost; a plan that does not validate is a bug of ours, never handed out. */
+  private Plan validated(Domain domain, Problem problem, Plan plan) {
     ValidationReport report = validator.validate(domain, problem, plan);
     if (!report.valid()) {
       // A bug of ours, never the user's input: refuse to hand an invalid plan to a robot.
       throw new PlanningException("internal error: the plan found does not validate (" + report.describe()
           + "); please report this with the domain and problem");
     }
-    plan = plan.withCost(report.cost());
-    return new PlanningResult.Solved(plan,
-        statistics(grounded, searched, task, found.expanded(), found.evaluated(), found.generated()));
+    return plan.withCost(report.cost());
   }
 
   /**

@@ -19,15 +19,19 @@ import java.util.Optional;
  * @param weight the weight of weighted A*
  * @param maxStates the most states the embedded search stores
  * @param maxMemory the heap in bytes the embedded search may fill
+ * @param anytime whether the embedded search improves its first plan until the timeout
+ * @param betterPlans where the embedded anytime search hands each better plan, validated
  */
 public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> path, Optional<String> command,
-    Optional<SearchAlgorithm> search, double weight, long maxStates, long maxMemory) {
+    Optional<SearchAlgorithm> search, double weight, long maxStates, long maxMemory,
+    boolean anytime, java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans) {
 
   public PlannerRequest {
     Objects.requireNonNull(timeout, "timeout");
     Objects.requireNonNull(path, "path");
     Objects.requireNonNull(command, "command");
     Objects.requireNonNull(search, "search");
+    Objects.requireNonNull(betterPlans, "betterPlans");
   }
 
   public static Builder builder() {
@@ -44,6 +48,8 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
     private double weight = PlannerSettings.DEFAULT.weight();
     private long maxStates = PlannerSettings.DEFAULT.maxStates();
     private long maxMemory = PlannerSettings.DEFAULT.maxMemory();
+    private boolean anytime;
+    private java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans = PlannerSettings.DEFAULT.betterPlans();
 
     private Builder() {}
 
@@ -90,9 +96,19 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
       return this;
     }
 
+    public Builder anytime(boolean anytime) {
+      this.anytime = anytime;
+      return this;
+    }
+
+    public Builder betterPlans(java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans) {
+      this.betterPlans = betterPlans;
+      return this;
+    }
+
     public PlannerRequest build() {
       return new PlannerRequest(timeout, optimal, Optional.ofNullable(path), Optional.ofNullable(command),
-          Optional.ofNullable(search), weight, maxStates, maxMemory);
+          Optional.ofNullable(search), weight, maxStates, maxMemory, anytime, betterPlans);
     }
   }
 }

@@ -22,6 +22,8 @@ public final class PlannerSettings {
   private final Duration timeout;
   private final long maxStates;
   private final long maxMemory;
+  private final boolean anytime;
+  private final java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans;
 
   private PlannerSettings(Builder builder) {
     this.search = builder.search;
@@ -29,6 +31,8 @@ public final class PlannerSettings {
     this.timeout = builder.timeout;
     this.maxStates = builder.maxStates;
     this.maxMemory = builder.maxMemory;
+    this.anytime = builder.anytime;
+    this.betterPlans = builder.betterPlans;
   }
 
   public static Builder builder() {
@@ -65,8 +69,23 @@ public final class PlannerSettings {
     return maxMemory;
   }
 
+  /**
+   * Whether the embedded planner keeps searching after its first plan until the timeout, as LAMA does:
+   * weighted A* restarted with the weights 5, 3, 2, 1, each pruning the states that cost at least the best
+   * plan so far; the best plan is the answer. False by default.
+   */
+  public boolean anytime() {
+    return anytime;
+  }
+
+  /** Where an anytime search hands each better plan as it finds it (validated first); by default nowhere. */
+  public java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans() {
+    return betterPlans;
+  }
+
   public Builder toBuilder() {
-    return new Builder().search(search).weight(weight).timeout(timeout).maxStates(maxStates).maxMemory(maxMemory);
+    return new Builder().search(search).weight(weight).timeout(timeout).maxStates(maxStates).maxMemory(maxMemory)
+        .anytime(anytime).betterPlans(betterPlans);
   }
 
   /** {@code share} of the JVM's maximum heap, in bytes. */
@@ -82,6 +101,18 @@ public final class PlannerSettings {
     private double weight = 2.0;
     private Duration timeout = Duration.ofSeconds(60);
     private long maxStates = UNLIMITED_STATES;
+    private boolean anytime;
+    private java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans = plan -> { };
+
+    public Builder anytime(boolean anytime) {
+      this.anytime = anytime;
+      return this;
+    }
+
+    public Builder betterPlans(java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans) {
+      this.betterPlans = java.util.Objects.requireNonNull(betterPlans, "betterPlans");
+      return this;
+    }
     private long maxMemory = heapShare(DEFAULT_MEMORY_SHARE);
 
     private Builder() {}

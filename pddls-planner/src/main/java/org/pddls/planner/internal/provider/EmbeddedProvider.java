@@ -37,6 +37,7 @@ public final class EmbeddedProvider implements PlannerProvider {
     SearchAlgorithm search = request.search()
         .orElse(request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY);
     return EmbeddedPlanner.create(PlannerSettings.builder().search(search).weight(request.weight())
-        .timeout(request.timeout()).maxStates(request.maxStates()).maxMemory(request.maxMemory()).build());
+        .timeout(request.timeout()).maxStates(request.maxStates()).maxMemory(request.maxMemory())
+        .anytime(request.anytime()).betterPlans(request.betterPlans()).build());
   }
 }

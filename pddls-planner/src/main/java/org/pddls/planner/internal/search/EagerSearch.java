@@ -14,13 +14,20 @@ final class EagerSearch {
   private final SearchSpace space;
   private final Evaluator heuristic;
   private final double weight;
+  /** Successors whose g reaches it are pruned: the cost of the best plan known (anytime search). */
+  private final double bound;
   private double[] h = new double[1024];
   private int[] version = new int[1024];
 
   EagerSearch(SearchSpace space, Evaluator heuristic, double weight) {
+    this(space, heuristic, weight, Double.POSITIVE_INFINITY);
+  }
+
+  EagerSearch(SearchSpace space, Evaluator heuristic, double weight, double bound) {
     this.space = space;
     this.heuristic = heuristic;
     this.weight = weight;
+    this.bound = bound;
   }
 
   SearchResult run() {
@@ -62,6 +69,9 @@ final class EagerSearch {
         }
         space.generated++;
         double successorG = g + task.cost(a, values);
+        if (successorG >= bound) {
+          continue;
+        }
         int found = registry.insert(next, nextValues);
         int successor;
         if (found >= 0) {

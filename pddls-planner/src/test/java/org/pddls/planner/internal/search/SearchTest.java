@@ -142,4 +142,35 @@ class SearchTest {
     long moves = Arrays.stream(plan).filter(a -> task.actions().get(a).name().equals("move")).count();
     assertEquals(3, moves, "l1 to l2 to l3 and back: the objects ride along only inside");
   }
+
+  @ParameterizedTest(name = "anytime after {0}: {1}")
+  @MethodSource("greedyOnEverySolvableTask")
+  void anytimeSearchImprovesItsFirstPlanToTheOptimumGivenTime(SearchAlgorithm first, Supplier<GroundTask> task,
+      double optimum) {
+    GroundTask ground = task.get();
+    java.util.List<Double> costs = new java.util.ArrayList<>();
+    SearchResult result = Search.run(ground, PlannerSettings.builder().search(first).anytime(true)
+        .timeout(Duration.ofSeconds(20)).build(), org.pddls.planner.internal.Deadline.after(Duration.ofSeconds(20)),
+        better -> costs.add(Simulator.check(ground, better.actions())));
+    SearchResult.Found found = assertInstanceOf(SearchResult.Found.class, result, () -> result.toString());
+    assertEquals(optimum, found.cost(), 1e-9, "the last search proves no cheaper plan exists");
+    assertEquals(found.cost(), costs.get(costs.size() - 1), 1e-9, "the answer is the last plan handed out");
+    for (int i = 1; i < costs.size(); i++) {
+      assertTrue(costs.get(i) < costs.get(i - 1), () -> "each plan handed out is better: " + costs);
+    }
+  }
+
+  static Stream<Arguments> greedyOnEverySolvableTask() {
+    return Stream.of(SearchAlgorithm.GREEDY, SearchAlgorithm.LAMA).flatMap(algorithm -> solvable()
+        .map(args -> Arguments.of(algorithm, args.get()[0], args.get()[1])));
+  }
+
+  @Test
+  void anytimeRoadsFindTheCheapPlanAfterTheShortOne() {
+    GroundTask ground = Tasks.roads();
+    java.util.List<Double> costs = new java.util.ArrayList<>();
+    Search.run(ground, PlannerSettings.builder().anytime(true).build(),
+        org.pddls.planner.internal.Deadline.after(Duration.ofSeconds(20)), better -> costs.add(better.cost()));
+    assertEquals(java.util.List.of(11.0, 6.0), costs, "greedy counts steps (s-a-t), weighted A* costs");
+  }
 }

@@ -53,7 +53,8 @@ public final class PlannerBenchmark {
   private PlannerBenchmark(PlannerOptions options, Referee referee) {
     this.options = options;
     this.referee = referee;
-    this.ours = EmbeddedPlanner.create(PlannerSettings.builder().timeout(options.timeout()).search(options.search()).build());
+    this.ours = EmbeddedPlanner.create(PlannerSettings.builder().timeout(options.timeout()).search(options.search())
+        .anytime(options.anytime()).build());
     this.fd = FastDownwardPlanner.builder().timeout(options.timeout()).build();
   }
 

@@ -19,7 +19,7 @@ import java.util.stream.Stream;
  * @param work folder for plan files handed to VAL; null: a fresh temporary folder, deleted at the end
  */
 record PlannerOptions(Path corpus, Duration timeout, List<String> categories, Pattern filter, boolean quick,
-    int quickCount, Path val, Path work, org.pddls.planner.SearchAlgorithm search) {
+    int quickCount, Path val, Path work, org.pddls.planner.SearchAlgorithm search, boolean anytime) {
 
   static final List<String> CLASSICAL =
       List.of("strips", "typing", "negative-preconditions", "adl", "action-costs");
@@ -34,6 +34,7 @@ record PlannerOptions(Path corpus, Duration timeout, List<String> categories, Pa
     Path val = null;
     Path work = null;
     org.pddls.planner.SearchAlgorithm search = org.pddls.planner.SearchAlgorithm.GREEDY;
+    boolean anytime = false;
     for (int i = 0; i < args.length; i++) {
       String a = args[i];
       switch (a) {
@@ -45,6 +46,7 @@ record PlannerOptions(Path corpus, Duration timeout, List<String> categories, Pa
         case "--quick-count" -> quickCount = Integer.parseInt(value(args, ++i, a));
         case "--val" -> val = Path.of(value(args, ++i, a));
         case "--work" -> work = Path.of(value(args, ++i, a));
+        case "--anytime" -> anytime = true;
         case "--search" -> search = org.pddls.planner.SearchAlgorithm.valueOf(
             value(args, ++i, a).toUpperCase(java.util.Locale.ROOT).replace("WASTAR", "WEIGHTED_ASTAR"));
         default -> {
@@ -61,6 +63,6 @@ record PlannerOptions(Path corpus, Duration timeout, List<String> categories, Pa
     if (timeout.isZero() || timeout.isNegative()) {
       throw new IllegalArgumentException("--timeout must be positive");
     }
-    return new PlannerOptions(Path.of(corpus), timeout, categories, filter, quick, quickCount, val, work, search);
+    return new PlannerOptions(Path.of(corpus), timeout, categories, filter, quick, quickCount, val, work, search, anytime);
   }
 }

@@ -39,13 +39,22 @@ final class PlannerOptions {
   boolean optimal;
 
   @Option(names = "--search", paramLabel = "ALGORITHM",
-      description = "Embedded planner: greedy (default; best-first with h_FF and helpful actions), wastar"
-          + " (weighted A* with h_FF, see --weight) or astar (optimal, as --optimal).")
+      description = "Embedded planner: greedy (default; best-first with h_FF and helpful actions), lama"
+          + " (lama-first: h_FF and landmark counts alternated), wastar (weighted A* with h_FF, see --weight)"
+          + " or astar (optimal, as --optimal).")
   String search;
 
   @Option(names = "--weight", paramLabel = "W", defaultValue = "2",
       description = "Embedded planner, --search wastar: f = g + W*h (default: ${DEFAULT-VALUE}).")
   double weight;
+
+  @Option(names = "--anytime",
+      description = "Embedded planner: after the first plan keep searching until the timeout (weighted A*"
+          + " restarted with weights 5, 3, 2, 1, as LAMA), printing each better plan; the last is the answer.")
+  boolean anytime;
+
+  /** Where an anytime search's better plans go; set by the command before it asks for the planner. */
+  java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans = plan -> { };
 
   @Option(names = "--max-states", paramLabel = "N",
       description = "Embedded planner: the most states it stores before giving up (default: no limit;"
@@ -64,12 +73,13 @@ final class PlannerOptions {
     }
     SearchAlgorithm chosen = switch (search.toLowerCase(Locale.ROOT)) {
       case "greedy" -> SearchAlgorithm.GREEDY;
+      case "lama" -> SearchAlgorithm.LAMA;
       case "wastar" -> SearchAlgorithm.WEIGHTED_ASTAR;
       case "astar" -> SearchAlgorithm.ASTAR;
       default -> null;
     };
     if (chosen == null) {
-      reporter.error("--search", "bad-search", "unknown search '" + search + "'", "use greedy, wastar or astar");
+      reporter.error("--search", "bad-search", "unknown search '" + search + "'", "use greedy, lama, wastar or astar");
     } else if (optimal && chosen != SearchAlgorithm.ASTAR) {
       reporter.error("--optimal", "bad-planner-option", "--optimal is --search astar, not " + search, "");
       return null;
@@ -98,6 +108,15 @@ final class PlannerOptions {
     if (search != null && !accepts(provider, PlannerOption.SEARCH)) {
       reporter.error("--search", "bad-planner-option", "--search is an option of the embedded planner",
           "configure " + planner + " with its own options, or drop --search");
+      return null;
+    }
+    if (anytime && !accepts(provider, PlannerOption.SEARCH)) {
+      reporter.error("--anytime", "bad-planner-option", "--anytime is an option of the embedded planner",
+          "drop --anytime or choose --planner embedded");
+      return null;
+    }
+    if (anytime && optimal) {
+      reporter.error("--anytime", "bad-planner-option", "--optimal plans are optimal already", "drop --anytime");
       return null;
     }
     if (command != null && !accepts(provider, PlannerOption.COMMAND)) {
@@ -129,7 +148,7 @@ final class PlannerOptions {
         reporter.error("--weight", "bad-weight", "the weight must be at least 1", "e.g. --weight 2");
         return null;
       }
-      request.search(algorithm).weight(weight);
+      request.search(algorithm).weight(weight).anytime(anytime).betterPlans(betterPlans);
     }
     if (accepts(provider, PlannerOption.COMMAND)) {
       if (command == null || command.isBlank()) {

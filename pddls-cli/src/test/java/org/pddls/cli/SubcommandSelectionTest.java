@@ -55,7 +55,7 @@ class SubcommandSelectionTest {
   @Test
   void otherFirstArgumentsGetEveryCommand() {
     CommandLine none = PddlsCommand.commandLine(Map.of(), null);
-    assertEquals(List.of("check", "convert", "ask", "resolve", "plan", "validate", "help"),
+    assertEquals(List.of("check", "convert", "ask", "resolve", "plan", "validate", "repo", "help"),
         List.copyOf(none.getSubcommands().keySet()));
     for (String first : new String[] {"help", "--help", "--version", "resolv", "--debug"}) {
       assertEquals(7, PddlsCommand.commandLine(Map.of(), first).getSubcommands().size(), first);

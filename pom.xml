@@ -18,6 +18,7 @@
     <module>pddls-planner</module>
     <module>pddls-reasoning</module>
     <module>pddls-resolver</module>
+    <module>pddls-server</module>
     <module>pddls-cli</module>
     <module>pddls-junit</module>
     <module>pddls-maven-plugin</module>
@@ -113,6 +114,28 @@
         <groupId>org.pddls</groupId>
         <artifactId>pddls-resolver</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
+        <artifactId>pddls-server</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <!-- pddls-server's HTTP server (Jetty 12); its version is pinned with Jena's. -->
+        <groupId>org.apache.jena</groupId>
+        <artifactId>jena-fuseki-main</artifactId>
+        <version>${jena.version}</version>
+      </dependency>
+      <dependency>
+        <!-- The versions jena-fuseki-main 5.6.0 is built with; pddls-server imports them directly. -->
+        <groupId>org.eclipse.jetty</groupId>
+        <artifactId>jetty-server</artifactId>
+        <version>12.1.1</version>
+      </dependency>
+      <dependency>
+        <groupId>jakarta.servlet</groupId>
+        <artifactId>jakarta.servlet-api</artifactId>
+        <version>6.1.0</version>
       </dependency>
       <dependency>
         <groupId>org.pddls</groupId>

@@ -1,0 +1,121 @@
+package org.pddls.server;
+
+import java.net.URI;
+import java.time.Duration;
+import java.util.Optional;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import org.apache.jena.fuseki.main.FusekiServer;
+import org.eclipse.jetty.server.Connector;
+import org.eclipse.jetty.server.ServerConnector;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.InputException;
+import org.pddls.core.model.SourceSpan;
+import org.pddls.server.internal.ApiServlet;
+import org.pddls.server.internal.ServerParts;
+
+/**
+ * The PDDLS planning service: Fuseki's Jetty with the PDDLS endpoints ({@code /plan}, {@code /jobs},
+ * {@code /resolve}, {@code /validate}, {@code /ask}, {@code /planners}, {@code /health}, {@code /metrics},
+ * {@code /openapi.json}, {@code /}) as servlets, and a pool of workers each with its own warm resolver.
+ * {@link #start} returns once every worker is warm and the port is open; {@link #close} stops gracefully.
+ */
+public final class PlanningServer implements AutoCloseable {
+
+  private final FusekiServer server;
+  private final ServerParts parts;
+  private final ServerSettings settings;
+  private final URI uri;
+
+  private PlanningServer(FusekiServer server, ServerParts parts, ServerSettings settings, URI uri) {
+    this.server = server;
+    this.parts = parts;
+    this.settings = settings;
+    this.uri = uri;
+  }
+
+  /** Starts a server without a skill repository: requests carry their domains. */
+  public static PlanningServer start(ServerSettings settings) {
+    return start(settings, Optional.empty());
+  }
+
+  /**
+   * Starts the server.
+   *
+   * @param skills where requests without domains find them, if anywhere
+   * @throws InputException {@code serve-open-bind} for a non-loopback address without a token, or the
+   *     knowledge files' errors
+   */
+  public static PlanningServer start(ServerSettings settings, Optional<SkillSource> skills) {
+    if (!settings.loopbackOnly() && settings.token().isEmpty()) {
+      throw new InputException(Diagnostic.error(new SourceSpan("--bind", 0, 0, 0, 0), "serve-open-bind",
+          "refusing to listen on " + settings.bind() + " without a token: anyone who reaches it could use it",
+          "give --token-file FILE (clients send Authorization: Bearer TOKEN), or bind 127.0.0.1"));
+    }
+    ScheduledExecutorService timer = Executors.newSingleThreadScheduledExecutor(r -> {
+      Thread t = new Thread(r, "pddls-timer");
+      t.setDaemon(true);
+      return t;
+    });
+    ServerParts parts = ServerParts.create(settings, skills, timer);
+    ApiServlet api = parts.servlet();
+    FusekiServer.Builder builder = FusekiServer.create().port(settings.port()).enableCors(false).enablePing(false)
+        .enableStats(false).enableMetrics(false).verbose(false);
+    for (String path : new String[] {"", "/index.html", "/plan", "/jobs", "/jobs/*", "/resolve", "/validate",
+        "/ask", "/health", "/metrics", "/planners", "/openapi.json"}) {
+      builder.addServlet(path, api);
+    }
+    FusekiServer server = builder.build();
+    for (Connector c : server.getJettyServer().getConnectors()) {
+      if (c instanceof ServerConnector sc) {
+        sc.setHost(settings.bind());
+        sc.setIdleTimeout(settings.idleTimeout().toMillis());
+      }
+    }
+    server.start();
+    int port = server.getHttpPort();
+    for (Connector c : server.getJettyServer().getConnectors()) {
+      if (c instanceof ServerConnector sc && sc.getLocalPort() > 0) {
+        port = sc.getLocalPort();
+      }
+    }
+    String host = settings.bind().contains(":") ? "[" + settings.bind() + "]" : settings.bind();
+    return new PlanningServer(server, parts, settings, URI.create("http://" + host + ":" + port + "/"));
+  }
+
+  /** Where it listens: {@code http://HOST:PORT/}. */
+  public URI uri() {
+    return uri;
+  }
+
+  public int port() {
+    return uri.getPort();
+  }
+
+  /** Blocks until the server stops. */
+  public void join() {
+    server.join();
+  }
+
+  /**
+   * Stops accepting work, lets running requests finish within the settings' grace period, cancels the rest,
+   * and closes the port.
+   */
+  @Override
+  public void close() {
+    parts.servlet().drain();
+    parts.pool().stop(settings.shutdownGrace());
+    // Answers already computed still need a moment to be written.
+    sleep(Duration.ofMillis(100));
+    server.stop();
+    parts.timer().shutdownNow();
+  }
+
+  private static void sleep(Duration d) {
+    try {
+      Thread.sleep(d.toMillis());
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+    }
+  }
+}

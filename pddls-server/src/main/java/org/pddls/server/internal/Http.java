@@ -1,0 +1,83 @@
+package org.pddls.server.internal;
+
+import jakarta.json.Json;
+import jakarta.json.JsonObject;
+import jakarta.json.JsonValue;
+import jakarta.json.stream.JsonParsingException;
+import jakarta.servlet.http.HttpServletRequest;
+import jakarta.servlet.http.HttpServletResponse;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.StringReader;
+import java.nio.charset.StandardCharsets;
+import java.security.MessageDigest;
+import java.util.Locale;
+import java.util.Optional;
+
+/** Reading bounded JSON bodies and writing JSON answers. */
+final class Http {
+
+  private Http() {}
+
+  /** The body as a JSON object, or the 4xx answer (413, 415, 400) that refuses it. */
+  static Object readJson(HttpServletRequest req, long maxBody) throws IOException {
+    String type = Optional.ofNullable(req.getContentType()).orElse("").toLowerCase(Locale.ROOT);
+    String media = type.split(";", 2)[0].trim();
+    if (!media.equals("application/json")) {
+      return Answer.error(415, "invalid", "unsupported-media-type",
+          "send the body as application/json (not '" + media + "')");
+    }
+    if (req.getContentLengthLong() > maxBody) {
+      return tooLarge(maxBody);
+    }
+    ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+    byte[] buffer = new byte[8192];
+    try (InputStream in = req.getInputStream()) {
+      int n;
+      while ((n = in.read(buffer)) > 0) {
+        bytes.write(buffer, 0, n);
+        if (bytes.size() > maxBody) {
+          return tooLarge(maxBody);
+        }
+      }
+    }
+    try (var reader = Json.createReader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
+      JsonValue v = reader.readValue();
+      if (v instanceof JsonObject o) {
+        return o;
+      }
+      return Answer.error(400, "invalid", "bad-json", "the body must be a JSON object");
+    } catch (JsonParsingException e) {
+      return Answer.error(400, "invalid", "bad-json", "the body is not JSON: " + e.getMessage());
+    } catch (RuntimeException e) {
+      return Answer.error(400, "invalid", "bad-json", "the body is not JSON");
+    }
+  }
+
+  private static Answer tooLarge(long maxBody) {
+    return Answer.error(413, "invalid", "body-too-large", "the body is larger than " + maxBody + " bytes");
+  }
+
+  static void write(HttpServletResponse resp, Answer answer) throws IOException {
+    write(resp, answer.code(), "application/json", answer.body().toString());
+  }
+
+  static void write(HttpServletResponse resp, int code, String type, String text) throws IOException {
+    byte[] bytes = text.getBytes(StandardCharsets.UTF_8);
+    resp.setStatus(code);
+    resp.setContentType(type + "; charset=utf-8");
+    resp.setContentLength(bytes.length);
+    resp.getOutputStream().write(bytes);
+  }
+
+  /** Constant-time comparison of the Authorization header with the expected bearer token. */
+  static boolean authorized(HttpServletRequest req, Optional<String> token) {
+    if (token.isEmpty()) {
+      return true;
+    }
+    String given = Optional.ofNullable(req.getHeader("Authorization")).orElse("");
+    return MessageDigest.isEqual(given.getBytes(StandardCharsets.UTF_8),
+        ("Bearer " + token.get()).getBytes(StandardCharsets.UTF_8));
+  }
+}

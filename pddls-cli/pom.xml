@@ -37,6 +37,11 @@
       <artifactId>pddls-planner</artifactId>
     </dependency>
     <dependency>
+      <!-- pddls serve: the planning service. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-server</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

@@ -45,7 +45,7 @@ public final class PddlsCommand implements Callable<Integer> {
    * than in {@code @Command(subcommands)} so that a run of one command builds picocli's model of that command
    * alone: picocli reads every command's annotations by reflection, a measurable part of a short run.
    */
-  private static final List<String> SUBCOMMANDS = List.of("check", "convert", "ask", "resolve", "plan", "validate", "help");
+  private static final List<String> SUBCOMMANDS = List.of("check", "convert", "ask", "resolve", "plan", "validate", "serve", "help");
 
   // A switch, not a map of constructor references: JDK 25's AOT cache fails to archive a method reference to
   // picocli's HelpCommand (a Java 5 class, which the cache leaves out).
@@ -57,6 +57,7 @@ public final class PddlsCommand implements Callable<Integer> {
       case "resolve" -> new ResolveCommand();
       case "plan" -> new PlanCommand();
       case "validate" -> new ValidateCommand();
+      case "serve" -> new ServeCommand();
       case "help" -> new HelpCommand();
       default -> throw new IllegalArgumentException(name);
     };

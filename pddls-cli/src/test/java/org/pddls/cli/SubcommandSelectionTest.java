@@ -55,10 +55,10 @@ class SubcommandSelectionTest {
   @Test
   void otherFirstArgumentsGetEveryCommand() {
     CommandLine none = PddlsCommand.commandLine(Map.of(), null);
-    assertEquals(List.of("check", "convert", "ask", "resolve", "plan", "validate", "help"),
+    assertEquals(List.of("check", "convert", "ask", "resolve", "plan", "validate", "serve", "help"),
         List.copyOf(none.getSubcommands().keySet()));
     for (String first : new String[] {"help", "--help", "--version", "resolv", "--debug"}) {
-      assertEquals(7, PddlsCommand.commandLine(Map.of(), first).getSubcommands().size(), first);
+      assertEquals(8, PddlsCommand.commandLine(Map.of(), first).getSubcommands().size(), first);
     }
     assertEquals(List.of("resolve"), List.copyOf(PddlsCommand.commandLine(Map.of(), "resolve").getSubcommands().keySet()));
     sameAsWithAll("help", "convert");

@@ -54,4 +54,38 @@ final class Scenes {
         .add("format", "json")
         .build();
   }
+
+  /**
+   * Pigeons into one hole fewer: relaxed reachability cannot prove it unsolvable, and the search space grows
+   * as the binomials do, so a search runs until its limit.
+   */
+  static JsonObject pigeonhole(int pigeons, double timeoutSeconds) {
+    String domain = "(define (domain pigeonhole) (:requirements :strips :typing) (:types pigeon hole)\n"
+        + " (:predicates (free ?h - hole) (placed ?p - pigeon) (unplaced ?p - pigeon))\n"
+        + " (:action put :parameters (?p - pigeon ?h - hole)\n"
+        + "  :precondition (and (unplaced ?p) (free ?h))\n"
+        + "  :effect (and (placed ?p) (not (unplaced ?p)) (not (free ?h)))))\n";
+    StringBuilder p = new StringBuilder("(define (problem ph) (:domain pigeonhole) (:objects");
+    for (int i = 0; i < pigeons; i++) {
+      p.append(" p").append(i);
+    }
+    p.append(" - pigeon");
+    for (int i = 0; i < pigeons - 1; i++) {
+      p.append(" h").append(i);
+    }
+    p.append(" - hole) (:init");
+    for (int i = 0; i < pigeons; i++) {
+      p.append(" (unplaced p").append(i).append(')');
+    }
+    for (int i = 0; i < pigeons - 1; i++) {
+      p.append(" (free h").append(i).append(')');
+    }
+    p.append(") (:goal (and");
+    for (int i = 0; i < pigeons; i++) {
+      p.append(" (placed p").append(i).append(')');
+    }
+    p.append(")))");
+    return Json.createObjectBuilder().add("problem", p.toString())
+        .add("domains", Json.createArrayBuilder().add(domain)).add("timeout", timeoutSeconds).build();
+  }
 }

@@ -94,4 +94,35 @@ class PlanEndpointTest {
     assertTrue(client.get("/").body().contains("<"));
     assertEquals(404, client.get("/nothing-here").code());
   }
+
+  @Test
+  void resolveGivesThePlainPddlAndTheAddedFacts() {
+    JsonObject body = Json.createObjectBuilder()
+        .add("domain", Scenes.scenario("pegs-and-holes", "domain.pddls"))
+        .add("problem", Scenes.scenario("pegs-and-holes", "problem.pddls"))
+        .add("knowledge", Json.createArrayBuilder().add(Json.createObjectBuilder().add("format", "turtle")
+            .add("text", Scenes.scene("CylindricalHole", 3.0))))
+        .build();
+    Client.Reply r = client.post("/resolve", body);
+    assertEquals(200, r.code(), r.body());
+    assertEquals("resolved", r.json().getString("status"));
+    assertTrue(r.json().getString("problem").contains("(insertable CylindricalPillar_1 CylindricalHole_4)"), r.body());
+    assertTrue(!r.json().getString("domain").contains(":context"), r.body());
+  }
+
+  @Test
+  void validateNamesTheFailingStepsLine() {
+    String domain = Scenes.pigeonhole(3, 5).getJsonArray("domains").getString(0);
+    String problem = Scenes.pigeonhole(3, 5).getString("problem");
+    JsonObject good = Json.createObjectBuilder().add("domain", domain).add("problem", problem)
+        .add("plan", "(put p0 h0)\n(put p1 h1)\n").build();
+    Client.Reply r = client.post("/validate", good);
+    assertEquals(422, r.code(), r.body());
+    JsonObject d = r.json().getJsonArray("diagnostics").getJsonObject(0);
+    assertEquals("plan", d.getString("source"), r.body());
+    assertEquals("plan-invalid", d.getString("code"), r.body());
+    JsonObject wrongStep = Json.createObjectBuilder(good).add("plan", "(put p0 h0)\n(put p1 h0)\n").build();
+    Client.Reply w = client.post("/validate", wrongStep);
+    assertEquals(2, w.json().getJsonArray("diagnostics").getJsonObject(0).getInt("line"), w.body());
+  }
 }

@@ -28,8 +28,9 @@ final class Http {
       return Answer.error(415, "invalid", "unsupported-media-type",
           "send the body as application/json (not '" + media + "')");
     }
-    if (req.getContentLengthLong() > maxBody) {
-      return tooLarge(maxBody);
+    long declared = req.getContentLengthLong();
+    if (declared > maxBody) {
+      return tooLarge(req, maxBody, declared);
     }
     ByteArrayOutputStream bytes = new ByteArrayOutputStream();
     byte[] buffer = new byte[8192];
@@ -38,7 +39,7 @@ final class Http {
       while ((n = in.read(buffer)) > 0) {
         bytes.write(buffer, 0, n);
         if (bytes.size() > maxBody) {
-          return tooLarge(maxBody);
+          return tooLarge(req, maxBody, -1);
         }
       }
     }
@@ -55,7 +56,24 @@ final class Http {
     }
   }
 
-  private static Answer tooLarge(long maxBody) {
+  /**
+   * 413. A body up to a few times the limit is read and dropped first, so that the client, still sending,
+   * gets the answer instead of a reset connection; a larger one is cut off.
+   */
+  private static Answer tooLarge(HttpServletRequest req, long maxBody, long declared) {
+    long drainable = Math.min(4 * maxBody, 64L << 20);
+    if (declared <= drainable) {
+      try (InputStream in = req.getInputStream()) {
+        byte[] buffer = new byte[8192];
+        long read = 0;
+        int n;
+        while (read <= drainable && (n = in.read(buffer)) > 0) {
+          read += n;
+        }
+      } catch (IOException e) {
+        // The client stopped sending: the answer is the same.
+      }
+    }
     return Answer.error(413, "invalid", "body-too-large", "the body is larger than " + maxBody + " bytes");
   }
 

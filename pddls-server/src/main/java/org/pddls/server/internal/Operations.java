@@ -1,11 +1,151 @@
 package org.pddls.server.internal;
 
+import jakarta.json.Json;
+import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
+import java.util.List;
+import org.pddls.core.check.CheckSettings;
+import org.pddls.core.check.ModelChecker;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.InputException;
+import org.pddls.core.model.Domain;
+import org.pddls.core.model.Problem;
+import org.pddls.core.model.SourceSpan;
+import org.pddls.core.parser.PddlParser;
+import org.pddls.core.plan.Plan;
+import org.pddls.core.plan.PlanText;
+import org.pddls.core.write.PddlWriter;
+import org.pddls.core.write.WriterSettings;
+import org.pddls.planner.UnsupportedFeatureException;
+import org.pddls.planner.validate.PlanValidator;
+import org.pddls.planner.validate.ValidationFailure;
+import org.pddls.planner.validate.ValidationReport;
+import org.pddls.resolver.CallContext;
+import org.pddls.resolver.FilledType;
+import org.pddls.resolver.Resolution;
+import org.pddls.resolver.ResolvedProblemWriter;
 
-/** {@code POST /resolve}, {@code /validate} and {@code /ask}: the CLI's commands, with JSON in and out. */
+/**
+ * {@code POST /resolve} and {@code POST /validate}: {@code pddls resolve} and {@code pddls validate} with JSON
+ * in and out, on a worker's warm resolver. {@code POST /ask} is not served yet (501).
+ */
 final class Operations {
 
   Answer run(String endpoint, JsonObject body, Warm warm, Call call) {
-    return Answer.error(501, "unsupported", "not-implemented", endpoint + " is not implemented yet");
+    try {
+      return switch (endpoint) {
+        case "/resolve" -> resolve(body, warm, call);
+        case "/validate" -> validate(body);
+        default -> Answer.error(501, "unsupported", "not-implemented",
+            endpoint + " is not served yet: use pddls " + endpoint.substring(1));
+      };
+    } catch (PlanRequest.BadRequest e) {
+      return e.answer();
+    }
+  }
+
+  /** {@code {"domain" | "domains", "problem", "knowledge"}} → the plain PDDL and the resolution report. */
+  private Answer resolve(JsonObject body, Warm warm, Call call) {
+    JsonObject asPlan = body.containsKey("domain") && !body.containsKey("domains")
+        ? Json.createObjectBuilder(body).add("domains", Json.createArrayBuilder().add(body.getString("domain", "")))
+            .build()
+        : body;
+    PlanRequest request = PlanRequest.read(asPlan, call.limit(), call.limit());
+    Diagnostics diagnostics = new Diagnostics();
+    PddlParser parser = PddlParser.create();
+    Problem problem = null;
+    List<Domain> domains = new java.util.ArrayList<>();
+    try {
+      problem = parser.parseProblem(request.problem(), "problem", diagnostics);
+    } catch (InputException e) {
+      diagnostics.with(e);
+    }
+    for (int i = 0; i < request.domains().size(); i++) {
+      try {
+        domains.add(parser.parseDomain(request.domains().get(i), "domains[" + i + "]", diagnostics));
+      } catch (InputException e) {
+        diagnostics.with(e);
+      }
+    }
+    CallContext.Builder context = CallContext.builder().timeout(call.remaining())
+        .cancelled(() -> call.cancelled() || call.expired());
+    for (int i = 0; i < request.knowledge().size(); i++) {
+      PlanRequest.Knowledge k = request.knowledge().get(i);
+      try {
+        context.scene("knowledge[" + i + "]", k.text(), k.format() == null ? null
+            : org.pddls.reasoning.kb.KnowledgeFormat.byExtension("x." + k.format()).orElse(null));
+      } catch (InputException e) {
+        diagnostics.with(e);
+      }
+    }
+    if (domains.isEmpty() && !diagnostics.hasErrors()) {
+      diagnostics.report(Diagnostic.error(SourceSpan.NONE, "missing-field", "the body needs \"domain\"", ""));
+    }
+    if (diagnostics.hasErrors()) {
+      return Answer.invalid(diagnostics.errors());
+    }
+    Resolution resolution;
+    try {
+      resolution = warm.resolver().resolve(domains, problem, context.build(), diagnostics);
+    } catch (InputException e) {
+      return Answer.invalid(diagnostics.with(e));
+    }
+    JsonArrayBuilder facts = Json.createArrayBuilder();
+    resolution.addedFacts().forEach(f -> facts.add(Json.createObjectBuilder()
+        .add("predicate", f.predicateIri() == null ? "" : f.predicateIri())
+        .add("arguments", Json.createArrayBuilder(f.argumentIris()))
+        .add("provenance", f.provenance() == null ? "" : f.provenance().describe()).add("dynamic", f.dynamic())));
+    JsonArrayBuilder types = Json.createArrayBuilder();
+    for (FilledType t : resolution.filledTypes()) {
+      types.add(Json.createObjectBuilder().add("object", t.object()).add("type", t.type())
+          .add("provenance", t.provenance() == null ? "" : t.provenance().describe()));
+    }
+    return new Answer(200, Json.createObjectBuilder().add("status", "resolved")
+        .add("domain", PddlWriter.create(WriterSettings.PLAIN_PDDL).write(resolution.domain()))
+        .add("problem", ResolvedProblemWriter.create().write(resolution))
+        .add("added_facts", facts).add("filled_types", types)
+        .add("warnings", Diagnostics.toJson(diagnostics.warnings())).build());
+  }
+
+  /** {@code {"domain", "problem", "plan"}} (plain PDDL and an IPC plan) → valid, or the failing step. */
+  private Answer validate(JsonObject body) {
+    String domainText = PlanRequest.text(body, "domain", true);
+    String problemText = PlanRequest.text(body, "problem", true);
+    String planText = PlanRequest.text(body, "plan", true);
+    Diagnostics diagnostics = new Diagnostics();
+    PddlParser parser = PddlParser.create();
+    Domain domain;
+    Problem problem;
+    Plan plan;
+    try {
+      domain = parser.parseDomain(domainText, "domain", diagnostics);
+      problem = parser.parseProblem(problemText, "problem", diagnostics);
+      ModelChecker checker = ModelChecker.create(CheckSettings.LENIENT);
+      checker.check(domain, diagnostics);
+      checker.check(problem, domain, diagnostics);
+      plan = PlanText.parse(planText, "plan");
+    } catch (InputException e) {
+      return Answer.invalid(diagnostics.with(e));
+    }
+    if (diagnostics.hasErrors()) {
+      return Answer.invalid(diagnostics.errors());
+    }
+    ValidationReport report;
+    try {
+      report = PlanValidator.create().validate(domain, problem, plan);
+    } catch (UnsupportedFeatureException e) {
+      return Answer.invalid(List.of(Diagnostic.error(SourceSpan.at("domain", 0, 0), "validate-unsupported",
+          e.getMessage(), "validate temporal plans with VAL")));
+    }
+    if (report.valid()) {
+      return new Answer(200, Json.createObjectBuilder().add("status", "valid").add("message", report.describe())
+          .build());
+    }
+    ValidationFailure failure = report.failure().orElseThrow();
+    int[] lines = PlanText.stepLines(planText);
+    int step = failure.stepNumber();
+    SourceSpan at = step >= 1 && step <= lines.length ? SourceSpan.at("plan", lines[step - 1], 1)
+        : new SourceSpan("plan", 0, 0, 0, 0);
+    return Answer.invalid(List.of(Diagnostic.error(at, "plan-invalid", failure.describe(), "")));
   }
 }

@@ -88,7 +88,12 @@ class PlanEndpointTest {
   void informationalEndpoints() {
     assertEquals(200, client.get("/health").code());
     assertEquals("ready", client.get("/health").json().getString("status"));
-    assertEquals("3.1.0", client.get("/openapi.json").json().getString("openapi"));
+    JsonObject openapi = client.get("/openapi.json").json();
+    assertEquals("3.1.0", openapi.getString("openapi"));
+    for (String path : new String[] {"/plan", "/jobs", "/jobs/{id}", "/resolve", "/validate", "/planners", "/health",
+        "/metrics"}) {
+      assertTrue(openapi.getJsonObject("paths").containsKey(path), path);
+    }
     JsonObject planners = client.get("/planners").json();
     assertEquals("embedded", planners.getJsonArray("planners").getJsonObject(0).getString("name"));
     assertTrue(client.get("/").body().contains("<"));

@@ -31,6 +31,9 @@
     <!-- The control-loop latency benchmark (-Pbench-control): -Dcbench.args="..." -Dcbench.jvm="...". -->
     <cbench.args></cbench.args>
     <cbench.jvm>-Xmx1g</cbench.jvm>
+    <!-- The planning service benchmark (-Pbench-service): -Dsbench.args="..." -Dsbench.jvm="...". -->
+    <sbench.args></sbench.args>
+    <sbench.jvm>-Xmx1g</sbench.jvm>
   </properties>
 
   <dependencies>
@@ -56,6 +59,11 @@
     <dependency>
       <groupId>org.pddls</groupId>
       <artifactId>pddls-jena</artifactId>
+    </dependency>
+    <dependency>
+      <!-- The planning service benchmark (-Pbench-service): the server in-process, the JDK's HTTP client. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-server</artifactId>
     </dependency>
     <dependency>
       <!-- The planner benchmark (-Pbench-planner): the embedded planner, Fast Downward's adapter, our validator. -->
@@ -109,6 +117,30 @@
   </dependencies>
 
   <profiles>
+    <!-- mvn -B -q -Dpddls.target=target-sbench -pl pddls-bench -am -Pbench-service -DskipTests package
+         runs ServiceBenchmark (the planning service on 127.0.0.1: warm /plan, /jobs, a 2,000-request load). -->
+    <profile>
+      <id>bench-service</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>service-benchmark</id>
+                <phase>package</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <commandlineArgs>${sbench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -cp %classpath org.pddls.bench.service.ServiceBenchmark ${sbench.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <!-- mvn -B -Dpddls.target=target-bench -pl pddls-bench -am -Pbench -DskipTests package
          runs ParserBenchmark in a forked JVM with a fixed heap once the module is packaged. -->
     <profile>

@@ -25,7 +25,7 @@ import org.pddls.server.SkillSource;
 /**
  * Every PDDLS endpoint, by path. Planning requests go to the worker pool; the request thread is released
  * (async) while a worker runs, a timer answers {@code time-limit} shortly after the request's limit, and a
- * client that goes away cancels its task.
+ * failure the container reports on the suspended request ({@code onError}) cancels its task.
  */
 public final class ApiServlet extends HttpServlet {
 

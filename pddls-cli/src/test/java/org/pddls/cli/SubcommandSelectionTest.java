@@ -55,10 +55,10 @@ class SubcommandSelectionTest {
   @Test
   void otherFirstArgumentsGetEveryCommand() {
     CommandLine none = PddlsCommand.commandLine(Map.of(), null);
-    assertEquals(List.of("check", "convert", "ask", "resolve", "plan", "validate", "repo", "help"),
+    assertEquals(List.of("check", "convert", "ask", "resolve", "plan", "validate", "repo", "serve", "help"),
         List.copyOf(none.getSubcommands().keySet()));
     for (String first : new String[] {"help", "--help", "--version", "resolv", "--debug"}) {
-      assertEquals(7, PddlsCommand.commandLine(Map.of(), first).getSubcommands().size(), first);
+      assertEquals(9, PddlsCommand.commandLine(Map.of(), first).getSubcommands().size(), first);
     }
     assertEquals(List.of("resolve"), List.copyOf(PddlsCommand.commandLine(Map.of(), "resolve").getSubcommands().keySet()));
     sameAsWithAll("help", "convert");

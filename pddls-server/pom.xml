@@ -34,6 +34,11 @@
       <artifactId>pddls-planner</artifactId>
     </dependency>
     <dependency>
+      <!-- Plan queries: requests without domains get the skills a repository selects for them. -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-repository</artifactId>
+    </dependency>
+    <dependency>
       <!-- The HTTP server: Fuseki's Jetty 12, the PDDLS endpoints as servlets beside Fuseki's own. -->
       <groupId>org.apache.jena</groupId>
       <artifactId>jena-fuseki-main</artifactId>

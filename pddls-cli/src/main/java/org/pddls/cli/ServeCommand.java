@@ -7,11 +7,15 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.pddls.repository.SkillRepository;
 import org.pddls.server.PlanningServer;
+import org.pddls.server.RepositorySkills;
 import org.pddls.server.ServerSettings;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /**
@@ -80,6 +84,8 @@ final class ServeCommand extends CliCommand {
           + " (default: ${DEFAULT-VALUE}).")
   Duration grace;
 
+  @Mixin RepositoryOptions repository = new RepositoryOptions();
+
   @Override
   protected int run(Reporter reporter) {
     ServerSettings.Builder settings = ServerSettings.builder().bind(bind).port(port).maxQueue(maxQueue)
@@ -113,7 +119,27 @@ final class ServeCommand extends CliCommand {
       settings.cors(cors);
     }
     kbFiles.forEach(settings::knowledge);
-    PlanningServer server = PlanningServer.start(settings.build());
+    SkillRepository skills = repository.given() ? repository.open() : null;
+    if (skills != null) {
+      // The repository's knowledge graphs join the warm knowledge of every worker, as for pddls plan --repo.
+      try {
+        Path folder = Files.createTempDirectory("pddls-serve-knowledge");
+        folder.toFile().deleteOnExit();
+        for (Path file : skills.export(folder)) {
+          file.toFile().deleteOnExit();
+          if (file.getFileName().toString().endsWith(".ttl")) {
+            settings.knowledge(file);
+          }
+        }
+      } catch (IOException e) {
+        reporter.error(repository.repo, "repo-unreadable", "cannot read the repository's knowledge: " + e.getMessage(),
+            "check the repository");
+        skills.close();
+        return ExitCodes.BAD_INPUT;
+      }
+    }
+    PlanningServer server = PlanningServer.start(settings.build(),
+        Optional.ofNullable(skills).map(RepositorySkills::new));
     out().println("pddls serve: listening on " + server.uri());
     out().flush();
     CountDownLatch stopped = new CountDownLatch(1);
@@ -121,6 +147,9 @@ final class ServeCommand extends CliCommand {
     Runnable stop = () -> {
       if (stopping.compareAndSet(false, true)) {
         server.close();
+        if (skills != null) {
+          skills.close();
+        }
         stopped.countDown();
       }
     };

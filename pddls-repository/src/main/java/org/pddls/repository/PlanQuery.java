@@ -126,6 +126,24 @@ public final class PlanQuery {
     }
     kb.addAll(knowledgeFiles);
     SkillSelection selection = select(handler, union);
+    List<Domain> domains = domainsOf(selection, handler);
+    Resolver resolver = Resolver.builder().knowledge(kb.build(handler)).settings(settings).build(handler);
+    Resolution resolution = resolver.resolve(domains, problem, handler);
+    return new PlanQueryResult(resolution, selection);
+  }
+
+  /**
+   * The domains of the selected skills, the primary domain first and whole, every other one with its selected
+   * actions only: what {@link #run} resolves, for callers that resolve with knowledge of their own (a planning
+   * service keeps its resolvers warm).
+   *
+   * @throws RepositoryException for an unknown primary domain or picked skill, or a store failure
+   */
+  public List<Domain> selectedDomains(ErrorHandler handler) {
+    return domainsOf(select(handler), handler);
+  }
+
+  private List<Domain> domainsOf(SkillSelection selection, ErrorHandler handler) {
     Map<String, Set<String>> byDomain = new LinkedHashMap<>();
     for (SelectedSkill s : selection.selected()) {
       byDomain.computeIfAbsent(s.domain() + " " + s.publisher(), k -> new HashSet<>()).add(s.name());
@@ -147,9 +165,7 @@ public final class PlanQuery {
     if (domains.isEmpty()) {
       handler.report(Diagnostic.error(SourceSpan.NONE, "repo-empty-selection", "no skill was selected", ""));
     }
-    Resolver resolver = Resolver.builder().knowledge(kb.build(handler)).settings(settings).build(handler);
-    Resolution resolution = resolver.resolve(domains, problem, handler);
-    return new PlanQueryResult(resolution, selection);
+    return domains;
   }
 
   /** Builds a {@link PlanQuery}. */

@@ -32,10 +32,7 @@ final class LamaSearch {
   private final int[] priority = new int[4];
   private final IntList applicable = new IntList(256);
   private long[][] reachedLandmarks = new long[1024][];
-  private long[] state;
-  private double[] values;
-  private long[] next;
-  private double[] nextValues;
+  private LazySuccessors states;
   private int current;
   private double currentFf;
   private double currentLm;
@@ -64,19 +61,14 @@ final class LamaSearch {
   }
 
   private boolean start() {
-    state = space.newState();
-    values = space.newValues();
-    next = space.newState();
-    nextValues = space.newValues();
-    System.arraycopy(task.initialWords, 0, state, 0, state.length);
-    System.arraycopy(task.initialValues, 0, values, 0, values.length);
-    current = registry.insert(state, values);
-    if (task.isGoal(state, values)) {
+    states = new LazySuccessors(space);
+    current = states.initial();
+    if (task.isGoal(states.state, states.values)) {
       result = space.found(current);
       return false;
     }
-    currentFf = ff.evaluate(state, values);
-    currentLm = landmarks.evaluate(state, null);
+    currentFf = ff.evaluate(states.state, states.values);
+    currentLm = landmarks.evaluate(states.state, null);
     remember(current, landmarks.reached());
     space.evaluated();
     if (currentFf == Evaluator.INFINITE) {
@@ -90,7 +82,7 @@ final class LamaSearch {
 
   private void generateSuccessors() {
     space.expanded++;
-    space.generator.applicable(state, values, applicable);
+    space.generator.applicable(states.state, states.values, applicable);
     long parentBits = (long) current << 32;
     for (int i = 0; i < applicable.size(); i++) {
       int a = applicable.get(i);
@@ -118,28 +110,21 @@ final class LamaSearch {
         return false;
       }
       long entry = from.pop();
-      int parent = (int) (entry >>> 32);
-      int action = (int) entry;
-      registry.load(parent, state, values);
-      if (!space.transition.apply(action, state, values, next, nextValues)) {
-        continue;
-      }
-      int id = registry.insert(next, nextValues);
+      int parent = LazySuccessors.parent(entry);
+      int id = states.successor(entry);
       if (id < 0) {
         continue;
       }
-      registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
-      swapBuffers();
-      if (task.isGoal(state, values)) {
+      if (task.isGoal(states.state, states.values)) {
         result = space.found(id);
         return false;
       }
-      double hFf = ff.evaluate(state, values);
+      double hFf = ff.evaluate(states.state, states.values);
       space.evaluated();
       if (hFf == Evaluator.INFINITE) {
         continue;
       }
-      double hLm = landmarks.evaluate(state, reachedLandmarks[parent]);
+      double hLm = landmarks.evaluate(states.state, reachedLandmarks[parent]);
       remember(id, landmarks.reached());
       boolean progress = false;
       if (hFf < bestFf) {
@@ -183,12 +168,4 @@ final class LamaSearch {
     reachedLandmarks[id] = reached;
   }
 
-  private void swapBuffers() {
-    long[] swap = state;
-    state = next;
-    next = swap;
-    double[] swapValues = values;
-    values = nextValues;
-    nextValues = swapValues;
-  }
 }

@@ -33,10 +33,7 @@ final class LazyGreedySearch {
   private final BucketOpenList all = new BucketOpenList();
   private final BucketOpenList preferred = new BucketOpenList();
   private final IntList applicable = new IntList(256);
-  private long[] state;
-  private double[] values;
-  private long[] next;
-  private double[] nextValues;
+  private LazySuccessors states;
   private int current;
   private double currentH;
   private double best;
@@ -66,18 +63,13 @@ final class LazyGreedySearch {
 
   /** Registers and evaluates the initial state; false when that already answers (goal or dead end). */
   private boolean start() {
-    state = space.newState();
-    values = space.newValues();
-    next = space.newState();
-    nextValues = space.newValues();
-    System.arraycopy(task.initialWords, 0, state, 0, state.length);
-    System.arraycopy(task.initialValues, 0, values, 0, values.length);
-    current = registry.insert(state, values);
-    if (task.isGoal(state, values)) {
+    states = new LazySuccessors(space);
+    current = states.initial();
+    if (task.isGoal(states.state, states.values)) {
       result = space.found(current);
       return false;
     }
-    currentH = heuristic.evaluate(state, values);
+    currentH = heuristic.evaluate(states.state, states.values);
     space.evaluated();
     if (currentH == Evaluator.INFINITE) {
       result = space.initialDeadEnd();
@@ -90,7 +82,7 @@ final class LazyGreedySearch {
   /** Expands the current state: one entry per applicable action, keyed by the current h. */
   private void generateSuccessors() {
     space.expanded++;
-    space.generator.applicable(state, values, applicable);
+    space.generator.applicable(states.state, states.values, applicable);
     long parentBits = (long) current << 32;
     for (int i = 0; i < applicable.size(); i++) {
       int a = applicable.get(i);
@@ -120,23 +112,15 @@ final class LazyGreedySearch {
         return false;
       }
       long entry = from.pop();
-      int parent = (int) (entry >>> 32);
-      int action = (int) entry;
-      registry.load(parent, state, values);
-      if (!space.transition.apply(action, state, values, next, nextValues)) {
-        continue;
-      }
-      int id = registry.insert(next, nextValues);
+      int id = states.successor(entry);
       if (id < 0) {
         continue;
       }
-      registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
-      swapBuffers();
-      if (task.isGoal(state, values)) {
+      if (task.isGoal(states.state, states.values)) {
         result = space.found(id);
         return false;
       }
-      double h = heuristic.evaluate(state, values);
+      double h = heuristic.evaluate(states.state, states.values);
       space.evaluated();
       if (h == Evaluator.INFINITE) {
         continue;
@@ -164,13 +148,4 @@ final class LazyGreedySearch {
     return preferred;
   }
 
-  /** The successor just built in {@code next} becomes {@code state}; the old buffers are reused. */
-  private void swapBuffers() {
-    long[] swap = state;
-    state = next;
-    next = swap;
-    double[] swapValues = values;
-    values = nextValues;
-    nextValues = swapValues;
-  }
 }

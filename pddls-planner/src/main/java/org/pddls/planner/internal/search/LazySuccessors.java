@@ -1,0 +1,66 @@
+package org.pddls.planner.internal.search;
+
+/**
+ * The state buffers of a lazy search and the step every lazy search shares: a queued (parent, action) entry
+ * made into a registered state of its own. A lazy search queues successors unevaluated and turns an entry
+ * into a state only when it takes the entry out, so greedy and lama-first do this the same way.
+ */
+final class LazySuccessors {
+
+  private final SearchSpace space;
+  private final CompiledTask task;
+  private final StateRegistry registry;
+  /** The current state; after {@link #successor} the successor's. */
+  long[] state;
+  double[] values;
+  private long[] next;
+  private double[] nextValues;
+
+  LazySuccessors(SearchSpace space) {
+    this.space = space;
+    this.task = space.task;
+    this.registry = space.registry;
+    state = space.newState();
+    values = space.newValues();
+    next = space.newState();
+    nextValues = space.newValues();
+  }
+
+  /** Loads the initial state into {@link #state} and registers it; its id. */
+  int initial() {
+    System.arraycopy(task.initialWords, 0, state, 0, state.length);
+    System.arraycopy(task.initialValues, 0, values, 0, values.length);
+    return registry.insert(state, values);
+  }
+
+  /** The parent state an entry names. */
+  static int parent(long entry) {
+    return (int) (entry >>> 32);
+  }
+
+  /**
+   * Applies the entry's action to its parent's state: the new state's id, now in {@link #state}, with its
+   * parent and g recorded; -1 when the action does not apply there or the state was registered before
+   * ({@link #state} then holds the parent's).
+   */
+  int successor(long entry) {
+    int parent = parent(entry);
+    int action = (int) entry;
+    registry.load(parent, state, values);
+    if (!space.transition.apply(action, state, values, next, nextValues)) {
+      return -1;
+    }
+    int id = registry.insert(next, nextValues);
+    if (id < 0) {
+      return -1;
+    }
+    registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
+    long[] swap = state;
+    state = next;
+    next = swap;
+    double[] swapValues = values;
+    values = nextValues;
+    nextValues = swapValues;
+    return id;
+  }
+}

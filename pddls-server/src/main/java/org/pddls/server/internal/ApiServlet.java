@@ -202,12 +202,17 @@ public final class ApiServlet extends HttpServlet {
     }
   }
 
+  /** 410 for a job whose answer expired, 404 for an id that never was one. */
+  private Answer missingJob(String id) {
+    boolean gone = jobs.isExpired(id);
+    return Answer.error(gone ? 410 : 404, gone ? "expired" : "invalid", gone ? "job-expired" : "no-such-job",
+        gone ? "the job's answer has expired" : "no job " + id);
+  }
+
   private void job(HttpServletResponse resp, String id, String endpoint, long start) throws IOException {
     Optional<Task> task = jobs.get(id);
     if (task.isEmpty()) {
-      boolean gone = jobs.isExpired(id);
-      finish(resp, endpoint, start, Answer.error(gone ? 410 : 404, gone ? "expired" : "invalid",
-          gone ? "job-expired" : "no-such-job", gone ? "the job's answer has expired" : "no job " + id));
+      finish(resp, endpoint, start, missingJob(id));
       return;
     }
     Task t = task.get();
@@ -219,9 +224,7 @@ public final class ApiServlet extends HttpServlet {
   private void cancel(HttpServletResponse resp, String id, String endpoint, long start) throws IOException {
     Optional<Task> task = jobs.get(id);
     if (task.isEmpty()) {
-      boolean gone = jobs.isExpired(id);
-      finish(resp, endpoint, start, Answer.error(gone ? 410 : 404, gone ? "expired" : "invalid",
-          gone ? "job-expired" : "no-such-job", gone ? "the job's answer has expired" : "no job " + id));
+      finish(resp, endpoint, start, missingJob(id));
       return;
     }
     Task t = task.get();

@@ -3,6 +3,7 @@ package org.pddls.server.internal;
 import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
+import java.util.ArrayList;
 import java.util.List;
 import org.pddls.core.check.CheckSettings;
 import org.pddls.core.check.ModelChecker;
@@ -52,21 +53,9 @@ final class Operations {
         : body;
     PlanRequest request = PlanRequest.read(asPlan, call.limit(), call.limit());
     Diagnostics diagnostics = new Diagnostics();
-    PddlParser parser = PddlParser.create();
-    Problem problem = null;
-    List<Domain> domains = new java.util.ArrayList<>();
-    try {
-      problem = parser.parseProblem(request.problem(), "problem", diagnostics);
-    } catch (InputException e) {
-      diagnostics.with(e);
-    }
-    for (int i = 0; i < request.domains().size(); i++) {
-      try {
-        domains.add(parser.parseDomain(request.domains().get(i), "domains[" + i + "]", diagnostics));
-      } catch (InputException e) {
-        diagnostics.with(e);
-      }
-    }
+    ParsedRequest parsed = ParsedRequest.of(request, diagnostics);
+    Problem problem = parsed.problem();
+    List<Domain> domains = new ArrayList<>(parsed.domains());
     CallContext.Builder context = CallContext.builder().timeout(call.remaining())
         .cancelled(() -> call.cancelled() || call.expired());
     for (int i = 0; i < request.knowledge().size(); i++) {

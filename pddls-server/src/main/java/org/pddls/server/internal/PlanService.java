@@ -19,7 +19,6 @@ import org.pddls.core.model.ObjectName;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.Term;
 import org.pddls.core.model.Variable;
-import org.pddls.core.parser.PddlParser;
 import org.pddls.core.plan.Plan;
 import org.pddls.core.plan.PlanText;
 import org.pddls.jena.context.ContextResolver;
@@ -69,21 +68,9 @@ final class PlanService {
   Answer plan(PlanRequest request, Warm warm, Call call) {
     long start = System.nanoTime();
     Diagnostics diagnostics = new Diagnostics();
-    PddlParser parser = PddlParser.create();
-    Problem problem = null;
-    List<Domain> domains = new ArrayList<>();
-    try {
-      problem = parser.parseProblem(request.problem(), "problem", diagnostics);
-    } catch (InputException e) {
-      diagnostics.with(e);
-    }
-    for (int i = 0; i < request.domains().size(); i++) {
-      try {
-        domains.add(parser.parseDomain(request.domains().get(i), "domains[" + i + "]", diagnostics));
-      } catch (InputException e) {
-        diagnostics.with(e);
-      }
-    }
+    ParsedRequest parsed = ParsedRequest.of(request, diagnostics);
+    Problem problem = parsed.problem();
+    List<Domain> domains = new ArrayList<>(parsed.domains());
     CallContext.Builder context = CallContext.builder()
         .timeout(call.remaining()).cancelled(() -> call.cancelled() || call.expired());
     for (int i = 0; i < request.knowledge().size(); i++) {

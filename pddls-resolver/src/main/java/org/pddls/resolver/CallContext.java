@@ -20,11 +20,13 @@ import org.pddls.reasoning.kb.KnowledgeFormat;
  * triples about the problem's objects: their types, sizes, poses), a time budget and a cancellation check.
  * Immutable (the graphs are copied); build with {@link #builder()}.
  *
- * <p>The budget and the cancellation are checked between the resolver's stages (names and merge, OWL → CP
- * → OWL, facts and types); a stage already running finishes, bounded by the resolver's own settings
- * ({@link org.pddls.reasoning.owl.ReasonerSettings#timeout()}, {@link
- * org.pddls.reasoning.cp.CpSettings#timeout()}). Exceeded: {@link ResolverException} {@code resolve-timeout};
- * cancelled: {@code resolve-cancelled}. Both name the stage reached.
+ * <p>The budget bounds every stage, a running OWL task or rule too (it is the call's {@link
+ * org.pddls.core.diag.CallDeadline}, which each task's and rule's own timeout is cut to), and is checked
+ * between the resolver's stages (names and merge, OWL → CP → OWL, facts and types). The cancellation is
+ * checked between stages; a stage already running finishes, bounded by the budget and the resolver's own
+ * settings. Exceeded between stages: {@link ResolverException} {@code resolve-timeout}, within a task or
+ * rule: its own timeout error ({@code reasoning-timeout}, {@code cp-timeout}); cancelled:
+ * {@code resolve-cancelled}.
  *
  * @param scene named graphs of per-call knowledge, in the order given
  * @param timeout the call's budget, if any

@@ -3,6 +3,8 @@ package org.pddls.resolver;
 import java.util.List;
 import java.util.Objects;
 import org.apache.jena.graph.GraphMemFactory;
+import org.pddls.core.diag.CallDeadline;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
@@ -109,8 +111,8 @@ public final class Resolver {
 
   /**
    * Like {@link #resolve(List, Problem, ErrorHandler)}, with the scene knowledge of {@code call} asserted for
-   * this call only (it is a source of its own: provenance says "asserted in NAME") and its budget and
-   * cancellation checked between stages.
+   * this call only (it is a source of its own: provenance says "asserted in NAME"), its budget bounding every
+   * stage (a running OWL task or rule too) and its cancellation checked between stages.
    *
    * @throws ResolverException also {@code resolve-timeout} or {@code resolve-cancelled}
    */
@@ -118,7 +120,10 @@ public final class Resolver {
     Objects.requireNonNull(domains, "domains");
     Objects.requireNonNull(problem, "problem");
     Objects.requireNonNull(call, "call");
-    return new ResolutionRun(warm, call, handler).run(List.copyOf(domains), problem);
+    // The call's timeout bounds every stage, a running OWL task or rule too, not only the steps between them.
+    Deadline deadline = call.timeout().map(Deadline::after).orElse(Deadline.NONE);
+    return CallDeadline.within(deadline,
+        () -> new ResolutionRun(warm, call, handler).run(List.copyOf(domains), problem));
   }
 
   /** Builds a {@link Resolver}; not thread-safe. */

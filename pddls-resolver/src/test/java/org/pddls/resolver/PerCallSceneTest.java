@@ -125,4 +125,36 @@ class PerCallSceneTest {
       pool.shutdownNow();
     }
   }
+
+  /**
+   * The call's timeout bounds a long rule itself, not only the steps between stages: the resolver allows a
+   * rule a minute, the call a third of a second, and the call ends by its own bound.
+   */
+  @Test
+  void callTimeoutBoundsARunningRule() throws Exception {
+    StringBuilder slow = new StringBuilder("""
+        @prefix sh: <http://www.w3.org/ns/shacl#> .
+        <uri:cril/action/insertable> <uri:pddls#establishedWith> <urn:ex:Slow> .
+        <urn:ex:Slow> a sh:NodeShape ; sh:targetNode <uri:cril/demo2/CylindricalPillar_1> ; sh:rule [
+          a sh:SPARQLRule ;
+          sh:construct "CONSTRUCT { $this <uri:cril/action/insertable> ?z } WHERE { ?a ?b ?c . ?d ?e ?f . ?g ?h ?i . ?j ?k ?z }" ] .
+        """);
+    for (int i = 0; i < 300; i++) {
+      slow.append("<urn:ex:n").append(i).append("> <urn:ex:near> <urn:ex:m").append(i).append("> .\n");
+    }
+    java.nio.file.Path file = Files.createTempFile("slow-rule", ".ttl");
+    try {
+      Files.writeString(file, slow.toString());
+      Resolver resolver = Inputs.resolver(Inputs.kb(Inputs.example("pegs-and-holes.ttl"),
+          Inputs.example("pegs-and-holes-objects.ttl"), file));
+      CallContext call = CallContext.builder().timeout(Duration.ofMillis(300)).build();
+      org.pddls.core.diag.InputException e = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(
+          Duration.ofSeconds(30), () -> assertThrows(org.pddls.core.diag.InputException.class,
+              () -> resolver.resolve(List.of(DOMAIN), PROBLEM, call, null)));
+      String code = e.diagnostics().get(0).code();
+      assertTrue(List.of("cp-timeout", "reasoning-timeout", "resolve-timeout").contains(code), code);
+    } finally {
+      Files.deleteIfExists(file);
+    }
+  }
 }

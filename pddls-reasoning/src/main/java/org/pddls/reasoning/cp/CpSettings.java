@@ -1,6 +1,7 @@
 package org.pddls.reasoning.cp;
 
 import java.time.Duration;
+import org.pddls.core.diag.CallDeadline;
 import org.pddls.core.diag.Deadline;
 import java.util.Objects;
 
@@ -37,9 +38,12 @@ public record CpSettings(
     Objects.requireNonNull(deadline, "deadline");
   }
 
-  /** The bound of the rule starting now: {@link #timeout()} cut to what is left before {@link #deadline()}. */
+  /**
+   * The bound of the rule starting now: {@link #timeout()} cut to what is left before {@link #deadline()} and
+   * before the deadline of the call running on this thread ({@link CallDeadline}).
+   */
   public Duration ruleTimeout() {
-    return deadline.bound(timeout);
+    return CallDeadline.bound(deadline.bound(timeout));
   }
 
   public static Builder builder() {

@@ -2,6 +2,7 @@ package org.pddls.reasoning.owl;
 
 import java.time.Duration;
 import java.util.Objects;
+import org.pddls.core.diag.CallDeadline;
 import org.pddls.core.diag.Deadline;
 
 /**
@@ -58,9 +59,12 @@ public record ReasonerSettings(
     return new Builder();
   }
 
-  /** The bound of the task starting now: {@link #timeout()} cut to what is left before {@link #deadline()}. */
+  /**
+   * The bound of the task starting now: {@link #timeout()} cut to what is left before {@link #deadline()} and
+   * before the deadline of the call running on this thread ({@link CallDeadline}).
+   */
   public Duration taskTimeout() {
-    return deadline.bound(timeout);
+    return CallDeadline.bound(deadline.bound(timeout));
   }
 
   public Builder toBuilder() {

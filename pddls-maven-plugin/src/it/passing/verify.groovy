@@ -1,4 +1,7 @@
 def log = new File(basedir, 'build.log').text
+// Built with -T 2 (invoker.properties): Maven warns of goals not marked thread-safe; there is none.
+assert log.contains('MultiThreadedBuilder')
+assert !log.contains('not marked as thread-safe')
 assert log.contains('pddls check: 2 files, 0 errors')
 assert log.contains('pddls plan: scenario problem: a plan of 1 steps, valid')
 assert log.contains('pddls plan: scenario no-scene: as expected (unsolvable)')

@@ -1,6 +1,5 @@
 package org.pddls.planner.internal.search;
 
-import org.pddls.planner.PlanningResult.NoPlanReason;
 
 /**
  * lama-first's search (Richter and Westphal 2010; Fast Downward's {@code lazy_greedy([hff, hlm],
@@ -99,26 +98,12 @@ final class LamaSearch {
 
   private boolean fetchNext() {
     while (true) {
-      NoPlanReason limit = space.limitReached();
-      if (limit != null) {
-        result = space.limit(limit);
-        return false;
-      }
-      BucketOpenList from = nextList();
-      if (from == null) {
-        result = space.exhausted();
-        return false;
-      }
-      long entry = from.pop();
-      int parent = LazySuccessors.parent(entry);
-      int id = states.successor(entry);
+      int id = states.take(this::nextList);
       if (id < 0) {
-        continue;
-      }
-      if (task.isGoal(states.state, states.values)) {
-        result = space.found(id);
+        result = states.ended();
         return false;
       }
+      int parent = states.lastParent();
       double hFf = ff.evaluate(states.state, states.values);
       space.evaluated();
       if (hFf == Evaluator.INFINITE) {

@@ -1,6 +1,5 @@
 package org.pddls.planner.internal.search;
 
-import org.pddls.planner.PlanningResult.NoPlanReason;
 
 /**
  * Lazy greedy best-first search with h_FF and helpful actions, as Fast Downward's lazy_greedy in
@@ -101,23 +100,9 @@ final class LazyGreedySearch {
    */
   private boolean fetchNext() {
     while (true) {
-      NoPlanReason limit = space.limitReached();
-      if (limit != null) {
-        result = space.limit(limit);
-        return false;
-      }
-      BucketOpenList from = nextList();
-      if (from == null) {
-        result = space.exhausted();
-        return false;
-      }
-      long entry = from.pop();
-      int id = states.successor(entry);
+      int id = states.take(this::nextList);
       if (id < 0) {
-        continue;
-      }
-      if (task.isGoal(states.state, states.values)) {
-        result = space.found(id);
+        result = states.ended();
         return false;
       }
       double h = heuristic.evaluate(states.state, states.values);

@@ -1,5 +1,8 @@
 package org.pddls.planner.internal.search;
 
+import java.util.function.Supplier;
+import org.pddls.planner.PlanningResult.NoPlanReason;
+
 /**
  * The state buffers of a lazy search and the step every lazy search shares: a queued (parent, action) entry
  * made into a registered state of its own. A lazy search queues successors unevaluated and turns an entry
@@ -15,6 +18,10 @@ final class LazySuccessors {
   double[] values;
   private long[] next;
   private double[] nextValues;
+  /** The parent of the state {@link #take} last returned. */
+  private int lastParent;
+  /** Why the search ended, once {@link #take} returned -1. */
+  private SearchResult ended;
 
   LazySuccessors(SearchSpace space) {
     this.space = space;
@@ -62,5 +69,45 @@ final class LazySuccessors {
     values = nextValues;
     nextValues = swapValues;
     return id;
+  }
+
+  /**
+   * Takes entries from the open list {@code lists} gives next (null once all are empty) until one yields a
+   * new state that is not a goal: its id, the state in {@link #state}, its parent in {@link #lastParent()}.
+   * -1 when the search ends first (a limit, the lists exhausted, or a goal reached), with {@link #ended()}
+   * saying how.
+   */
+  int take(Supplier<BucketOpenList> lists) {
+    while (true) {
+      NoPlanReason limit = space.limitReached();
+      if (limit != null) {
+        ended = space.limit(limit);
+        return -1;
+      }
+      BucketOpenList from = lists.get();
+      if (from == null) {
+        ended = space.exhausted();
+        return -1;
+      }
+      long entry = from.pop();
+      int id = successor(entry);
+      if (id < 0) {
+        continue;
+      }
+      if (task.isGoal(state, values)) {
+        ended = space.found(id);
+        return -1;
+      }
+      lastParent = parent(entry);
+      return id;
+    }
+  }
+
+  int lastParent() {
+    return lastParent;
+  }
+
+  SearchResult ended() {
+    return ended;
   }
 }

@@ -120,16 +120,15 @@ final class ServeCommand extends CliCommand {
     }
     kbFiles.forEach(settings::knowledge);
     SkillRepository skills = repository.given() ? repository.open() : null;
-    if (skills != null) {
+    RepositorySkills source = skills == null ? null : new RepositorySkills(skills);
+    if (source != null) {
       // The repository's knowledge graphs join the warm knowledge of every worker, as for pddls plan --repo.
       try {
         Path folder = Files.createTempDirectory("pddls-serve-knowledge");
         folder.toFile().deleteOnExit();
-        for (Path file : skills.export(folder)) {
+        for (Path file : source.writeKnowledge(folder)) {
           file.toFile().deleteOnExit();
-          if (file.getFileName().toString().endsWith(".ttl")) {
-            settings.knowledge(file);
-          }
+          settings.knowledge(file);
         }
       } catch (IOException e) {
         reporter.error(repository.repo, "repo-unreadable", "cannot read the repository's knowledge: " + e.getMessage(),
@@ -138,8 +137,7 @@ final class ServeCommand extends CliCommand {
         return ExitCodes.BAD_INPUT;
       }
     }
-    PlanningServer server = PlanningServer.start(settings.build(),
-        Optional.ofNullable(skills).map(RepositorySkills::new));
+    PlanningServer server = PlanningServer.start(settings.build(), Optional.ofNullable(source));
     out().println("pddls serve: listening on " + server.uri());
     out().flush();
     CountDownLatch stopped = new CountDownLatch(1);

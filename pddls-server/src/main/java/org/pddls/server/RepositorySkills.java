@@ -1,7 +1,14 @@
 package org.pddls.server;
 
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import org.apache.jena.riot.Lang;
+import org.apache.jena.riot.RDFDataMgr;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
@@ -23,6 +30,27 @@ public final class RepositorySkills implements SkillSource {
 
   public RepositorySkills(SkillRepository repository) {
     this.repository = Objects.requireNonNull(repository, "repository");
+  }
+
+  /**
+   * Writes the repository's knowledge graphs into {@code folder}, one N-Triples file each, for the server's
+   * warm knowledge ({@link ServerSettings.Builder#knowledge}): the knowledge a plan query resolves with, as
+   * {@code pddls plan --repo} does. The domains stay in the repository.
+   *
+   * @return the files written, in the repository's order
+   */
+  public List<Path> writeKnowledge(Path folder) throws IOException {
+    Files.createDirectories(folder);
+    List<Path> written = new ArrayList<>();
+    List<KnowledgeEntry> entries = repository.knowledge();
+    for (int i = 0; i < entries.size(); i++) {
+      Path file = folder.resolve("knowledge-" + (i + 1) + ".nt");
+      try (OutputStream out = Files.newOutputStream(file)) {
+        RDFDataMgr.write(out, repository.knowledgeGraph(entries.get(i)), Lang.NTRIPLES);
+      }
+      written.add(file);
+    }
+    return written;
   }
 
   @Override

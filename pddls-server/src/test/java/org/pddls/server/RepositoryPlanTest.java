@@ -27,14 +27,10 @@ class RepositoryPlanTest {
       repository.add(List.of(scenario.resolve("arm-domain.pddls"), scenario.resolve("peg-tool-domain.pddls"),
           scenario.resolve("mobile-base-domain.pddls"), scenario.resolve("painter-domain.pddls"),
           scenario.resolve("alignment.ttl")), null, ErrorHandler.silent());
+      RepositorySkills skills = new RepositorySkills(repository);
       ServerSettings.Builder settings = ServerSettings.builder().port(0).workers(1);
-      for (Path file : repository.export(dir.resolve("export"))) {
-        if (file.getFileName().toString().endsWith(".ttl")) {
-          settings.knowledge(file);
-        }
-      }
-      try (PlanningServer server = PlanningServer.start(settings.build(),
-          Optional.of(new RepositorySkills(repository)))) {
+      skills.writeKnowledge(dir.resolve("knowledge")).forEach(settings::knowledge);
+      try (PlanningServer server = PlanningServer.start(settings.build(), Optional.of(skills))) {
         Client client = new Client(server.uri());
         JsonObject body = Json.createObjectBuilder()
             .add("problem", Scenes.scenario("skill-repository", "problem.pddls")).build();

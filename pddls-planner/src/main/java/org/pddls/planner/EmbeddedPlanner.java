@@ -55,16 +55,18 @@ public final class EmbeddedPlanner implements Planner {
   /**
    * @throws UnsupportedFeatureException for derived predicates, durative actions, preferences and the
    *     like, which the embedded planner does not plan (give them to an external planner)
+   * @throws PlanningCancelledException when the settings' cancellation signal said true
    */
   @Override
   public PlanningResult plan(Domain domain, Problem problem) {
     long start = System.nanoTime();
     // One limit for the whole call: grounding a large task can take longer than its search.
-    Deadline deadline = Deadline.after(settings.timeout());
+    Deadline deadline = Deadline.after(settings.timeout(), settings.cancelled());
     Grounding grounding;
     try {
       grounding = Grounder.ground(domain, problem, deadline);
     } catch (Deadline.Exceeded e) {
+      stopIfCancelled(deadline, "grounding");
       return groundingStopped(PlanningResult.NoPlanReason.TIME_LIMIT,
           "the time limit of " + seconds(settings.timeout()) + " passed while grounding the task", start);
     } catch (OutOfMemoryError e) {
@@ -84,6 +86,9 @@ public final class EmbeddedPlanner implements Planner {
     SearchResult result = Search.run(task, settings, deadline,
         better -> settings.betterPlans().accept(validated(domain, problem, planOf(task, better))));
     Duration searched = Duration.ofNanos(System.nanoTime() - searchStart);
+    if (result instanceof SearchResult.Failed) {
+      stopIfCancelled(deadline, "the search");
+    }
     if (result instanceof SearchResult.Failed failed) {
       String explanation = failed.reason() == PlanningResult.NoPlanReason.UNSOLVABLE
           ? failed.explanation() + idleObjects(problem, task)
@@ -95,6 +100,13 @@ public final class EmbeddedPlanner implements Planner {
     Plan plan = validated(domain, problem, planOf(task, found));
     return new PlanningResult.Solved(plan,
         statistics(grounded, searched, task, found.expanded(), found.evaluated(), found.generated()));
+  }
+
+  /** A cancelled call ends here: its limits were reached because it was cancelled, not by the task. */
+  private static void stopIfCancelled(Deadline deadline, String stage) {
+    if (deadline.cancelled()) {
+      throw new PlanningCancelledException("the planning call was cancelled during " + stage);
+    }
   }
 
   /** The plan with its validated cost; a plan that does not validate is a bug of ours, never handed out. */

@@ -21,10 +21,14 @@ import java.util.Optional;
  * @param maxMemory the heap in bytes the embedded search may fill
  * @param anytime whether the embedded search improves its first plan until the timeout
  * @param betterPlans where the embedded anytime search hands each better plan, validated
+ * @param cancelled the caller's cancellation signal: the embedded planner reads it as often as its deadline
+ *     and throws {@link PlanningCancelledException}; an external planner's process tree is killed when the
+ *     planning thread is interrupted
  */
 public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> path, Optional<String> command,
     Optional<SearchAlgorithm> search, double weight, long maxStates, long maxMemory,
-    boolean anytime, java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans) {
+    boolean anytime, java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans,
+    java.util.function.BooleanSupplier cancelled) {
 
   public PlannerRequest {
     Objects.requireNonNull(timeout, "timeout");
@@ -32,6 +36,7 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
     Objects.requireNonNull(command, "command");
     Objects.requireNonNull(search, "search");
     Objects.requireNonNull(betterPlans, "betterPlans");
+    Objects.requireNonNull(cancelled, "cancelled");
   }
 
   public static Builder builder() {
@@ -50,6 +55,7 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
     private long maxMemory = PlannerSettings.DEFAULT.maxMemory();
     private boolean anytime;
     private java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans = PlannerSettings.DEFAULT.betterPlans();
+    private java.util.function.BooleanSupplier cancelled = PlannerSettings.DEFAULT.cancelled();
 
     private Builder() {}
 
@@ -106,9 +112,15 @@ public record PlannerRequest(Duration timeout, boolean optimal, Optional<Path> p
       return this;
     }
 
+    /** The cancellation signal; by default never. */
+    public Builder cancelled(java.util.function.BooleanSupplier cancelled) {
+      this.cancelled = Objects.requireNonNull(cancelled, "cancelled");
+      return this;
+    }
+
     public PlannerRequest build() {
       return new PlannerRequest(timeout, optimal, Optional.ofNullable(path), Optional.ofNullable(command),
-          Optional.ofNullable(search), weight, maxStates, maxMemory, anytime, betterPlans);
+          Optional.ofNullable(search), weight, maxStates, maxMemory, anytime, betterPlans, cancelled);
     }
   }
 }

@@ -2,6 +2,7 @@ package org.pddls.planner;
 
 import java.time.Duration;
 import java.util.Objects;
+import java.util.function.BooleanSupplier;
 
 /**
  * Typed settings of the embedded planner, built by {@link #builder()}; the defaults suit a robot's
@@ -24,6 +25,7 @@ public final class PlannerSettings {
   private final long maxMemory;
   private final boolean anytime;
   private final java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans;
+  private final BooleanSupplier cancelled;
 
   private PlannerSettings(Builder builder) {
     this.search = builder.search;
@@ -33,6 +35,7 @@ public final class PlannerSettings {
     this.maxMemory = builder.maxMemory;
     this.anytime = builder.anytime;
     this.betterPlans = builder.betterPlans;
+    this.cancelled = builder.cancelled;
   }
 
   public static Builder builder() {
@@ -83,9 +86,18 @@ public final class PlannerSettings {
     return betterPlans;
   }
 
+  /**
+   * The caller's cancellation signal, read from the planning thread as often as the deadline (every few
+   * milliseconds of grounding or search): once it says true, the call stops and throws
+   * {@link PlanningCancelledException}. By default never.
+   */
+  public BooleanSupplier cancelled() {
+    return cancelled;
+  }
+
   public Builder toBuilder() {
     return new Builder().search(search).weight(weight).timeout(timeout).maxStates(maxStates).maxMemory(maxMemory)
-        .anytime(anytime).betterPlans(betterPlans);
+        .anytime(anytime).betterPlans(betterPlans).cancelled(cancelled);
   }
 
   /** {@code share} of the JVM's maximum heap, in bytes. */
@@ -103,6 +115,13 @@ public final class PlannerSettings {
     private long maxStates = UNLIMITED_STATES;
     private boolean anytime;
     private java.util.function.Consumer<org.pddls.core.plan.Plan> betterPlans = plan -> { };
+    private BooleanSupplier cancelled = () -> false;
+
+    /** The cancellation signal (may be set from any thread; read often, so it must be cheap). */
+    public Builder cancelled(BooleanSupplier cancelled) {
+      this.cancelled = Objects.requireNonNull(cancelled, "cancelled");
+      return this;
+    }
 
     public Builder anytime(boolean anytime) {
       this.anytime = anytime;

@@ -38,6 +38,6 @@ public final class EmbeddedProvider implements PlannerProvider {
         .orElse(request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY);
     return EmbeddedPlanner.create(PlannerSettings.builder().search(search).weight(request.weight())
         .timeout(request.timeout()).maxStates(request.maxStates()).maxMemory(request.maxMemory())
-        .anytime(request.anytime()).betterPlans(request.betterPlans()).build());
+        .anytime(request.anytime()).betterPlans(request.betterPlans()).cancelled(request.cancelled()).build());
   }
 }

@@ -48,6 +48,15 @@
       <artifactId>jetty-server</artifactId>
     </dependency>
     <dependency>
+      <!-- Disconnects: the connection under a servlet request, to notice a client that left. -->
+      <groupId>org.eclipse.jetty</groupId>
+      <artifactId>jetty-io</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.eclipse.jetty.ee10</groupId>
+      <artifactId>jetty-ee10-servlet</artifactId>
+    </dependency>
+    <dependency>
       <groupId>jakarta.servlet</groupId>
       <artifactId>jakarta.servlet-api</artifactId>
     </dependency>

@@ -3,8 +3,7 @@ package org.pddls.server;
 import java.net.URI;
 import java.time.Duration;
 import java.util.Optional;
-import java.util.concurrent.Executors;
-import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.ScheduledThreadPoolExecutor;
 import org.apache.jena.fuseki.main.FusekiServer;
 import org.eclipse.jetty.server.Connector;
 import org.eclipse.jetty.server.ServerConnector;
@@ -52,11 +51,13 @@ public final class PlanningServer implements AutoCloseable {
           "refusing to listen on " + settings.bind() + " without a token: anyone who reaches it could use it",
           "give --token-file FILE (clients send Authorization: Bearer TOKEN), or bind 127.0.0.1"));
     }
-    ScheduledExecutorService timer = Executors.newSingleThreadScheduledExecutor(r -> {
+    ScheduledThreadPoolExecutor timer = new ScheduledThreadPoolExecutor(1, r -> {
       Thread t = new Thread(r, "pddls-timer");
       t.setDaemon(true);
       return t;
     });
+    // Each request's limit timer is cancelled when it is answered: gone from the queue at once, not at its time.
+    timer.setRemoveOnCancelPolicy(true);
     ServerParts parts = ServerParts.create(settings, skills, timer);
     ApiServlet api = parts.servlet();
     FusekiServer.Builder builder = FusekiServer.create().port(settings.port()).enableCors(false).enablePing(false)

@@ -15,6 +15,7 @@ import java.time.Duration;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.regex.Matcher;
@@ -25,7 +26,8 @@ import org.pddls.server.SkillSource;
 /**
  * Every PDDLS endpoint, by path. Planning requests go to the worker pool; the request thread is released
  * (async) while a worker runs, a timer answers {@code time-limit} shortly after the request's limit, and a
- * failure the container reports on the suspended request ({@code onError}) cancels its task.
+ * client that leaves (its connection closed, {@link Disconnects}, or a failure the container reports on the
+ * suspended request) cancels its task.
  */
 public final class ApiServlet extends HttpServlet {
 
@@ -33,6 +35,8 @@ public final class ApiServlet extends HttpServlet {
   private static final Pattern WAIT = Pattern.compile("(?:^|[;,\\s])wait\\s*=\\s*(\\d+)");
   /** How long after its limit a request is answered time-limit if its worker has not answered yet. */
   private static final Duration ANSWER_SLACK = Duration.ofMillis(500);
+  /** How often the connections of waiting and running requests are looked at for clients that left. */
+  private static final long DISCONNECT_SWEEP_MILLIS = 100;
 
   private final transient ServerSettings settings;
   private final transient WorkerPool pool;
@@ -41,6 +45,7 @@ public final class ApiServlet extends HttpServlet {
   private final transient Metrics metrics;
   private final transient ScheduledExecutorService timer;
   private final transient Operations operations;
+  private final transient Disconnects disconnects = new Disconnects();
   private volatile boolean draining;
 
   public ApiServlet(ServerSettings settings, Optional<SkillSource> skills, WorkerPool pool, Metrics metrics,
@@ -52,6 +57,8 @@ public final class ApiServlet extends HttpServlet {
     this.plans = new PlanService(skills, metrics, settings.workers());
     this.jobs = new Jobs(settings.jobExpiry());
     this.operations = new Operations();
+    timer.scheduleWithFixedDelay(disconnects::sweep, DISCONNECT_SWEEP_MILLIS, DISCONNECT_SWEEP_MILLIS,
+        TimeUnit.MILLISECONDS);
   }
 
   /** New requests get 503 from now on (shutdown). */
@@ -152,7 +159,7 @@ public final class ApiServlet extends HttpServlet {
     // The request's own limit: a worker that has not answered by then is told to stop, and the client is
     // answered time-limit now; a job keeps running only as long as its limit too.
     Duration limit = task.call().limit().plus(ANSWER_SLACK);
-    timer.schedule(() -> {
+    ScheduledFuture<?> limitTimer = timer.schedule(() -> {
       if (!task.answer().isDone()) {
         task.call().cancel();
         pool.withdraw(task);
@@ -160,6 +167,7 @@ public final class ApiServlet extends HttpServlet {
             + " s passed", 0, 0, 0));
       }
     }, limit.toMillis(), TimeUnit.MILLISECONDS);
+    task.answer().thenRun(() -> limitTimer.cancel(false));
     AsyncContext async = req.startAsync();
     long waitMillis = wait < 0 ? limit.toMillis() + 1000 : wait * 1000;
     async.setTimeout(0);
@@ -168,8 +176,7 @@ public final class ApiServlet extends HttpServlet {
       @Override public void onTimeout(AsyncEvent e) {}
       @Override public void onError(AsyncEvent e) {
         if (id == null) {
-          task.call().cancel();
-          pool.withdraw(task);
+          abandon(task);
         }
       }
       @Override public void onStartAsync(AsyncEvent e) {}
@@ -178,18 +185,33 @@ public final class ApiServlet extends HttpServlet {
       resp.setHeader("Location", "/jobs/" + id);
     }
     AtomicBoolean responded = new AtomicBoolean();
+    // A job runs on without its client (it is followed by id); a call's client that leaves cancels it.
+    Disconnects.Watch watch = id == null ? disconnects.watch(req, () -> abandon(task)) : null;
     if (id != null) {
-      timer.schedule(() -> respond(async, responded, endpoint, start, new Answer(202, Json.createObjectBuilder()
-          .add("status", status(task)).add("id", id).build())), waitMillis, TimeUnit.MILLISECONDS);
+      timer.schedule(() -> respond(async, responded, null, endpoint, start, new Answer(202,
+          Json.createObjectBuilder().add("status", status(task)).add("id", id).build())), waitMillis,
+          TimeUnit.MILLISECONDS);
     }
-    task.answer().thenAccept(a -> respond(async, responded, endpoint, start, id == null ? a : withId(a, id)));
+    task.answer().thenAccept(a -> respond(async, responded, watch, endpoint, start, id == null ? a : withId(a, id)));
   }
 
-  private void respond(AsyncContext async, AtomicBoolean responded, String endpoint, long start, Answer answer) {
+  /** The client left: the task is cancelled, or taken off the queue if no worker has it yet. */
+  private void abandon(Task task) {
+    task.call().cancel();
+    if (pool.withdraw(task)) {
+      task.finish(PlanService.cancelled());
+    }
+  }
+
+  private void respond(AsyncContext async, AtomicBoolean responded, Disconnects.Watch watch, String endpoint,
+      long start, Answer answer) {
     if (!responded.compareAndSet(false, true)) {
       return;
     }
     try {
+      if (watch != null && watch.stop()) {
+        ((HttpServletResponse) async.getResponse()).setHeader("Connection", "close");
+      }
       finish((HttpServletResponse) async.getResponse(), endpoint, start, answer);
     } catch (IOException | RuntimeException e) {
       // The client went away: nothing to answer.
@@ -229,10 +251,7 @@ public final class ApiServlet extends HttpServlet {
     }
     Task t = task.get();
     if (!t.answer().isDone()) {
-      t.call().cancel();
-      if (pool.withdraw(t)) {
-        t.finish(PlanService.cancelled());
-      }
+      abandon(t);
     }
     finish(resp, endpoint, start, new Answer(200, Json.createObjectBuilder()
         .add("status", t.answer().isDone() ? t.answer().join().status() : "cancelling").add("id", id).build()));

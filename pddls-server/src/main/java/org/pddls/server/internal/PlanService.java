@@ -197,16 +197,26 @@ final class PlanService {
     return new Answer(200, body.build());
   }
 
+  /**
+   * The built-in planners of {@link #OFFERED}, and those the server's class path provides
+   * ({@link java.util.ServiceLoader}): installed by the operator, so a request may choose them by name. The
+   * built-in {@code command} planner, which would run a request's command line, never is.
+   */
+  static boolean offered(String name) {
+    return OFFERED.contains(name) || !PlannerRegistry.builtInNames().contains(name.toLowerCase(java.util.Locale.ROOT))
+        && PlannerRegistry.find(name).isPresent();
+  }
+
   /** The planner the request asks for, with what is left of its limit; null (a diagnostic) when refused. */
   private Planner planner(PlanRequest request, Call call, Diagnostics diagnostics) {
-    if (!OFFERED.contains(request.planner())) {
+    if (!offered(request.planner())) {
       diagnostics.report(Diagnostic.error(at("request"), "bad-planner",
           "unknown planner '" + request.planner() + "'", "use " + String.join(", ", OFFERED) + " (GET /planners)"));
       return null;
     }
     PlannerProvider provider = PlannerRegistry.find(request.planner()).orElseThrow();
     PlannerRequest.Builder b = PlannerRequest.builder().timeout(call.remaining()).optimal(request.optimal())
-        .maxMemory(plannerMemory);
+        .maxMemory(plannerMemory).cancelled(call::cancelled);
     if (provider.options().contains(PlannerOption.SEARCH)) {
       SearchAlgorithm algorithm = request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY;
       if (request.search() != null) {

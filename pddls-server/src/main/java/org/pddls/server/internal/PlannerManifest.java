@@ -4,6 +4,10 @@ import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import java.util.List;
+import java.util.Locale;
+import java.util.ServiceLoader;
+import org.pddls.planner.PlannerProvider;
+import org.pddls.planner.PlannerRegistry;
 
 /** {@code GET /planners}: each planner a request may choose, the PDDL requirements it takes, and its limits. */
 final class PlannerManifest {
@@ -27,6 +31,12 @@ final class PlannerManifest {
     planners.add(entry("enhsp", "ENHSP, when installed on the server (pip install up-enhsp)",
         concat(CLASSICAL, ":numeric-fluents", ":action-costs"), List.of(":durative-actions", ":object-fluents"),
         List.of(), -1, maxTimeoutSeconds, defaultTimeoutSeconds));
+    for (PlannerProvider provider : ServiceLoader.load(PlannerProvider.class)) {
+      if (!PlannerRegistry.builtInNames().contains(provider.name().toLowerCase(Locale.ROOT))) {
+        planners.add(entry(provider.name(), "installed on the server (a planner provider on its class path)",
+            List.of(), List.of(), List.of(), -1, maxTimeoutSeconds, defaultTimeoutSeconds));
+      }
+    }
     return Json.createObjectBuilder().add("planners", planners).build();
   }
 

@@ -144,6 +144,12 @@
       </dependency>
       <dependency>
         <groupId>org.pddls</groupId>
+        <artifactId>pddls-server</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+      </dependency>
+      <dependency>
+        <groupId>org.pddls</groupId>
         <artifactId>pddls-jena</artifactId>
         <version>${project.version}</version>
         <type>test-jar</type>

@@ -78,6 +78,12 @@
       <artifactId>pddls-server</artifactId>
     </dependency>
     <dependency>
+      <!-- The service benchmark's request loop and request bodies are the bounded load test's (LoadRun, Scenes). -->
+      <groupId>org.pddls</groupId>
+      <artifactId>pddls-server</artifactId>
+      <type>test-jar</type>
+    </dependency>
+    <dependency>
       <!-- The planner benchmark (-Pbench-planner): the embedded planner, Fast Downward's adapter, our validator. -->
       <groupId>org.pddls</groupId>
       <artifactId>pddls-planner</artifactId>

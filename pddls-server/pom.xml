@@ -87,4 +87,26 @@
       <scope>test</scope>
     </dependency>
   </dependencies>
+
+  <build>
+    <plugins>
+      <plugin>
+        <!-- The test fixtures (LoadRun, Scenes, Client) for pddls-bench's ServiceBenchmark; the planner the
+             cancellation test installs stays out, so that it is offered only to this module's tests. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <goals><goal>test-jar</goal></goals>
+            <configuration>
+              <excludes>
+                <exclude>META-INF/services/**</exclude>
+                <exclude>org/pddls/server/SleepingScriptPlanner*</exclude>
+              </excludes>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+    </plugins>
+  </build>
 </project>

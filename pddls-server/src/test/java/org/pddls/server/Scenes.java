@@ -8,25 +8,30 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
+import java.util.List;
 
-/** The paper's pegs-and-holes example, with scenes that contradict each other, as request bodies. */
-final class Scenes {
+/**
+ * The paper's pegs-and-holes example, with scenes that contradict each other, and the stacking example, as
+ * request bodies. The fixtures are read from {@code pddls.fixtures} (the repository's
+ * {@code src/test/resources}), by default from the module's parent.
+ */
+public final class Scenes {
 
   private Scenes() {}
 
-  static Path fixtures() {
+  public static Path fixtures() {
     return Paths.get(System.getProperty("pddls.fixtures", "../src/test/resources"));
   }
 
-  static Path ontology(String file) {
+  public static Path ontology(String file) {
     return fixtures().resolve("../../../ontologies/examples").resolve(file).normalize();
   }
 
-  static String scenario(String name, String file) {
+  public static String scenario(String name, String file) {
     return read(fixtures().resolve("scenarios").resolve(name).resolve(file));
   }
 
-  static String read(Path p) {
+  public static String read(Path p) {
     try {
       return Files.readString(p);
     } catch (IOException e) {
@@ -35,14 +40,14 @@ final class Scenes {
   }
 
   /** The hole of the scene: its kind (CylindricalHole, TriangularHole) and size. */
-  static String scene(String holeKind, double holeSize) {
+  public static String scene(String holeKind, double holeSize) {
     return "@prefix shapes: <uri:cril/shapes#> .\n"
         + "<uri:cril/demo2/CylindricalPillar_1> a shapes:CylindricalPillar ; shapes:size 2.0 .\n"
         + "<uri:cril/demo2/TriangularPillar_2> a shapes:TriangularPillar ; shapes:size 2.0 .\n"
         + "<uri:cril/demo2/CylindricalHole_4> a shapes:" + holeKind + " ; shapes:size " + holeSize + " .\n";
   }
 
-  static JsonObject pegs(String scene) {
+  public static JsonObject pegs(String scene) {
     JsonArrayBuilder knowledge = Json.createArrayBuilder();
     if (scene != null) {
       knowledge.add(Json.createObjectBuilder().add("format", "turtle").add("text", scene));
@@ -56,10 +61,30 @@ final class Scenes {
   }
 
   /**
+   * The mixed load: the paper's example under three scenes that contradict each other (the cylindrical hole,
+   * the hole as a triangular one, a hole too small), each with the answer it must get, and the stacking
+   * example (its answer: its first one).
+   */
+  public static List<LoadRun.Case> mixedLoad() {
+    return List.of(
+        new LoadRun.Case(pegs(scene("CylindricalHole", 3.0)), "pick-n-insert CylindricalPillar_1 CylindricalHole_4"),
+        new LoadRun.Case(pegs(scene("TriangularHole", 3.0)), "pick-n-insert TriangularPillar_2 CylindricalHole_4"),
+        new LoadRun.Case(pegs(scene("CylindricalHole", 1.0)), "unsolvable"),
+        new LoadRun.Case(stacking(), null));
+  }
+
+  /** The stacking example: its plan is the same under every scene. */
+  public static JsonObject stacking() {
+    return Json.createObjectBuilder().add("problem", scenario("stacking", "problem.pddls"))
+        .add("domains", Json.createArrayBuilder().add(scenario("stacking", "domain.pddls")))
+        .add("format", "json").build();
+  }
+
+  /**
    * Pigeons into one hole fewer: relaxed reachability cannot prove it unsolvable, and the search space grows
    * as the binomials do, so a search runs until its limit.
    */
-  static JsonObject pigeonhole(int pigeons, double timeoutSeconds) {
+  public static JsonObject pigeonhole(int pigeons, double timeoutSeconds) {
     String domain = "(define (domain pigeonhole) (:requirements :strips :typing) (:types pigeon hole)\n"
         + " (:predicates (free ?h - hole) (placed ?p - pigeon) (unplaced ?p - pigeon))\n"
         + " (:action put :parameters (?p - pigeon ?h - hole)\n"

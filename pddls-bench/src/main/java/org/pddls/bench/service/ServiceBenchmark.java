@@ -1,7 +1,6 @@
 package org.pddls.bench.service;
 
 import jakarta.json.Json;
-import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import java.io.IOException;
 import java.io.StringReader;
@@ -9,38 +8,32 @@ import java.net.URI;
 import java.net.http.HttpClient;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+import org.pddls.server.LoadRun;
 import org.pddls.server.PlanningServer;
+import org.pddls.server.Scenes;
 import org.pddls.server.ServerSettings;
 
 /**
  * The planning service's figures, printed as a table: time from start to the first answer, heap per worker,
  * warm {@code /plan} latency for the paper's example (one client), throughput and p50/p99 under load (32
- * clients), the same through {@code /jobs} with {@code Prefer: wait}, and a 2,000-request load mixing the
- * pegs-and-holes example under three contradictory scenes and the stacking example, checking every answer.
- * The server runs in this JVM on 127.0.0.1 with a port the system picks.
+ * clients), the same through {@code /jobs} with {@code Prefer: wait}, a 2,000-request load mixing the
+ * pegs-and-holes example under three contradictory scenes and the stacking example (every answer checked),
+ * how long after its limit a request that overruns it is answered, and how soon a worker whose job was
+ * deleted answers the next request. The server runs in this JVM on 127.0.0.1 with a port the system picks;
+ * the request loop is the bounded load test's ({@link LoadRun}).
  *
  * <p>{@code ServiceBenchmark [--requests 2000] [--clients 32] [--workers CORES] [--root DIR]}
  */
 public final class ServiceBenchmark {
 
-  private final HttpClient http = HttpClient.newBuilder().connectTimeout(Duration.ofSeconds(10))
-      .executor(Executors.newFixedThreadPool(8)).build();
-  private final Path root;
-  private URI base;
+  private static final String PAPER_PLAN = "pick-n-insert CylindricalPillar_1 CylindricalHole_4";
 
-  private ServiceBenchmark(Path root) {
-    this.root = root;
-  }
+  private final HttpClient http = HttpClient.newBuilder().connectTimeout(Duration.ofSeconds(10)).build();
+  private URI base;
 
   public static void main(String[] args) throws Exception {
     int requests = 2000;
@@ -56,22 +49,25 @@ public final class ServiceBenchmark {
         default -> throw new IllegalArgumentException("unknown option " + args[i]);
       }
     }
-    new ServiceBenchmark(root).run(requests, clients, workers);
+    System.setProperty("pddls.fixtures", root.resolve("src/test/resources").toString());
+    new ServiceBenchmark().run(requests, clients, workers);
   }
 
   private void run(int requests, int clients, int workers) throws Exception {
-    Path examples = root.resolve("ontologies/examples");
     long heapBefore = usedHeap();
     long start = System.nanoTime();
     ServerSettings settings = ServerSettings.builder().port(0).workers(workers).maxQueue(4 * clients)
-        .knowledge(examples.resolve("pegs-and-holes.ttl")).knowledge(examples.resolve("pegs-and-holes-objects.ttl"))
+        .knowledge(Scenes.ontology("pegs-and-holes.ttl")).knowledge(Scenes.ontology("pegs-and-holes-objects.ttl"))
         .build();
     try (PlanningServer server = PlanningServer.start(settings)) {
       base = server.uri();
-      JsonObject paper = pegs(null);
-      String first = post("/plan", paper, null);
+      // The objects are in the server's knowledge: the request carries no scene.
+      JsonObject paper = Scenes.pegs(null);
+      String first = LoadRun.outcome(post("/plan", paper, null));
       double firstSeconds = (System.nanoTime() - start) / 1e9;
-      check(first, "pick-n-insert CylindricalPillar_1 CylindricalHole_4");
+      if (!first.equals(PAPER_PLAN)) {
+        throw new IllegalStateException("unexpected first answer: " + first);
+      }
       long heapPerWorker = (usedHeap() - heapBefore) / workers;
       System.out.printf(Locale.ROOT, "pddls serve, %d workers, %d cores, JDK %s%n", workers,
           Runtime.getRuntime().availableProcessors(), Runtime.version().feature());
@@ -79,136 +75,87 @@ public final class ServiceBenchmark {
           firstSeconds);
       System.out.printf(Locale.ROOT, "heap per worker: %.1f MiB (heap used after warm-up / workers)%n%n",
           heapPerWorker / 1048576.0);
-      for (int i = 0; i < 200; i++) {
-        post("/plan", paper, null);
-      }
+      List<LoadRun.Case> paperOnly = List.of(new LoadRun.Case(paper, PAPER_PLAN));
+      LoadRun.run(base, "/plan", paperOnly, 300, 2, null);
       System.out.println("| run | requests | clients | errors | wrong | p50 | p99 | throughput |");
       System.out.println("|---|---|---|---|---|---|---|---|");
-      List<Case> paperOnly = List.of(new Case(paper, "pick-n-insert CylindricalPillar_1 CylindricalHole_4"));
-      load("warm /plan, the paper's example", "/plan", paperOnly, 500, 1, null);
-      load("warm /plan, the paper's example", "/plan", paperOnly, requests, clients, null);
-      load("warm /jobs (Prefer: wait=30)", "/jobs", paperOnly, requests, clients, "wait=30");
+      row("warm /plan, the paper's example", LoadRun.run(base, "/plan", paperOnly, 500, 1, null));
+      row("warm /plan, the paper's example", LoadRun.run(base, "/plan", paperOnly, requests, clients, null));
+      row("warm /jobs (Prefer: wait=30)", LoadRun.run(base, "/jobs", paperOnly, requests, clients, "wait=30"));
+      System.out.println();
+      limits(paper);
     }
     // The scenes come with each request here: the server knows the common sense only.
     ServerSettings common = ServerSettings.builder().port(0).workers(workers).maxQueue(4 * clients)
-        .knowledge(examples.resolve("pegs-and-holes.ttl")).knowledge(examples.resolve("stacking.ttl")).build();
+        .knowledge(Scenes.ontology("pegs-and-holes.ttl")).knowledge(Scenes.ontology("stacking.ttl")).build();
     try (PlanningServer server = PlanningServer.start(common)) {
-      base = server.uri();
-      List<Case> mixed = List.of(
-          new Case(pegs(scene("CylindricalHole", 3.0)), "pick-n-insert CylindricalPillar_1 CylindricalHole_4"),
-          new Case(pegs(scene("TriangularHole", 3.0)), "pick-n-insert TriangularPillar_2 CylindricalHole_4"),
-          new Case(pegs(scene("CylindricalHole", 1.0)), "unsolvable"),
-          new Case(stacking(), null));
-      load("mixed scenes + stacking, /plan", "/plan", mixed, requests, clients, null);
+      row("mixed scenes + stacking, /plan", LoadRun.run(server.uri(), "/plan", Scenes.mixedLoad(), requests, clients,
+          null));
     }
     System.exit(0);
   }
 
-  private record Case(JsonObject body, String expected) {}
-
-  private void load(String name, String path, List<Case> cases, int requests, int clients, String prefer)
-      throws Exception {
-    // Stacking's plan is taken from its first answer on a quiet server.
-    List<String> expected = new ArrayList<>();
-    for (Case c : cases) {
-      expected.add(c.expected() != null ? c.expected() : outcome(post("/plan", c.body(), null)));
+  /**
+   * A search over its 1 s limit: how long after the limit its answer came; a deleted job's search: how long
+   * from the DELETE until the (only free) worker answered the paper's example.
+   */
+  private void limits(JsonObject paper) throws Exception {
+    for (int i = 0; i < 3; i++) {
+      long t = System.nanoTime();
+      String status = LoadRun.outcome(post("/plan", Scenes.pigeonhole(14, 1), null));
+      System.out.printf(Locale.ROOT, "timeout 1 s, a search that would run far longer: %s after %.0f ms%n", status,
+          (System.nanoTime() - t) / 1e6);
     }
-    ExecutorService pool = Executors.newFixedThreadPool(clients);
-    long[] latencies = new long[requests];
-    List<Future<Boolean>> results = new ArrayList<>();
-    long start = System.nanoTime();
-    for (int i = 0; i < requests; i++) {
-      int index = i;
-      results.add(pool.submit(() -> {
-        long t = System.nanoTime();
-        String answer = post(path, cases.get(index % cases.size()).body(), prefer);
-        latencies[index] = System.nanoTime() - t;
-        return answer != null && outcome(answer).equals(expected.get(index % cases.size()));
-      }));
-    }
-    int errors = 0;
-    int wrong = 0;
-    for (Future<Boolean> f : results) {
-      try {
-        if (!f.get()) {
-          wrong++;
-        }
-      } catch (java.util.concurrent.ExecutionException e) {
-        errors++;
+    for (int i = 0; i < 3; i++) {
+      // One job per worker, so that the next request waits for a cancelled one.
+      int workers = health().getInt("workers");
+      List<String> jobs = new java.util.ArrayList<>();
+      for (int w = 0; w < workers; w++) {
+        HttpResponse<String> r = send(HttpRequest.newBuilder(base.resolve("/jobs"))
+            .header("Content-Type", "application/json")
+            .POST(HttpRequest.BodyPublishers.ofString(Scenes.pigeonhole(14, 120).toString())));
+        jobs.add(r.headers().firstValue("Location").orElseThrow());
       }
+      while (health().getInt("running") < workers) {
+        Thread.sleep(10);
+      }
+      long t = System.nanoTime();
+      for (String job : jobs) {
+        send(HttpRequest.newBuilder(base.resolve(job)).DELETE());
+      }
+      String outcome = LoadRun.outcome(post("/plan", paper, null));
+      System.out.printf(Locale.ROOT, "%d running searches deleted, then the paper's example: %s after %.1f ms%n",
+          workers, outcome.equals(PAPER_PLAN) ? "solved" : outcome, (System.nanoTime() - t) / 1e6);
     }
-    double seconds = (System.nanoTime() - start) / 1e9;
-    pool.shutdownNow();
-    long[] sorted = latencies.clone();
-    Arrays.sort(sorted);
-    System.out.printf(Locale.ROOT, "| %s | %d | %d | %d | %d | %.1f ms | %.1f ms | %.0f/s |%n", name, requests,
-        clients, errors, wrong, sorted[requests / 2] / 1e6, sorted[(int) Math.min(requests - 1, requests * 0.99)] / 1e6,
-        requests / seconds);
+    System.out.println();
   }
 
-  private String post(String path, JsonObject body, String prefer) throws IOException, InterruptedException {
+  private static void row(String name, LoadRun.Result r) {
+    System.out.printf(Locale.ROOT, "| %s | %d | %d | %d | %d | %.1f ms | %.1f ms | %.0f/s |%n", name, r.requests(),
+        r.clients(), r.errors(), r.wrongCount(), r.percentileMillis(50), r.percentileMillis(99), r.perSecond());
+  }
+
+  private JsonObject health() throws IOException, InterruptedException {
+    return json(send(HttpRequest.newBuilder(base.resolve("/health")).GET()).body());
+  }
+
+  private JsonObject post(String path, JsonObject body, String prefer) throws IOException, InterruptedException {
     HttpRequest.Builder b = HttpRequest.newBuilder(base.resolve(path)).header("Content-Type", "application/json")
-        .timeout(Duration.ofSeconds(120)).POST(HttpRequest.BodyPublishers.ofString(body.toString()));
+        .POST(HttpRequest.BodyPublishers.ofString(body.toString()));
     if (prefer != null) {
       b.header("Prefer", prefer);
     }
-    HttpResponse<String> r = http.send(b.build(), HttpResponse.BodyHandlers.ofString());
-    if (r.statusCode() != 200) {
-      throw new IOException("HTTP " + r.statusCode() + ": " + r.body());
-    }
-    return r.body();
+    return json(send(b).body());
   }
 
-  private static String outcome(String answerText) {
-    JsonObject answer;
-    try (var reader = Json.createReader(new StringReader(answerText))) {
-      answer = reader.readObject();
-    }
-    if (!answer.getString("status").equals("solved")) {
-      return answer.getString("status");
-    }
-    var steps = answer.getJsonObject("plan").getJsonArray("steps");
-    StringBuilder sb = new StringBuilder();
-    for (int i = 0; i < steps.size(); i++) {
-      JsonObject s = steps.getJsonObject(i);
-      sb.append(i == 0 ? "" : " ").append(s.getString("action"));
-      s.getJsonArray("arguments").forEach(a -> sb.append(' ').append(a.asJsonObject().getString("name")));
-    }
-    return sb.toString();
+  private HttpResponse<String> send(HttpRequest.Builder b) throws IOException, InterruptedException {
+    return http.send(b.timeout(Duration.ofSeconds(120)).build(), HttpResponse.BodyHandlers.ofString());
   }
 
-  private static void check(String answer, String expected) {
-    if (!outcome(answer).equals(expected)) {
-      throw new IllegalStateException("unexpected answer: " + answer);
+  private static JsonObject json(String text) {
+    try (var reader = Json.createReader(new StringReader(text))) {
+      return reader.readObject();
     }
-  }
-
-  private JsonObject pegs(String scene) throws IOException {
-    JsonArrayBuilder knowledge = Json.createArrayBuilder();
-    if (scene != null) {
-      knowledge.add(Json.createObjectBuilder().add("format", "turtle").add("text", scene));
-    }
-    return Json.createObjectBuilder().add("problem", scenario("pegs-and-holes", "problem.pddls"))
-        .add("domains", Json.createArrayBuilder().add(scenario("pegs-and-holes", "domain.pddls")))
-        .add("knowledge", knowledge).add("format", "json").build();
-  }
-
-  private JsonObject stacking() throws IOException {
-    return Json.createObjectBuilder().add("problem", scenario("stacking", "problem.pddls"))
-        .add("domains", Json.createArrayBuilder().add(scenario("stacking", "domain.pddls"))).add("format", "json")
-        .build();
-  }
-
-  /** The scene's hole; the pillars are those of the example's objects file. */
-  private static String scene(String holeKind, double holeSize) {
-    return "@prefix shapes: <uri:cril/shapes#> .\n"
-        + "<uri:cril/demo2/CylindricalPillar_1> a shapes:CylindricalPillar ; shapes:size 2.0 .\n"
-        + "<uri:cril/demo2/TriangularPillar_2> a shapes:TriangularPillar ; shapes:size 2.0 .\n"
-        + "<uri:cril/demo2/CylindricalHole_4> a shapes:" + holeKind + " ; shapes:size " + holeSize + " .\n";
-  }
-
-  private String scenario(String name, String file) throws IOException {
-    return Files.readString(root.resolve("src/test/resources/scenarios").resolve(name).resolve(file));
   }
 
   private static long usedHeap() {

@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArray;
 import jakarta.json.JsonObject;
 import java.util.List;
@@ -15,15 +14,15 @@ public record Answer(int code, JsonObject body) {
 
   /** 422 {@code invalid} with the diagnostics as data. */
   public static Answer invalid(List<Diagnostic> diagnostics) {
-    return new Answer(422, Json.createObjectBuilder().add("status", "invalid")
+    return new Answer(422, Jsons.object().add("status", "invalid")
         .add("diagnostics", Diagnostics.toJson(diagnostics)).build());
   }
 
   /** An error of the request itself (not of its documents), with a stable code. */
   public static Answer error(int code, String status, String errorCode, String message) {
-    JsonArray diagnostics = Json.createArrayBuilder().add(Json.createObjectBuilder()
+    JsonArray diagnostics = Jsons.array().add(Jsons.object()
         .add("source", "request").add("line", 0).add("column", 0).add("severity", "error")
         .add("code", errorCode).add("message", message)).build();
-    return new Answer(code, Json.createObjectBuilder().add("status", status).add("diagnostics", diagnostics).build());
+    return new Answer(code, Jsons.object().add("status", status).add("diagnostics", diagnostics).build());
   }
 }

@@ -266,7 +266,7 @@ public final class ApiServlet extends HttpServlet {
   }
 
   private static Answer withId(Answer a, String id) {
-    return new Answer(a.code(), Json.createObjectBuilder(a.body()).add("id", id).build());
+    return new Answer(a.code(), Jsons.object(a.body()).add("id", id).build());
   }
 
   private static long waitSeconds(HttpServletRequest req) {

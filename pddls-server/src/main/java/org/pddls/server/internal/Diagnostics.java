@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObjectBuilder;
@@ -48,9 +47,9 @@ final class Diagnostics implements ErrorHandler {
   }
 
   static JsonArray toJson(List<Diagnostic> diagnostics) {
-    JsonArrayBuilder a = Json.createArrayBuilder();
+    JsonArrayBuilder a = Jsons.array();
     for (Diagnostic d : diagnostics) {
-      JsonObjectBuilder o = Json.createObjectBuilder()
+      JsonObjectBuilder o = Jsons.object()
           .add("source", d.span().file().isEmpty() ? "request" : d.span().file())
           .add("line", d.span().line())
           .add("column", d.span().column())

@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonValue;
 import jakarta.json.stream.JsonParsingException;
@@ -43,7 +42,7 @@ final class Http {
         }
       }
     }
-    try (var reader = Json.createReader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
+    try (var reader = Jsons.reader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
       JsonValue v = reader.readValue();
       if (v instanceof JsonObject o) {
         return o;

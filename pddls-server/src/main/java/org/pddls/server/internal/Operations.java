@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import java.util.ArrayList;
@@ -32,6 +31,8 @@ import org.pddls.resolver.ResolvedProblemWriter;
  */
 final class Operations {
 
+  private final ParseCache parseCache = new ParseCache(16);
+
   Answer run(String endpoint, JsonObject body, Warm warm, Call call) {
     try {
       return switch (endpoint) {
@@ -48,12 +49,12 @@ final class Operations {
   /** {@code {"domain" | "domains", "problem", "knowledge"}} → the plain PDDL and the resolution report. */
   private Answer resolve(JsonObject body, Warm warm, Call call) {
     JsonObject asPlan = body.containsKey("domain") && !body.containsKey("domains")
-        ? Json.createObjectBuilder(body).add("domains", Json.createArrayBuilder().add(body.getString("domain", "")))
+        ? Jsons.object(body).add("domains", Jsons.array().add(body.getString("domain", "")))
             .build()
         : body;
     PlanRequest request = PlanRequest.read(asPlan, call.limit(), call.limit());
     Diagnostics diagnostics = new Diagnostics();
-    ParsedRequest parsed = ParsedRequest.of(request, diagnostics);
+    ParsedRequest parsed = ParsedRequest.of(request, diagnostics, parseCache);
     Problem problem = parsed.problem();
     List<Domain> domains = new ArrayList<>(parsed.domains());
     CallContext.Builder context = CallContext.builder().timeout(call.remaining())
@@ -79,17 +80,17 @@ final class Operations {
     } catch (InputException e) {
       return Answer.invalid(diagnostics.with(e));
     }
-    JsonArrayBuilder facts = Json.createArrayBuilder();
-    resolution.addedFacts().forEach(f -> facts.add(Json.createObjectBuilder()
+    JsonArrayBuilder facts = Jsons.array();
+    resolution.addedFacts().forEach(f -> facts.add(Jsons.object()
         .add("predicate", f.predicateIri() == null ? "" : f.predicateIri())
-        .add("arguments", Json.createArrayBuilder(f.argumentIris()))
+        .add("arguments", Jsons.array(f.argumentIris()))
         .add("provenance", f.provenance() == null ? "" : f.provenance().describe()).add("dynamic", f.dynamic())));
-    JsonArrayBuilder types = Json.createArrayBuilder();
+    JsonArrayBuilder types = Jsons.array();
     for (FilledType t : resolution.filledTypes()) {
-      types.add(Json.createObjectBuilder().add("object", t.object()).add("type", t.type())
+      types.add(Jsons.object().add("object", t.object()).add("type", t.type())
           .add("provenance", t.provenance() == null ? "" : t.provenance().describe()));
     }
-    return new Answer(200, Json.createObjectBuilder().add("status", "resolved")
+    return new Answer(200, Jsons.object().add("status", "resolved")
         .add("domain", PddlWriter.create(WriterSettings.PLAIN_PDDL).write(resolution.domain()))
         .add("problem", ResolvedProblemWriter.create().write(resolution))
         .add("added_facts", facts).add("filled_types", types)
@@ -127,7 +128,7 @@ final class Operations {
           e.getMessage(), "validate temporal plans with VAL")));
     }
     if (report.valid()) {
-      return new Answer(200, Json.createObjectBuilder().add("status", "valid").add("message", report.describe())
+      return new Answer(200, Jsons.object().add("status", "valid").add("message", report.describe())
           .build());
     }
     ValidationFailure failure = report.failure().orElseThrow();

@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObjectBuilder;
 import java.io.StringReader;
@@ -54,6 +53,8 @@ final class PlanService {
   private final Optional<SkillSource> skills;
   private final Metrics metrics;
   private final long plannerMemory;
+  /** Clients send the same domains (often the same problem) again and again. */
+  private final ParseCache parseCache = new ParseCache(64);
 
   PlanService(Optional<SkillSource> skills, Metrics metrics, int workers) {
     this.skills = skills;
@@ -68,7 +69,7 @@ final class PlanService {
   Answer plan(PlanRequest request, Warm warm, Call call) {
     long start = System.nanoTime();
     Diagnostics diagnostics = new Diagnostics();
-    ParsedRequest parsed = ParsedRequest.of(request, diagnostics);
+    ParsedRequest parsed = ParsedRequest.of(request, diagnostics, parseCache);
     Problem problem = parsed.problem();
     List<Domain> domains = new ArrayList<>(parsed.domains());
     CallContext.Builder context = CallContext.builder()
@@ -171,7 +172,7 @@ final class PlanService {
     if (call.cancelled()) {
       return cancelled();
     }
-    JsonObjectBuilder body = Json.createObjectBuilder();
+    JsonObjectBuilder body = Jsons.object();
     if (result instanceof PlanningResult.NoPlan noPlan) {
       body.add("status", switch (noPlan.reason()) {
         case UNSOLVABLE -> "unsolvable";
@@ -180,7 +181,7 @@ final class PlanService {
         case INCOMPLETE -> "incomplete";
       });
       body.add("reason", noPlan.explanation());
-      JsonArrayBuilder goals = Json.createArrayBuilder();
+      JsonArrayBuilder goals = Jsons.array();
       noPlan.unreachableGoals().forEach(goals::add);
       body.add("unreachable_goals", goals);
     } else {
@@ -189,8 +190,8 @@ final class PlanService {
       body.add("status", "solved");
       body.add("plan", render(LinkedPlan.of(plan, names), request.format(), domain, plain, planner.name()));
     }
-    body.add("selection", Json.createObjectBuilder().add("skills", selection)
-        .add("domains", Json.createArrayBuilder(domains.stream().map(Domain::name).toList())));
+    body.add("selection", Jsons.object().add("skills", selection)
+        .add("domains", Jsons.array(domains.stream().map(Domain::name).toList())));
     body.add("added_facts", addedFacts(added));
     body.add("metrics", metrics(resolveNanos, planNanos, start, result));
     body.add("warnings", Diagnostics.toJson(diagnostics.warnings()));
@@ -262,21 +263,21 @@ final class PlanService {
   }
 
   static Answer timeLimit(String reason, long resolveNanos, long planNanos, long start) {
-    return new Answer(200, Json.createObjectBuilder().add("status", "time-limit").add("reason", reason)
-        .add("metrics", Json.createObjectBuilder().add("resolve_ms", ms(resolveNanos)).add("plan_ms", ms(planNanos))
+    return new Answer(200, Jsons.object().add("status", "time-limit").add("reason", reason)
+        .add("metrics", Jsons.object().add("resolve_ms", ms(resolveNanos)).add("plan_ms", ms(planNanos))
             .add("total_ms", start == 0 ? 0 : ms(System.nanoTime() - start)))
-        .add("warnings", Json.createArrayBuilder()).build());
+        .add("warnings", Jsons.array()).build());
   }
 
   static Answer cancelled() {
-    return new Answer(200, Json.createObjectBuilder().add("status", "cancelled")
+    return new Answer(200, Jsons.object().add("status", "cancelled")
         .add("reason", "the request was cancelled").build());
   }
 
   private static jakarta.json.JsonValue render(LinkedPlan plan, String format, Domain domain, Problem problem,
       String planner) {
     if (format.equals("text")) {
-      return Json.createValue(PlanText.write(plan.plan()));
+      return Jsons.string(PlanText.write(plan.plan()));
     }
     StringWriter w = new StringWriter();
     PlanDocuments.Header header = new PlanDocuments.Header(domain.name(), problem.name(), planner);
@@ -285,17 +286,17 @@ final class PlanService {
     } else {
       PlanDocuments.writeJsonLd(plan, header, w);
     }
-    try (var reader = Json.createReader(new StringReader(w.toString()))) {
+    try (var reader = Jsons.reader(new StringReader(w.toString()))) {
       return reader.readValue();
     }
   }
 
   private static JsonArrayBuilder addedFacts(List<AddedFact> facts) {
-    JsonArrayBuilder a = Json.createArrayBuilder();
+    JsonArrayBuilder a = Jsons.array();
     for (AddedFact f : facts) {
-      JsonObjectBuilder o = Json.createObjectBuilder().add("fact", atom(f.atom()))
+      JsonObjectBuilder o = Jsons.object().add("fact", atom(f.atom()))
           .add("predicate", f.predicateIri() == null ? "" : f.predicateIri())
-          .add("arguments", Json.createArrayBuilder(f.argumentIris()))
+          .add("arguments", Jsons.array(f.argumentIris()))
           .add("provenance", f.provenance() == null ? "" : f.provenance().describe())
           .add("dynamic", f.dynamic());
       a.add(o);
@@ -314,7 +315,7 @@ final class PlanService {
 
   private static JsonObjectBuilder metrics(long resolveNanos, long planNanos, long start, PlanningResult result) {
     var s = result.statistics();
-    return Json.createObjectBuilder().add("resolve_ms", ms(resolveNanos)).add("plan_ms", ms(planNanos))
+    return Jsons.object().add("resolve_ms", ms(resolveNanos)).add("plan_ms", ms(planNanos))
         .add("total_ms", ms(System.nanoTime() - start)).add("expanded", s.expanded()).add("evaluated", s.evaluated())
         .add("generated", s.generated()).add("ground_actions", s.groundActions());
   }

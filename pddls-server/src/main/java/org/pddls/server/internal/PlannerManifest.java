@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import java.util.List;
@@ -19,7 +18,7 @@ final class PlannerManifest {
   private PlannerManifest() {}
 
   static JsonObject json(long maxMemory, long maxTimeoutSeconds, long defaultTimeoutSeconds) {
-    JsonArrayBuilder planners = Json.createArrayBuilder();
+    JsonArrayBuilder planners = Jsons.array();
     planners.add(entry("embedded", "built in: greedy best-first with h_FF (search greedy), weighted A* (wastar),"
             + " A* (astar, or optimal); every plan validated", concat(CLASSICAL, ":derived-predicates", ":action-costs"),
         List.of(":durative-actions", ":object-fluents", ":timed-initial-literals", ":preferences", ":constraints"),
@@ -37,18 +36,18 @@ final class PlannerManifest {
             List.of(), List.of(), List.of(), -1, maxTimeoutSeconds, defaultTimeoutSeconds));
       }
     }
-    return Json.createObjectBuilder().add("planners", planners).build();
+    return Jsons.object().add("planners", planners).build();
   }
 
   private static JsonObject entry(String name, String description, List<String> supports, List<String> refuses,
       List<String> searches, long maxMemory, long maxTimeout, long defaultTimeout) {
-    var limits = Json.createObjectBuilder().add("default_timeout_s", defaultTimeout).add("max_timeout_s", maxTimeout);
+    var limits = Jsons.object().add("default_timeout_s", defaultTimeout).add("max_timeout_s", maxTimeout);
     if (maxMemory > 0) {
       limits.add("max_memory_bytes", maxMemory);
     }
-    return Json.createObjectBuilder().add("name", name).add("description", description)
-        .add("requirements", Json.createArrayBuilder(supports)).add("refuses", Json.createArrayBuilder(refuses))
-        .add("search", Json.createArrayBuilder(searches)).add("limits", limits).build();
+    return Jsons.object().add("name", name).add("description", description)
+        .add("requirements", Jsons.array(supports)).add("refuses", Jsons.array(refuses))
+        .add("search", Jsons.array(searches)).add("limits", limits).build();
   }
 
   private static List<String> concat(List<String> base, String... more) {

@@ -1,7 +1,8 @@
 package org.pddls.reasoning.cp.internal;
 
-import java.util.HashMap;
+import java.util.LinkedHashMap;
 import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
 import org.apache.jena.graph.Node;
 import org.apache.jena.sparql.algebra.Op;
 import org.apache.jena.sparql.algebra.TransformCopy;
@@ -43,12 +44,40 @@ final class RuleOptimizer implements RewriteFactory {
 
   private RuleOptimizer() {}
 
+  /** How many rewritten queries are kept (a knowledge base has a few dozen rules at most). */
+  private static final int KEPT = 256;
+
+  /**
+   * Rewritten algebra by the algebra ARQ compiled from the query (structural equality): a warm resolver runs
+   * the same rules on every call, and rewriting a rule's algebra cost as much as running it on a small scene.
+   * The rewriting depends on the algebra only, and the rewritten ops are immutable but for the remembered
+   * values, which are safe to share (see {@link RememberingVar}).
+   */
+  private static final Map<Op, Op> REWRITTEN = new LinkedHashMap<>(2 * KEPT, 0.75f, true) {
+    private static final long serialVersionUID = 1L;
+
+    @Override
+    protected boolean removeEldestEntry(Map.Entry<Op, Op> eldest) {
+      return size() > KEPT;
+    }
+  };
+
   @Override
   public Rewrite create(Context context) {
-    Rewrite standard = Optimize.stdOptimizationFactory.create(context);
     return op -> {
+      synchronized (REWRITTEN) {
+        Op kept = REWRITTEN.get(op);
+        if (kept != null) {
+          return kept;
+        }
+      }
+      Rewrite standard = Optimize.stdOptimizationFactory.create(context);
       Op ordered = Transformer.transform(new JoinOrder(), op);
-      return Transformer.transform(new TransformCopy(), new RememberingVars(), standard.rewrite(ordered));
+      Op rewritten = Transformer.transform(new TransformCopy(), new RememberingVars(), standard.rewrite(ordered));
+      synchronized (REWRITTEN) {
+        REWRITTEN.put(op, rewritten);
+      }
+      return rewritten;
     };
   }
 
@@ -66,10 +95,14 @@ final class RuleOptimizer implements RewriteFactory {
     }
   }
 
-  /** An {@link ExprVar} whose literal values are computed once per node (a few thousand at most). */
+  /**
+   * An {@link ExprVar} whose literal values are computed once per node (a few thousand at most). Kept
+   * rewritten queries share it between calls and threads: the map is concurrent, and a value computed twice
+   * is the same value.
+   */
   private static final class RememberingVar extends ExprVar {
     private static final int MAX = 4096;
-    private final Map<Node, NodeValue> values = new HashMap<>();
+    private final Map<Node, NodeValue> values = new ConcurrentHashMap<>();
 
     RememberingVar(ExprVar var) {
       super(var.asVar());

@@ -4,6 +4,9 @@ import jakarta.json.Json;
 import jakarta.json.JsonObject;
 import java.io.IOException;
 import java.io.StringReader;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadInfo;
+import java.lang.management.ThreadMXBean;
 import java.net.URI;
 import java.net.http.HttpClient;
 import java.net.http.HttpRequest;
@@ -12,6 +15,8 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
 import org.pddls.server.LoadRun;
 import org.pddls.server.PlanningServer;
 import org.pddls.server.Scenes;
@@ -80,9 +85,18 @@ public final class ServiceBenchmark {
       System.out.println("| run | requests | clients | errors | wrong | p50 | p99 | throughput |");
       System.out.println("|---|---|---|---|---|---|---|---|");
       row("warm /plan, the paper's example", LoadRun.run(base, "/plan", paperOnly, 500, 1, null));
+      Map<String, Long> before = cpuByThreadKind();
       row("warm /plan, the paper's example", LoadRun.run(base, "/plan", paperOnly, requests, clients, null));
+      Map<String, Long> spent = cpuByThreadKind();
+      spent.replaceAll((kind, nanos) -> nanos - before.getOrDefault(kind, 0L));
       row("warm /jobs (Prefer: wait=30)", LoadRun.run(base, "/jobs", paperOnly, requests, clients, "wait=30"));
       System.out.println();
+      double workerMs = spent.getOrDefault("worker", 0L) / 1e6 / requests;
+      double jettyMs = spent.getOrDefault("jetty", 0L) / 1e6 / requests;
+      System.out.printf(Locale.ROOT, "CPU per warm /plan (the %d-client run, thread CPU time / requests): worker %.2f ms,"
+          + " Jetty %.2f ms, timer %.3f ms; %d cores at that cost: %.0f plans/s%n%n", clients, workerMs, jettyMs,
+          spent.getOrDefault("timer", 0L) / 1e6 / requests, Runtime.getRuntime().availableProcessors(),
+          Runtime.getRuntime().availableProcessors() * 1000 / (workerMs + jettyMs));
       limits(paper);
     }
     // The scenes come with each request here: the server knows the common sense only.
@@ -128,6 +142,29 @@ public final class ServiceBenchmark {
           workers, outcome.equals(PAPER_PLAN) ? "solved" : outcome, (System.nanoTime() - t) / 1e6);
     }
     System.out.println();
+  }
+
+  /**
+   * CPU time of this JVM's live threads by kind: the server's workers ({@code pddls-worker-}), Jetty's pool
+   * ({@code qtp}), the timer, the rest (the clients). Threads that ended are not counted (the reasoner's
+   * short OWL tasks, {@code pddls-owl-}, when a call has one).
+   */
+  private static Map<String, Long> cpuByThreadKind() {
+    ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+    Map<String, Long> cpu = new TreeMap<>();
+    for (ThreadInfo info : threads.getThreadInfo(threads.getAllThreadIds())) {
+      if (info == null) {
+        continue;
+      }
+      long nanos = threads.getThreadCpuTime(info.getThreadId());
+      String name = info.getThreadName();
+      String kind = name.startsWith("pddls-worker-") ? "worker"
+          : name.startsWith("qtp") ? "jetty" : name.equals("pddls-timer") ? "timer" : "other";
+      if (nanos > 0) {
+        cpu.merge(kind, nanos, Long::sum);
+      }
+    }
+    return cpu;
   }
 
   private static void row(String name, LoadRun.Result r) {

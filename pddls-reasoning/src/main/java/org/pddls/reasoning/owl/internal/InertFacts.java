@@ -193,7 +193,13 @@ final class InertFacts {
     return type.isURI() && (!builtIn(type.getURI()) || type.equals(OWL2.NamedIndividual.asNode()));
   }
 
+  /** A loop, not a stream: called for every triple of every call's scene. */
   private static boolean builtIn(String iri) {
-    return BUILT_IN.stream().anyMatch(iri::startsWith);
+    for (String prefix : BUILT_IN) {
+      if (iri.startsWith(prefix)) {
+        return true;
+      }
+    }
+    return false;
   }
 }

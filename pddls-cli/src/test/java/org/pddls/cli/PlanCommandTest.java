@@ -188,7 +188,7 @@ class PlanCommandTest {
   }
 
   @Test
-  void derivedPredicatesAreRefusedWithTheWayOut() throws IOException {
+  void derivedPredicatesArePlanned() throws IOException {
     Path domain = write("d.pddl", """
         (define (domain d) (:requirements :strips :derived-predicates)
           (:predicates (p) (q))
@@ -197,8 +197,23 @@ class PlanCommandTest {
         """);
     Path problem = write("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (q)))");
     CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString());
+    assertEquals(ExitCodes.OK, r.exitCode(), r::toString);
+    assertTrue(r.out().startsWith("(a)\n"), r::toString);
+  }
+
+  @Test
+  void derivedPredicatesThatAreNotStratifiedAreBadInputAtTheRule() throws IOException {
+    Path domain = write("d.pddl", """
+        (define (domain d) (:requirements :strips :derived-predicates :negative-preconditions)
+          (:predicates (p) (q))
+          (:derived (p) (not (q)))
+          (:derived (q) (not (p)))
+          (:action a :parameters () :precondition (p) :effect (q)))
+        """);
+    Path problem = write("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (q)))");
+    CliRun r = CliRun.run("plan", "--domain", domain.toString(), "--problem", problem.toString());
     assertEquals(ExitCodes.BAD_INPUT, r.exitCode(), r::toString);
-    assertTrue(r.err().contains("--planner fast-downward"), r::toString);
+    assertTrue(r.err().contains("d.pddl:") && r.err().contains("[not-stratified]"), r::toString);
   }
 
   @Test

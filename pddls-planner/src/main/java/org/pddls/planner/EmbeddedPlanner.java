@@ -53,8 +53,9 @@ public final class EmbeddedPlanner implements Planner {
   }
 
   /**
-   * @throws UnsupportedFeatureException for derived predicates, durative actions, preferences and the
-   *     like, which the embedded planner does not plan (give them to an external planner)
+   * @throws UnsupportedFeatureException for durative actions, preferences and the like, which the
+   *     embedded planner does not plan (give them to an external planner), and for derived predicates
+   *     that are not stratified, which no planner does
    */
   @Override
   public PlanningResult plan(Domain domain, Problem problem) {

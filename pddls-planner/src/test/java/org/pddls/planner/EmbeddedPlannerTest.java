@@ -124,12 +124,16 @@ class EmbeddedPlannerTest {
   }
 
   @Test
-  void derivedPredicatesAreRefusedNotIgnored() {
-    String derived = ROADS.replace("(:action drive", "(:derived (road ?a ?b - place) (road ?b ?a))\n  (:action drive")
-        .replace(":action-costs", ":action-costs :derived-predicates");
-    UnsupportedFeatureException e = assertThrows(UnsupportedFeatureException.class,
-        () -> EmbeddedPlanner.create().plan(domain(derived), problem(DETOUR)));
-    assertEquals(":derived-predicates", e.feature());
+  void derivedPredicatesArePlannedNotIgnored() {
+    // Roads are one-way in the problem; the rule makes each one both ways: d reaches a only through it.
+    String derived = ROADS.replace("(:action drive", "(:derived (link ?a ?b - place) (or (road ?a ?b) (road ?b ?a)))\n  (:action drive")
+        .replace("(road ?a ?b - place))", "(road ?a ?b - place) (link ?a ?b - place))")
+        .replace(":precondition (and (at ?a) (road ?a ?b))", ":precondition (and (at ?a) (link ?a ?b))")
+        .replace(":effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))", ":effect (and (not (at ?a)) (at ?b) (increase (total-cost) 1))")
+        .replace(":action-costs", ":action-costs :derived-predicates :disjunctive-preconditions");
+    Plan plan = solve(EmbeddedPlanner.create(PlannerSettings.builder().search(SearchAlgorithm.ASTAR).build()), derived,
+        DETOUR.replace("(at a)", "(at d)").replace("(:goal (at d))", "(:goal (at a))"));
+    assertEquals(List.of(PlanStep.of("drive", "d", "a")), plan.steps());
   }
 
   @Test

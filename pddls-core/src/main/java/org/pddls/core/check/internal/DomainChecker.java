@@ -3,6 +3,7 @@ package org.pddls.core.check.internal;
 import java.util.HashMap;
 import java.util.List;
 import org.pddls.core.diag.DiagnosticCollector;
+import org.pddls.core.model.DerivedStrata;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.model.TypeHierarchy;
@@ -30,6 +31,18 @@ public final class DomainChecker {
       structures.formulas().check(domain.constraints(), Scope.empty());
     }
     structures.structures(domain.structures());
+    stratification(domain, report);
+  }
+
+  /** PDDL 2.2 gives rules meaning only when no derived predicate depends on its own negation. */
+  private static void stratification(Domain domain, Findings report) {
+    DerivedStrata.of(domain).offender().ifPresent(rule -> report.error(
+        rule.span(),
+        "not-stratified",
+        "the derived predicates are not stratified: " + rule.predicate() + " depends on its own negation"
+            + " through this rule",
+        "break the cycle of negations between derived predicates (a rule may negate only predicates"
+            + " that do not depend on its own)"));
   }
 
   /** The symbol tables of a domain, without reporting anything (problems need them too). */

@@ -62,6 +62,14 @@ final class ActionInstantiator {
       atoms.deadline().check();
       instantiate(schemas.get(atom[0] - actionBase), atom, out);
     }
+    if (schemas.stream().anyMatch(ActionSchema::axiom)) {
+      // With axioms at hand, a compiled disjunction's fact is derived in each state like any other:
+      // no action needs to delete it.
+      for (ProtoAction d : disjunctions.derivations()) {
+        out.add(new ProtoAction(d.name(), d.arguments(), d.precondition(), d.effects(), d.cost(), true, true));
+      }
+      return out;
+    }
     out = disjunctions.invalidating(out);
     out.addAll(disjunctions.derivations());
     return out;
@@ -110,7 +118,7 @@ final class ActionInstantiator {
       for (PendingEffect e : effects) {
         addEffect(schema, atom, clause, e, ground);
       }
-      out.add(new ProtoAction(schema.name(), arguments, clause, ground, cost, false));
+      out.add(new ProtoAction(schema.name(), arguments, clause, ground, cost, false, schema.axiom()));
     }
   }
 

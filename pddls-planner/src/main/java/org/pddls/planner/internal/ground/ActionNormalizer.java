@@ -8,10 +8,14 @@ import org.pddls.core.model.Action;
 import org.pddls.core.model.AndEffect;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Delete;
+import org.pddls.core.model.DerivedPredicate;
 import org.pddls.core.model.Effect;
 import org.pddls.core.model.FluentUpdate;
 import org.pddls.core.model.ForallEffect;
+import org.pddls.core.model.Term;
 import org.pddls.core.model.TimedEffect;
+import org.pddls.core.model.TypedName;
+import org.pddls.core.model.Variable;
 import org.pddls.core.model.WhenEffect;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.internal.task.NumericEffect.Kind;
@@ -31,6 +35,20 @@ final class ActionNormalizer {
   }
 
   ActionSchema normalize(Action action) {
+    return normalize(action, false);
+  }
+
+  /** A rule {@code (:derived (p ?x) φ)} as the schema of an action with precondition φ that adds (p ?x). */
+  ActionSchema normalize(DerivedPredicate rule) {
+    List<Term> head = new ArrayList<>();
+    for (TypedName parameter : rule.parameters()) {
+      head.add(new Variable(parameter.name(), parameter.span()));
+    }
+    Atom add = new Atom(rule.predicate(), head, rule.span());
+    return normalize(new Action(rule.predicate(), rule.parameters(), rule.body(), add, rule.span()), true);
+  }
+
+  private ActionSchema normalize(Action action, boolean axiom) {
     Scope scope = new Scope(universe);
     scope.open(action.parameters(), new HashMap<>());
     int printed = scope.size();
@@ -50,7 +68,8 @@ final class ActionNormalizer {
         action.name(), printed, bound,
         p.apply(scope.slotTypes()), p.apply(scope.slotNames()),
         conjuncts.stream().map(p::apply).toList(),
-        effects.stream().map(p::apply).toList());
+        effects.stream().map(p::apply).toList(),
+        axiom);
   }
 
   private static int[] permutation(int size, int printed, List<Integer> lifted) {

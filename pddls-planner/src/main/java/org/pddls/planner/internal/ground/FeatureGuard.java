@@ -1,6 +1,6 @@
 package org.pddls.planner.internal.ground;
 
-import org.pddls.core.model.DerivedPredicate;
+import org.pddls.core.model.DerivedStrata;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.DurativeAction;
 import org.pddls.core.model.FunctionDeclaration;
@@ -11,7 +11,8 @@ import org.pddls.core.model.Structure;
 import org.pddls.core.model.TimedLiteral;
 
 /**
- * Refuses, before any work, what the embedded planner does not plan. Features nested in formulas
+ * Refuses, before any work, what the embedded planner does not plan, and derived predicates that have
+ * no meaning (not stratified). Features nested in formulas
  * (preferences, timed conditions, object fluents as terms) are refused where the normalizer meets them.
  */
 final class FeatureGuard {
@@ -20,12 +21,13 @@ final class FeatureGuard {
 
   static void check(Domain domain, Problem problem) {
     for (Structure s : domain.structures()) {
-      if (s instanceof DerivedPredicate) {
-        throw Unsupported.derived();
-      } else if (s instanceof DurativeAction) {
+      if (s instanceof DurativeAction) {
         throw Unsupported.durative();
       }
     }
+    DerivedStrata.of(domain).offender().ifPresent(rule -> {
+      throw Unsupported.notStratified(rule);
+    });
     for (FunctionDeclaration f : domain.functions()) {
       if (!f.isNumeric()) {
         throw Unsupported.objectFluents();

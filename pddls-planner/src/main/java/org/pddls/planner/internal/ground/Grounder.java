@@ -6,6 +6,8 @@ import java.util.BitSet;
 import java.util.List;
 import org.pddls.core.model.Action;
 import org.pddls.core.model.Atom;
+import org.pddls.core.model.DerivedPredicate;
+import org.pddls.core.model.DerivedStrata;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.FluentAssignment;
 import org.pddls.core.model.InitElement;
@@ -21,7 +23,8 @@ import org.slf4j.LoggerFactory;
 
 /**
  * Grounds a PDDL domain and problem into a {@link GroundTask}. The stages: refuse unsupported features;
- * normalize actions and goal (NNF, existentials lifted, effects flattened); lifted relaxed reachability
+ * normalize actions, rules of derived predicates (as actions adding their head) and goal (NNF,
+ * existentials lifted, effects flattened); lifted relaxed reachability
  * (a Datalog-style join, never a parameter cross product); instantiate the reached action bindings
  * (static atoms and functions folded, quantifiers expanded, disjunctions split); exact ground relaxed
  * exploration; assemble the task and name the goal literals proven unreachable.
@@ -59,6 +62,15 @@ public final class Grounder {
     List<ActionSchema> schemas = new ArrayList<>();
     for (Action action : domain.actions()) {
       schemas.add(normalizer.normalize(action));
+    }
+    // Rules of derived predicates ground as actions that add their head; the assembler makes them axioms.
+    DerivedStrata strata = DerivedStrata.of(domain);
+    List<DerivedPredicate> rules = strata.strata().stream().flatMap(List::stream).toList();
+    rules.forEach(rule -> schemas.add(normalizer.normalize(rule)));
+    int[] predicateLayer = new int[universe.predicateCount()];
+    Arrays.fill(predicateLayer, -1);
+    for (DerivedPredicate rule : rules) {
+      predicateLayer[universe.predicate(rule.predicate(), rule.parameters().size())] = strata.stratum(rule.predicate());
     }
     Scope goalScope = new Scope(universe);
     SchemaFormula goal = new FormulaNormalizer(universe).normalize(problem.goal(), goalScope);
@@ -107,8 +119,8 @@ public final class Grounder {
         formulas, new FormulaText(universe, goalScope.slotNames()), goalScope.slotTypes(), exploration, initialFacts)
         .unreachable(goal);
     GroundTask task = new TaskAssembler(universe, atoms, staticPredicate, actionBase, numbers, initialValues,
-        exploration, initialFacts, groundGoal, disjunctions.predicate())
-        .assemble(protos, groundGoal, costModel != CostModel.COST && !disjunctions.used());
+        exploration, initialFacts, groundGoal, disjunctions.predicate(), predicateLayer)
+        .assemble(protos, groundGoal, costModel != CostModel.COST && !(disjunctions.used() && strata.strata().isEmpty()));
     long end = System.nanoTime();
     LOG.debug("grounded {}: {} facts, {} numeric variables, {} actions ({} instantiated) in {} ms"
         + " (lifted reachability {} ms, instantiation {} ms)",

@@ -8,6 +8,7 @@ import org.pddls.planner.PlanningException;
 import org.pddls.planner.internal.task.Condition;
 import org.pddls.planner.internal.task.ConditionalEffect;
 import org.pddls.planner.internal.task.GroundAction;
+import org.pddls.planner.internal.task.GroundAxiom;
 import org.pddls.planner.internal.task.GroundTask;
 import org.pddls.planner.internal.task.NumericCondition;
 import org.pddls.planner.internal.task.NumericEffect;
@@ -17,7 +18,9 @@ import org.pddls.planner.internal.task.NumericExpr;
  * Builds the {@link GroundTask} from what the exploration found reachable: facts renumbered in a fixed
  * order (predicate, then arguments), numeric variables nothing changes folded to their initial values,
  * unreachable actions and effects dropped, literals on unreachable facts simplified away, and a goal
- * that is not one conjunction compiled into auxiliary actions that reach a fresh goal fact.
+ * that is not one conjunction compiled into auxiliary actions that reach a fresh goal fact. Rules of
+ * derived predicates become the task's axioms, each in its predicate's layer; derived facts are never
+ * part of the initial state (the search derives them).
  */
 final class TaskAssembler {
 
@@ -31,6 +34,8 @@ final class TaskAssembler {
   private final GroundExploration exploration;
   private final BitSet initialFacts;
   private final int auxPredicate;
+  /** Per predicate, the layer of its axioms; -1 for a predicate that is not derived. */
+  private final int[] predicateLayer;
   private final int[] factIndex;
   private final int[] variableIndex;
   private final List<String> facts = new ArrayList<>();
@@ -38,8 +43,9 @@ final class TaskAssembler {
 
   TaskAssembler(Universe universe, AtomTable atoms, boolean[] staticPredicate, int actionBase,
       NumericTable numbers, double[] initialValues, GroundExploration exploration, BitSet initialFacts,
-      GroundFormula goal, int auxPredicate) {
+      GroundFormula goal, int auxPredicate, int[] predicateLayer) {
     this.auxPredicate = auxPredicate;
+    this.predicateLayer = predicateLayer;
     this.initialFacts = initialFacts;
     this.universe = universe;
     this.atoms = atoms;
@@ -85,9 +91,14 @@ final class TaskAssembler {
 
   GroundTask assemble(List<ProtoAction> protos, GroundFormula goal, boolean unitCost) {
     List<GroundAction> actions = new ArrayList<>();
+    List<ProtoAction> axiomProtos = new ArrayList<>();
     for (int a = exploration.reachableActions.nextSetBit(0); a >= 0; a = exploration.reachableActions.nextSetBit(a + 1)) {
       atoms.deadline().check();
       ProtoAction p = protos.get(a);
+      if (p.axiom()) {
+        axiomProtos.add(p);
+        continue;
+      }
       Condition pre = condition(p.precondition());
       if (pre == null) {
         continue;
@@ -134,7 +145,7 @@ final class TaskAssembler {
     }
     BitSet initial = new BitSet();
     for (int id = exploration.reachedFacts.nextSetBit(0); id >= 0; id = exploration.reachedFacts.nextSetBit(id + 1)) {
-      if (id < factIndex.length && factIndex[id] >= 0 && initialFact(id)) {
+      if (id < factIndex.length && factIndex[id] >= 0 && initialFact(id) && layer(atoms.atom(id)[0]) < 0) {
         initial.set(factIndex[id]);
       }
     }
@@ -144,7 +155,46 @@ final class TaskAssembler {
         values[variableIndex[v]] = initialValues[v];
       }
     }
-    return new GroundTask(facts, variables, initial, values, actions, goalCondition, unitCost);
+    return new GroundTask(facts, variables, initial, values, actions, goalCondition, unitCost, axioms(axiomProtos));
+  }
+
+  private int layer(int predicate) {
+    return predicate < predicateLayer.length ? predicateLayer[predicate] : -1;
+  }
+
+  /**
+   * The axioms sorted by layer. A derived predicate's rules are in its stratum; a compiled disjunction's
+   * fact is in the lowest layer that has every literal of its clauses complete (a derived fact it
+   * requires in that fact's layer, one it negates in the layer above).
+   */
+  private List<GroundAxiom> axioms(List<ProtoAction> protos) {
+    java.util.Map<Integer, Integer> auxLayer = new java.util.HashMap<>();
+    for (ProtoAction p : protos) {
+      int head = p.effects().get(0).add()[0];
+      if (atoms.atom(head)[0] == auxPredicate) {
+        int at = auxLayer.getOrDefault(head, 0);
+        for (int f : p.precondition().positive()) {
+          at = Math.max(at, layer(atoms.atom(f)[0]));
+        }
+        for (int f : p.precondition().negative()) {
+          int l = layer(atoms.atom(f)[0]);
+          at = Math.max(at, l < 0 ? 0 : l + 1);
+        }
+        auxLayer.put(head, at);
+      }
+    }
+    List<GroundAxiom> out = new ArrayList<>();
+    for (ProtoAction p : protos) {
+      int head = p.effects().get(0).add()[0];
+      Condition body = condition(p.precondition());
+      if (body == null || factIndex[head] < 0 || java.util.Arrays.binarySearch(body.positive(), factIndex[head]) >= 0) {
+        continue;
+      }
+      int at = auxLayer.containsKey(head) ? auxLayer.get(head) : layer(atoms.atom(head)[0]);
+      out.add(new GroundAxiom(factIndex[head], body, at));
+    }
+    out.sort(java.util.Comparator.comparingInt(GroundAxiom::layer));
+    return out;
   }
 
   private boolean initialFact(int id) {

@@ -1,5 +1,6 @@
 package org.pddls.planner.internal.ground;
 
+import org.pddls.core.model.DerivedPredicate;
 import org.pddls.planner.UnsupportedFeatureException;
 
 /** The refusals of the embedded planner, each naming the feature and a planner that plans it. */
@@ -13,8 +14,11 @@ final class Unsupported {
         "the embedded planner does not plan " + what + " (" + feature + "); use " + planner);
   }
 
-  static UnsupportedFeatureException derived() {
-    return of(":derived-predicates", "derived predicates", "--planner fast-downward");
+  static UnsupportedFeatureException notStratified(DerivedPredicate rule) {
+    String where = rule.span() != null && rule.span().isKnown() ? " at " + rule.span().label() : "";
+    return new UnsupportedFeatureException(":derived-predicates", "the derived predicates are not stratified: '"
+        + rule.predicate() + "' depends on its own negation through its rule" + where
+        + "; no planner gives such rules a meaning: break the cycle of negations");
   }
 
   static UnsupportedFeatureException durative() {

@@ -2,11 +2,12 @@
  * The grounder: {@link org.pddls.planner.internal.ground.Grounder#ground} turns a PDDL domain and problem
  * into the {@link org.pddls.planner.internal.task.GroundTask} the search reads.
  *
- * <p>Stages, one class each: {@code FeatureGuard} refuses what is not planned here (derived predicates,
- * durative actions, preferences, timed initial literals, trajectory constraints, object fluents) with an
- * {@link org.pddls.planner.UnsupportedFeatureException}; {@code ActionNormalizer} and
- * {@code FormulaNormalizer} put conditions in negation normal form, lift top-level existentials to hidden
- * parameters and flatten effects; {@code LiftedReachability} computes relaxed reachability on the lifted
+ * <p>Stages, one class each: {@code FeatureGuard} refuses what is not planned here (durative actions,
+ * preferences, timed initial literals, trajectory constraints, object fluents, derived predicates that
+ * are not stratified) with an {@link org.pddls.planner.UnsupportedFeatureException}; {@code
+ * ActionNormalizer} and {@code FormulaNormalizer} put conditions in negation normal form, lift top-level
+ * existentials to hidden parameters and flatten effects, and read each rule of a derived predicate as an
+ * action whose one add is its head (the assembler turns those into the task's axioms); {@code LiftedReachability} computes relaxed reachability on the lifted
  * task as a Datalog program (joins over reached atoms in {@code Matcher}, never a parameter cross
  * product; disjunctions are split per rule so that their atoms bind parameters); {@code
  * ActionInstantiator} grounds every reached binding (static atoms and functions folded, quantifiers

@@ -50,6 +50,8 @@ final class CompiledTask {
 
   final long[] initialWords;
   final double[] initialValues;
+  /** The task's axioms: every state, the initial one too, holds the facts they derive. */
+  final AxiomEvaluator axioms;
 
   CompiledTask(GroundTask task) {
     this.task = task;
@@ -90,6 +92,8 @@ final class CompiledTask {
     initialWords = new long[words];
     task.initialFacts().stream().forEach(f -> initialWords[f >>> 6] |= 1L << f);
     initialValues = normalize(task.initialValues());
+    axioms = new AxiomEvaluator(task.axioms(), factCount, words);
+    axioms.derive(initialWords, initialValues);
   }
 
   private void compileEffects(int a, List<ConditionalEffect> effects) {

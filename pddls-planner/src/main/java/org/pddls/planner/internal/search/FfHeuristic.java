@@ -42,7 +42,7 @@ final class FfHeuristic extends AdditiveHeuristic {
       int f = stack[--top];
       int o = supporter[f];
       int a = relaxed.action[o];
-      if (actionStamp[a] != s) {
+      if (a != RelaxedTask.AXIOM && actionStamp[a] != s) {
         actionStamp[a] = s;
         h += baseCost[o];
       }
@@ -57,7 +57,7 @@ final class FfHeuristic extends AdditiveHeuristic {
           }
         }
       }
-      if (applicableNow) {
+      if (applicableNow && a != RelaxedTask.AXIOM) {
         preferredStamp[a] = s;
       }
     }

@@ -96,7 +96,7 @@ final class LandmarkCountHeuristic {
         continue;
       }
       opStamp[o] = stamp;
-      if (applicable(state, o)) {
+      if (relaxed.action[o] != RelaxedTask.AXIOM && applicable(state, o)) {
         preferredStamp[relaxed.action[o]] = stamp;
       }
     }

@@ -47,8 +47,11 @@ abstract class RelaxedExploration implements Evaluator {
     IntList dynamic = new IntList();
     baseCost = new double[ops];
     for (int o = 0; o < ops; o++) {
-      double c = task.constantCost[relaxed.action[o]];
-      if (c == c || costType == CostType.ONE) {
+      int a = relaxed.action[o];
+      double c = a == RelaxedTask.AXIOM ? 0.0 : task.constantCost[a];
+      if (a == RelaxedTask.AXIOM) {
+        baseCost[o] = 0.0; // whatever the cost type, as Fast Downward counts axioms
+      } else if (c == c || costType == CostType.ONE) {
         baseCost[o] = costType.of(c);
       } else {
         dynamic.add(o);

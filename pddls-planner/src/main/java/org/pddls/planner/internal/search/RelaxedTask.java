@@ -1,6 +1,8 @@
 package org.pddls.planner.internal.search;
 
 import java.util.Arrays;
+import java.util.List;
+import org.pddls.planner.internal.task.GroundAxiom;
 
 /**
  * The delete relaxation of a compiled task, built once per search and shared by every relaxed
@@ -10,7 +12,9 @@ import java.util.Arrays;
  * translation makes them. A negative condition {@code (not p)} is a fact of its own, "not p", as the
  * translator's negated atoms: true in a state where p is false, reached by the operators that delete
  * p; it exists only for the atoms some condition or goal negates, which is where it matters. Numeric
- * conditions count as true (optimistic). Operators that reach nothing are left out.
+ * conditions count as true (optimistic). Operators that reach nothing are left out. Axioms are
+ * operators of cost 0 without an action ({@link #AXIOM}), as in Fast Downward: one per axiom reaching
+ * its head, and for a negated derived fact "not d" the rules of {@link NegatedAxioms}.
  *
  * <p>All in compressed rows: operator {@code o}'s preconditions are {@code pre[preStart[o] ..
  * preStart[o + 1])}, its adds {@code add[addStart[o] .. addStart[o + 1])}, and the operators that need
@@ -25,7 +29,9 @@ final class RelaxedTask {
   /** Per task fact, its negated relaxed fact, or -1 when no condition negates it. */
   private final int[] negation;
   final int operatorCount;
-  /** The action each operator relaxes. */
+  /** The action of an axiom's operator: it has none, costs 0 and is never a preferred operator. */
+  static final int AXIOM = -1;
+  /** The action each operator relaxes, or {@link #AXIOM}. */
   final int[] action;
   final int[] preStart;
   final int[] pre;
@@ -53,6 +59,15 @@ final class RelaxedTask {
       }
     }
     negate(task.goalNegative, negatedFacts);
+    List<GroundAxiom> axioms = task.task.axioms();
+    for (GroundAxiom axiom : axioms) {
+      negate(axiom.condition().negative(), negatedFacts);
+    }
+    // A negated derived fact is reached by rules of its own, which may negate further facts.
+    NegatedAxioms negatedAxioms = new NegatedAxioms(axioms, task.factCount);
+    for (int i = 0; i < negatedFacts.size(); i++) {
+      negate(negatedAxioms.negatedIn(negatedFacts.get(i)), negatedFacts);
+    }
     negated = negatedFacts.toArray();
     factCount = task.factCount + negated.length;
     IntList actions = new IntList();
@@ -79,6 +94,16 @@ final class RelaxedTask {
           addStarts.add(adds.size());
           adds.addAll(effectReached);
         }
+      }
+    }
+    for (GroundAxiom axiom : axioms) {
+      addOperator(AXIOM, facts(axiom.condition().positive(), axiom.condition().negative()),
+          new int[] {axiom.head()}, actions, preStarts, pres, addStarts, adds);
+    }
+    for (int k = 0; k < negated.length; k++) {
+      for (NegatedAxioms.Clause c : negatedAxioms.clauses(negated[k])) {
+        addOperator(AXIOM, facts(c.positive(), c.negative()), new int[] {task.factCount + k},
+            actions, preStarts, pres, addStarts, adds);
       }
     }
     operatorCount = actions.size();
@@ -122,6 +147,15 @@ final class RelaxedTask {
     }
   }
 
+
+  private static void addOperator(int action, int[] pre, int[] add, IntList actions, IntList preStarts,
+      IntList pres, IntList addStarts, IntList adds) {
+    actions.add(action);
+    preStarts.add(pres.size());
+    pres.addAll(pre);
+    addStarts.add(adds.size());
+    adds.addAll(add);
+  }
 
   /** Whether relaxed fact {@code f} holds in the state: a task fact that is true, or a negated one that is false. */
   boolean holds(long[] state, int f) {

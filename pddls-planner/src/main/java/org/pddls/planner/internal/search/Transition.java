@@ -5,7 +5,8 @@ import org.pddls.planner.internal.task.NumericEffect;
 /**
  * Applies an action to a state as the task contract says: every effect condition is read in the
  * state before, deletes go before adds, numeric updates are simultaneous (right-hand sides read in
- * the state before), and an update to an undefined value makes the action inapplicable.
+ * the state before), and an update to an undefined value makes the action inapplicable. The derived
+ * facts of the successor are then computed from its other facts ({@link AxiomEvaluator}).
  */
 final class Transition {
 
@@ -22,6 +23,14 @@ final class Transition {
    * or its cost is undefined).
    */
   boolean apply(int action, long[] state, double[] values, long[] outState, double[] outValues) {
+    if (!applyEffects(action, state, values, outState, outValues)) {
+      return false;
+    }
+    task.axioms.derive(outState, values.length == 0 ? values : outValues);
+    return true;
+  }
+
+  private boolean applyEffects(int action, long[] state, double[] values, long[] outState, double[] outValues) {
     CompiledTask.WhenEffect[] when = task.whenEffects[action];
     firing.clear();
     for (int e = 0; e < when.length; e++) {

@@ -8,7 +8,9 @@ import java.util.Objects;
  * A ground planning task: fact and numeric variable names (index = id, e.g. {@code "(on a b)"},
  * {@code "(fuel t1)"}), the initial state, the actions and the goal. {@code unitCost} is true when
  * every action costs 1 (no {@code :action-costs}); a plan's cost is always the sum of its actions'
- * costs, which A* minimizes.
+ * costs, which A* minimizes. {@code axioms}, sorted by layer, derive their head facts in every state;
+ * no action adds or deletes a head, and {@code initialFacts} holds none of them: the search computes
+ * them in each state it reaches, the initial one too.
  */
 public record GroundTask(
     List<String> facts,
@@ -17,7 +19,8 @@ public record GroundTask(
     double[] initialValues,
     List<GroundAction> actions,
     Condition goal,
-    boolean unitCost) {
+    boolean unitCost,
+    List<GroundAxiom> axioms) {
 
   public GroundTask {
     facts = List.copyOf(facts);
@@ -26,9 +29,21 @@ public record GroundTask(
     initialValues = initialValues.clone();
     actions = List.copyOf(actions);
     Objects.requireNonNull(goal, "goal");
+    axioms = List.copyOf(axioms);
+    for (int i = 1; i < axioms.size(); i++) {
+      if (axioms.get(i).layer() < axioms.get(i - 1).layer()) {
+        throw new IllegalArgumentException("axioms sorted by layer");
+      }
+    }
     if (initialValues.length != numericVariables.size()) {
       throw new IllegalArgumentException("one initial value per numeric variable");
     }
+  }
+
+  /** A task without derived predicates. */
+  public GroundTask(List<String> facts, List<String> numericVariables, BitSet initialFacts,
+      double[] initialValues, List<GroundAction> actions, Condition goal, boolean unitCost) {
+    this(facts, numericVariables, initialFacts, initialValues, actions, goal, unitCost, List.of());
   }
 
   @Override

@@ -8,6 +8,8 @@
  * the state before the action; deletes are applied before adds (so an atom both deleted and added
  * holds afterwards); numeric effects are simultaneous, their right-hand sides evaluated in the state
  * before. A numeric variable whose value is undefined holds {@link Double#NaN}; an action whose
- * precondition, effect or cost reads an undefined variable is not applicable.
+ * precondition, effect or cost reads an undefined variable is not applicable. Derived facts (the heads
+ * of {@link org.pddls.planner.internal.task.GroundAxiom}s) are part of every state the search sees, but
+ * a function of its other facts and values: recomputed after every action, never set by one.
  */
 package org.pddls.planner.internal.task;

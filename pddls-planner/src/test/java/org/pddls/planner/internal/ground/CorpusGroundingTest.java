@@ -19,6 +19,7 @@ import org.pddls.planner.UnsupportedFeatureException;
 import org.pddls.planner.internal.task.Condition;
 import org.pddls.planner.internal.task.ConditionalEffect;
 import org.pddls.planner.internal.task.GroundAction;
+import org.pddls.planner.internal.task.GroundAxiom;
 import org.pddls.planner.internal.task.GroundTask;
 
 /**
@@ -29,8 +30,8 @@ import org.pddls.planner.internal.task.GroundTask;
 class CorpusGroundingTest {
 
   static final Set<String> PLANNED =
-      Set.of("strips", "typing", "negative-preconditions", "adl", "action-costs", "numeric");
-  static final Set<String> REFUSED = Set.of("derived-predicates", "durative", "preferences");
+      Set.of("strips", "typing", "negative-preconditions", "adl", "action-costs", "numeric", "derived-predicates");
+  static final Set<String> REFUSED = Set.of("durative", "preferences");
 
   static List<Pair> pairs() {
     return CorpusManifest.require().pairs();
@@ -95,6 +96,11 @@ class CorpusGroundingTest {
       }
     }
     assertCondition(t.goal(), facts);
+    for (GroundAxiom axiom : t.axioms()) {
+      assertTrue(axiom.head() >= 0 && axiom.head() < facts, "axiom head in range");
+      assertCondition(axiom.condition(), facts);
+      assertFalse(t.initialFacts().get(axiom.head()), "derived facts are not part of the initial state");
+    }
     for (int f = t.initialFacts().nextSetBit(0); f >= 0; f = t.initialFacts().nextSetBit(f + 1)) {
       assertFalse(t.facts().get(f).startsWith("(pddls-"), "auxiliary facts are false initially");
     }

@@ -16,7 +16,6 @@ class GrounderRefusalTest {
 
   @ParameterizedTest(name = "{0}")
   @CsvSource(delimiter = '|', value = {
-      ":derived-predicates     | (:derived (q ?x) (p ?x))                                                   | ",
       ":durative-actions       | (:durative-action m :parameters (?x) :duration (= ?duration 1) :condition (at start (p ?x)) :effect (at end (q ?x))) | ",
       ":preferences            | (:action m :parameters (?x) :precondition (preference pr (p ?x)) :effect (q ?x)) | ",
       ":timed-initial-literals | (:action m :parameters (?x) :precondition (p ?x) :effect (q ?x))          | (:init (p a) (at 10 (q a)))",

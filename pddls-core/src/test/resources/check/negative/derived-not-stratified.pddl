@@ -1,0 +1,5 @@
+(define (domain not-stratified) (:requirements :strips :derived-predicates :negative-preconditions)
+  (:predicates (p) (q) (r))
+  (:derived (p) (not (q)))
+  (:derived (q) (and (r) (not (p))))
+  (:action a :parameters () :precondition (p) :effect (r)))

@@ -1,0 +1,5 @@
+(define (problem bridges-6) (:domain bridges)
+  (:objects i0 i1 i2 i3 i4 i5 - island)
+  (:init (site i0 i1) (site i1 i2) (site i2 i3) (site i3 i4) (site i4 i5) (site i1 i4) (site i0 i3)
+    (bridge i2 i5) (bridge i5 i2))
+  (:goal (and (connected i0 i5) (connected i5 i0))))

@@ -1,0 +1,18 @@
+; Stratified negation: (watched ?r) is derived from the guards on duty (stratum 0) and (safe ?r) from its
+; negation (stratum 1). A thief moves only into safe rooms; a guard leaves duty only when a bell rings.
+(define (domain guards)
+  (:requirements :strips :typing :derived-predicates :negative-preconditions :existential-preconditions)
+  (:types room guard)
+  (:predicates (at ?r - room) (door ?a ?b - room) (on-duty ?g - guard) (sees ?g - guard ?r - room)
+    (bell ?r - room) (rung ?r - room) (watched ?r - room) (safe ?r - room) (loot ?r - room) (has-loot))
+  (:derived (watched ?r - room) (exists (?g - guard) (and (on-duty ?g) (sees ?g ?r))))
+  (:derived (safe ?r - room) (not (watched ?r)))
+  (:action move :parameters (?a ?b - room)
+    :precondition (and (at ?a) (door ?a ?b) (safe ?b))
+    :effect (and (not (at ?a)) (at ?b)))
+  (:action ring :parameters (?r - room ?g - guard)
+    :precondition (and (at ?r) (bell ?r) (not (rung ?r)) (on-duty ?g))
+    :effect (and (rung ?r) (not (on-duty ?g))))
+  (:action grab :parameters (?r - room)
+    :precondition (and (at ?r) (loot ?r) (safe ?r))
+    :effect (and (has-loot) (not (loot ?r)))))

@@ -1,0 +1,3 @@
+(define (problem unstratified-1) (:domain unstratified)
+  (:init (r))
+  (:goal (done)))

@@ -1,6 +1,5 @@
 package org.pddls.planner.validate.internal;
 
-import java.util.ArrayList;
 import java.util.List;
 import org.pddls.core.model.DerivedPredicate;
 import org.pddls.core.model.DerivedStrata;
@@ -14,7 +13,6 @@ import org.pddls.planner.UnsupportedFeatureException;
  * not stratifiable are refused.
  */
 final class Derivation {
-  private record Fact(int predicate, Tuple arguments) {}
 
   private final Model model;
   private final Evaluator evaluator;
@@ -35,24 +33,25 @@ final class Derivation {
       state.clear(model.predicates.intern(rule.predicate()));
     }
     for (List<DerivedPredicate> stratum : strata) {
-      List<Fact> fresh;
+      // A stratum's rules are monotone in its own atoms: adding each atom as soon as it is derived
+      // reaches the same least fixpoint in fewer rounds than adding a round's atoms at its end.
+      boolean grew;
       do {
-        fresh = new ArrayList<>();
+        grew = false;
         for (DerivedPredicate rule : stratum) {
-          derive(rule, state, fresh);
+          grew |= derive(rule, state);
         }
-        for (Fact fact : fresh) {
-          state.add(fact.predicate(), fact.arguments());
-        }
-      } while (!fresh.isEmpty());
+      } while (grew);
     }
   }
 
-  private void derive(DerivedPredicate rule, State state, List<Fact> fresh) {
+  /** Adds the atoms the rule derives that do not hold yet; true when there was one. */
+  private boolean derive(DerivedPredicate rule, State state) {
     int predicate = model.predicates.intern(rule.predicate());
     List<TypedName> parameters = rule.parameters();
     Bindings bindings = new Bindings();
     Quantification quantification = evaluator.quantification();
+    boolean[] added = {false};
     quantification.forEach(parameters, quantification.conjunctGuard(rule.body(), parameters), bindings, () -> {
       int[] ids = new int[parameters.size()];
       for (int i = 0; i < ids.length; i++) {
@@ -60,10 +59,12 @@ final class Derivation {
       }
       Tuple tuple = ids.length == 0 ? Tuple.EMPTY : new Tuple(ids);
       if (!state.holds(predicate, tuple) && evaluator.holds(rule.body(), bindings)) {
-        fresh.add(new Fact(predicate, tuple));
+        state.add(predicate, tuple);
+        added[0] = true;
       }
       return true;
     });
+    return added[0];
   }
 
   /** The rules by stratum, as core's {@link DerivedStrata} says; refuses rules that have none. */

@@ -60,4 +60,24 @@ class GrounderAxiomTest {
     assertTrue(e.getMessage().contains("not stratified") && e.getMessage().contains("depends on its own negation"),
         e.getMessage());
   }
+
+  @Test
+  void aRuleWhoseBodyWouldBlowUpInDnfDerivesItsDisjunctionsAsAxiomsToo() {
+    // forall over ten objects of a two-way disjunction: 2^10 clauses, more than the DNF limit.
+    String domain = "(define (domain d) (:requirements :adl :derived-predicates)"
+        + " (:predicates (a ?i) (b ?i) (ready) (done))"
+        + " (:derived (ready) (forall (?i) (or (a ?i) (b ?i))))"
+        + " (:action flip :parameters (?i) :precondition (a ?i) :effect (and (not (a ?i)) (b ?i)))"
+        + " (:action finish :parameters () :precondition (ready) :effect (done)))";
+    String problem = "(define (problem p) (:domain d) (:objects i0 i1 i2 i3 i4 i5 i6 i7 i8 i9)"
+        + " (:init (a i0) (a i1) (a i2) (a i3) (a i4) (a i5) (a i6) (a i7) (a i8) (a i9)) (:goal (done)))";
+    GroundTask t = Pddl.ground(domain, problem).task();
+    assertTrue(t.actions().stream().noneMatch(a -> a.auxiliary()), "no pddls-derive actions: " + TaskText.actions(t));
+    List<String> axioms = axioms(t);
+    // One derived fact per disjunction, in layer 0 like (ready), which requires them all.
+    assertTrue(axioms.contains("0 (pddls-holds-0) <- (a i0)") && axioms.contains("0 (pddls-holds-0) <- (b i0)"),
+        axioms.toString());
+    assertTrue(axioms.stream().anyMatch(a -> a.startsWith("0 (ready) <- (pddls-holds-0) (pddls-holds-1)")),
+        axioms.toString());
+  }
 }

@@ -3,7 +3,10 @@ package org.pddls.planner.internal.ground;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.BitSet;
+import java.util.Comparator;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import org.pddls.planner.PlanningException;
 import org.pddls.planner.internal.task.Condition;
 import org.pddls.planner.internal.task.ConditionalEffect;
@@ -168,7 +171,7 @@ final class TaskAssembler {
    * requires in that fact's layer, one it negates in the layer above).
    */
   private List<GroundAxiom> axioms(List<ProtoAction> protos) {
-    java.util.Map<Integer, Integer> auxLayer = new java.util.HashMap<>();
+    Map<Integer, Integer> auxLayer = new HashMap<>();
     for (ProtoAction p : protos) {
       int head = p.effects().get(0).add()[0];
       if (atoms.atom(head)[0] == auxPredicate) {
@@ -187,13 +190,13 @@ final class TaskAssembler {
     for (ProtoAction p : protos) {
       int head = p.effects().get(0).add()[0];
       Condition body = condition(p.precondition());
-      if (body == null || factIndex[head] < 0 || java.util.Arrays.binarySearch(body.positive(), factIndex[head]) >= 0) {
+      if (body == null || factIndex[head] < 0 || Arrays.binarySearch(body.positive(), factIndex[head]) >= 0) {
         continue;
       }
       int at = auxLayer.containsKey(head) ? auxLayer.get(head) : layer(atoms.atom(head)[0]);
       out.add(new GroundAxiom(factIndex[head], body, at));
     }
-    out.sort(java.util.Comparator.comparingInt(GroundAxiom::layer));
+    out.sort(Comparator.comparingInt(GroundAxiom::layer));
     return out;
   }
 

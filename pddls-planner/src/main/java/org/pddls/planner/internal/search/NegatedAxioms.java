@@ -111,6 +111,9 @@ final class NegatedAxioms {
         return FREE;
       }
       rules = next;
+      if (rules.isEmpty()) {
+        break; // an axiom with a true body: d always holds, "not d" is unreachable
+      }
     }
     List<Clause> out = new ArrayList<>();
     for (List<Integer> rule : rules) {

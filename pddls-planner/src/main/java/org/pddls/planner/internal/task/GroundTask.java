@@ -8,9 +8,10 @@ import java.util.Objects;
  * A ground planning task: fact and numeric variable names (index = id, e.g. {@code "(on a b)"},
  * {@code "(fuel t1)"}), the initial state, the actions and the goal. {@code unitCost} is true when
  * every action costs 1 (no {@code :action-costs}); a plan's cost is always the sum of its actions'
- * costs, which A* minimizes. {@code axioms}, sorted by layer, derive their head facts in every state;
- * no action adds or deletes a head, and {@code initialFacts} holds none of them: the search computes
- * them in each state it reaches, the initial one too.
+ * costs, which A* minimizes. {@code axioms}, sorted by layer, derive their head facts in every state:
+ * {@code initialFacts} holds none of them, and the search computes them in each state it reaches, the
+ * initial one too, so that what an action's effect says about a head does not last (as in the
+ * validator, and as PDDL 2.2 forbids such effects anyway).
  */
 public record GroundTask(
     List<String> facts,

@@ -50,7 +50,10 @@ final class CompiledTask {
 
   final long[] initialWords;
   final double[] initialValues;
-  /** The task's axioms: every state, the initial one too, holds the facts they derive. */
+  /**
+   * The task's axioms: every state, the initial one too, holds the facts they derive. It keeps scratch
+   * arrays, so a compiled task serves one search thread (as {@link Search} makes one per run).
+   */
   final AxiomEvaluator axioms;
 
   CompiledTask(GroundTask task) {

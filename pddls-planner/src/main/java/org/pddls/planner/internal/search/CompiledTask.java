@@ -50,6 +50,11 @@ final class CompiledTask {
 
   final long[] initialWords;
   final double[] initialValues;
+  /**
+   * The task's axioms: every state, the initial one too, holds the facts they derive. It keeps scratch
+   * arrays, so a compiled task serves one search thread (as {@link Search} makes one per run).
+   */
+  final AxiomEvaluator axioms;
 
   CompiledTask(GroundTask task) {
     this.task = task;
@@ -90,6 +95,8 @@ final class CompiledTask {
     initialWords = new long[words];
     task.initialFacts().stream().forEach(f -> initialWords[f >>> 6] |= 1L << f);
     initialValues = normalize(task.initialValues());
+    axioms = new AxiomEvaluator(task.axioms(), factCount, words);
+    axioms.derive(initialWords, initialValues);
   }
 
   private void compileEffects(int a, List<ConditionalEffect> effects) {

@@ -27,8 +27,8 @@ import org.pddls.resolver.Resolution;
 import org.pddls.resolver.ResolvedProblemWriter;
 
 /**
- * {@code POST /resolve} and {@code POST /validate}: {@code pddls resolve} and {@code pddls validate} with JSON
- * in and out, on a worker's warm resolver. {@code POST /ask} is not served yet (501).
+ * {@code POST /resolve}, {@code POST /validate} and {@code POST /ask}: the CLI's commands with JSON
+ * in and out, on a worker's warm resolver; {@code POST /ask} is {@link AskOperation}.
  */
 final class Operations {
 
@@ -37,6 +37,7 @@ final class Operations {
       return switch (endpoint) {
         case "/resolve" -> resolve(body, warm, call);
         case "/validate" -> validate(body);
+        case "/ask" -> new AskOperation().run(body, warm, call);
         default -> Answer.error(501, "unsupported", "not-implemented",
             endpoint + " is not served yet: use pddls " + endpoint.substring(1));
       };

@@ -42,15 +42,7 @@ record PlanRequest(String problem, List<String> domains, List<Knowledge> knowled
         domains.add(string(v, "domains"));
       }
     }
-    List<Knowledge> knowledge = new ArrayList<>();
-    if (body.containsKey("knowledge")) {
-      for (JsonValue v : array(body, "knowledge")) {
-        if (!(v instanceof JsonObject k)) {
-          throw new BadRequest("bad-knowledge", "each knowledge item is {\"format\": \"turtle\", \"text\": \"...\"}");
-        }
-        knowledge.add(new Knowledge(k.containsKey("format") ? text(k, "format", false) : null, text(k, "text", true)));
-      }
-    }
+    List<Knowledge> knowledge = knowledge(body);
     List<String> skills = new ArrayList<>();
     boolean all = false;
     JsonValue s = body.get("skills");
@@ -94,6 +86,20 @@ record PlanRequest(String problem, List<String> domains, List<Knowledge> knowled
       throw new BadRequest("bad-format", "format is \"jsonld\", \"json\" or \"text\"");
     }
     return new PlanRequest(problem, domains, knowledge, skills, all, planner, search, optimal, timeout, format);
+  }
+
+  /** The body's {@code knowledge}: per-request scene knowledge, {@code [{"format", "text"}]}. */
+  static List<Knowledge> knowledge(JsonObject body) {
+    List<Knowledge> knowledge = new ArrayList<>();
+    if (body.containsKey("knowledge")) {
+      for (JsonValue v : array(body, "knowledge")) {
+        if (!(v instanceof JsonObject k)) {
+          throw new BadRequest("bad-knowledge", "each knowledge item is {\"format\": \"turtle\", \"text\": \"...\"}");
+        }
+        knowledge.add(new Knowledge(k.containsKey("format") ? text(k, "format", false) : null, text(k, "text", true)));
+      }
+    }
+    return knowledge;
   }
 
   static String text(JsonObject o, String key, boolean required) {

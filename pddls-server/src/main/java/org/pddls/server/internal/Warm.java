@@ -3,6 +3,7 @@ package org.pddls.server.internal;
 import java.nio.file.Path;
 import java.util.List;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.reasoning.KnowledgeReasoner;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.resolver.Resolver;
 
@@ -15,6 +16,7 @@ final class Warm {
   private final Resolver resolver;
   private final long version;
   private final boolean hasKnowledge;
+  private KnowledgeReasoner asker;
 
   private Warm(Resolver resolver, long version, boolean hasKnowledge) {
     this.resolver = resolver;
@@ -27,6 +29,17 @@ final class Warm {
     KnowledgeBase kb = knowledge.isEmpty() ? KnowledgeBase.empty()
         : KnowledgeBase.builder().addAll(knowledge).build(handler);
     return new Warm(Resolver.builder().knowledge(kb).build(handler), version, !knowledge.isEmpty());
+  }
+
+  /**
+   * A reasoner over the same knowledge for {@code /ask}, built on the first question (HermiT prepared once
+   * more): the resolver keeps its own reasoner to itself.
+   */
+  KnowledgeReasoner asker() {
+    if (asker == null) {
+      asker = KnowledgeReasoner.builder().knowledge(resolver.knowledge()).build(ErrorHandler.silent());
+    }
+    return asker;
   }
 
   Resolver resolver() {

@@ -44,8 +44,17 @@
       <artifactId>jena-fuseki-main</artifactId>
     </dependency>
     <dependency>
+      <!-- Fuseki's DataService and operations: the repository's dataset published read-only. -->
+      <groupId>org.apache.jena</groupId>
+      <artifactId>jena-fuseki-core</artifactId>
+    </dependency>
+    <dependency>
       <groupId>org.eclipse.jetty</groupId>
       <artifactId>jetty-server</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.eclipse.jetty</groupId>
+      <artifactId>jetty-http</artifactId>
     </dependency>
     <dependency>
       <groupId>jakarta.servlet</groupId>

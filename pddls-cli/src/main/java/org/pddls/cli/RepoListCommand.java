@@ -1,13 +1,12 @@
 package org.pddls.cli;
 
 import jakarta.json.Json;
-import jakarta.json.JsonArrayBuilder;
-import jakarta.json.JsonObjectBuilder;
 import jakarta.json.JsonWriter;
 import jakarta.json.stream.JsonGenerator;
 import java.util.List;
 import java.util.Map;
 import org.pddls.repository.KnowledgeEntry;
+import org.pddls.repository.RepositoryListing;
 import org.pddls.repository.SkillEntry;
 import org.pddls.repository.SkillFilter;
 import org.pddls.repository.SkillRepository;
@@ -39,22 +38,8 @@ final class RepoListCommand extends RepoSubcommand {
     List<SkillEntry> skills = repo.skills(new SkillFilter(adds, publisher));
     List<KnowledgeEntry> knowledge = repo.knowledge();
     if (format.equals("json")) {
-      JsonArrayBuilder s = Json.createArrayBuilder();
-      for (SkillEntry k : skills) {
-        s.add(Json.createObjectBuilder().add("iri", k.iri()).add("name", k.name()).add("domain", k.domain())
-            .add("publisher", k.publisher()).add("version", k.version())
-            .add("parameterTypes", Json.createArrayBuilder(k.parameterTypes()))
-            .add("requires", Json.createArrayBuilder(k.requires())).add("adds", Json.createArrayBuilder(k.adds()))
-            .add("deletes", Json.createArrayBuilder(k.deletes())));
-      }
-      JsonArrayBuilder g = Json.createArrayBuilder();
-      for (KnowledgeEntry k : knowledge) {
-        g.add(Json.createObjectBuilder().add("graph", k.graph()).add("file", k.fileName())
-            .add("publisher", k.publisher()).add("sha256", k.sha256()).add("triples", k.triples()));
-      }
-      JsonObjectBuilder doc = Json.createObjectBuilder().add("skills", s).add("knowledge", g);
       try (JsonWriter w = Json.createWriterFactory(Map.of(JsonGenerator.PRETTY_PRINTING, true)).createWriter(out())) {
-        w.writeObject(doc.build());
+        w.writeObject(RepositoryListing.json(skills, knowledge));
       }
       out().println();
       return ExitCodes.OK;

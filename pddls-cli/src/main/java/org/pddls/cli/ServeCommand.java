@@ -28,6 +28,9 @@ import picocli.CommandLine.Option;
     description = {
       "Run the planning service: POST /plan (as 'pddls plan', JSON in and out), /jobs, /resolve, /validate,"
           + " /ask; GET /planners, /health, /metrics, /openapi.json, and a page at / to try it.",
+      "With --repo: GET /skills (as 'pddls repo list --format json'), POST /domains and DELETE /domains/NAME"
+          + " (as 'pddls repo add/remove'; they need --token-file and the token), and a folder's dataset"
+          + " read-only at /repo/sparql and /repo/data.",
       "Each worker keeps a warm resolver over the --kb knowledge; requests add their own scene knowledge"
           + " for that request only.",
       "The first line on stdout is 'pddls serve: listening on http://HOST:PORT/'. SIGTERM stops it"
@@ -121,22 +124,6 @@ final class ServeCommand extends CliCommand {
     kbFiles.forEach(settings::knowledge);
     SkillRepository skills = repository.given() ? repository.open() : null;
     RepositorySkills source = skills == null ? null : new RepositorySkills(skills);
-    if (source != null) {
-      // The repository's knowledge graphs join the warm knowledge of every worker, as for pddls plan --repo.
-      try {
-        Path folder = Files.createTempDirectory("pddls-serve-knowledge");
-        folder.toFile().deleteOnExit();
-        for (Path file : source.writeKnowledge(folder)) {
-          file.toFile().deleteOnExit();
-          settings.knowledge(file);
-        }
-      } catch (IOException e) {
-        reporter.error(repository.repo, "repo-unreadable", "cannot read the repository's knowledge: " + e.getMessage(),
-            "check the repository");
-        skills.close();
-        return ExitCodes.BAD_INPUT;
-      }
-    }
     PlanningServer server = PlanningServer.start(settings.build(), Optional.ofNullable(source));
     out().println("pddls serve: listening on " + server.uri());
     out().flush();

@@ -16,6 +16,7 @@ import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
 import org.apache.jena.query.Query;
 import org.apache.jena.query.QueryFactory;
+import org.apache.jena.sparql.core.DatasetGraph;
 import org.apache.jena.sparql.engine.binding.Binding;
 import org.apache.jena.sparql.graph.GraphFactory;
 import org.pddls.core.diag.ErrorHandler;
@@ -221,6 +222,15 @@ public final class SkillRepository implements AutoCloseable {
    */
   public QueryResult query(String sparql, long timeoutMillis, int cap, String source) {
     return QueryOperation.run(store, sparql, timeoutMillis, cap, source);
+  }
+
+  /**
+   * The embedded store's dataset, to publish it read-only (the service's {@code /repo/sparql} and {@code
+   * /repo/data}); empty for a remote store, which publishes itself. Never write through it: every change goes
+   * through {@link #add} and {@link #remove}, which keep the catalog.
+   */
+  public Optional<DatasetGraph> localDataset() {
+    return store.isLocal() ? Optional.of(store.localDataset()) : Optional.empty();
   }
 
   /** The named graph of a knowledge file. */

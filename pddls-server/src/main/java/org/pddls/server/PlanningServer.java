@@ -6,18 +6,24 @@ import java.util.Optional;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import org.apache.jena.fuseki.main.FusekiServer;
+import org.eclipse.jetty.http.UriCompliance;
 import org.eclipse.jetty.server.Connector;
+import org.eclipse.jetty.server.HttpConnectionFactory;
 import org.eclipse.jetty.server.ServerConnector;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.repository.SkillRepository;
 import org.pddls.server.internal.ApiServlet;
+import org.pddls.server.internal.ReadOnlyDataset;
 import org.pddls.server.internal.ServerParts;
 
 /**
  * The PDDLS planning service: Fuseki's Jetty with the PDDLS endpoints ({@code /plan}, {@code /jobs},
  * {@code /resolve}, {@code /validate}, {@code /ask}, {@code /planners}, {@code /health}, {@code /metrics},
- * {@code /openapi.json}, {@code /}) as servlets, and a pool of workers each with its own warm resolver.
+ * {@code /openapi.json}, {@code /skills}, {@code /domains}, {@code /}) as servlets, an embedded skill repository's
+ * dataset published read-only by Fuseki ({@code /repo/sparql}, {@code /repo/data}), and a pool of workers each
+ * with its own warm resolver.
  * {@link #start} returns once every worker is warm and the port is open; {@link #close} stops gracefully.
  */
 public final class PlanningServer implements AutoCloseable {
@@ -62,14 +68,24 @@ public final class PlanningServer implements AutoCloseable {
     FusekiServer.Builder builder = FusekiServer.create().port(settings.port()).enableCors(false).enablePing(false)
         .enableStats(false).enableMetrics(false).verbose(false);
     for (String path : new String[] {"", "/index.html", "/plan", "/jobs", "/jobs/*", "/resolve", "/validate",
-        "/ask", "/health", "/metrics", "/planners", "/openapi.json"}) {
+        "/ask", "/health", "/metrics", "/planners", "/openapi.json", "/skills", "/skills/*", "/domains",
+        "/domains/*"}) {
       builder.addServlet(path, api);
     }
+    // An embedded repository's dataset, read-only: SPARQL query and Graph Store reads, no update.
+    skills.flatMap(SkillSource::repository).flatMap(SkillRepository::localDataset)
+        .ifPresent(dataset -> builder.add("/repo", ReadOnlyDataset.service(dataset, settings.maxTimeout())));
     FusekiServer server = builder.build();
     for (Connector c : server.getJettyServer().getConnectors()) {
       if (c instanceof ServerConnector sc) {
         sc.setHost(settings.bind());
         sc.setIdleTimeout(settings.idleTimeout().toMillis());
+        // GET /skills/{iri}: an IRI in one path segment has its slashes percent-encoded (%2F).
+        HttpConnectionFactory http = sc.getConnectionFactory(HttpConnectionFactory.class);
+        if (http != null) {
+          http.getHttpConfiguration().setUriCompliance(UriCompliance.DEFAULT.with("pddls-iri-segments",
+              UriCompliance.Violation.AMBIGUOUS_PATH_SEPARATOR));
+        }
       }
     }
     server.start();

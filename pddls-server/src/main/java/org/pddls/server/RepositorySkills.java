@@ -1,17 +1,16 @@
 package org.pddls.server;
 
-import java.io.IOException;
-import java.io.OutputStream;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.ArrayList;
+import java.io.StringWriter;
 import java.util.List;
 import java.util.Objects;
+import java.util.Optional;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFDataMgr;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.Problem;
+import org.pddls.reasoning.kb.KnowledgeBase;
+import org.pddls.reasoning.kb.KnowledgeFormat;
 import org.pddls.repository.DomainEntry;
 import org.pddls.repository.KnowledgeEntry;
 import org.pddls.repository.PlanQuery;
@@ -21,7 +20,8 @@ import org.pddls.repository.SkillRepository;
 /**
  * A skill repository as the service's source of skills: a {@code /plan} request without {@code domains} is a
  * plan query, the problem's {@code (:domain ...)} the primary domain and the skills relevant to its goal (or
- * those the request names) joined to it, exactly as {@code pddls plan --repo} selects them. Thread-safe: the
+ * those the request names) joined to it, exactly as {@code pddls plan --repo} selects them; its knowledge
+ * graphs are part of every worker's warm knowledge. Thread-safe: the
  * repository's reads are (TDB2 read transactions, or HTTP requests to an endpoint).
  */
 public final class RepositorySkills implements SkillSource {
@@ -32,25 +32,19 @@ public final class RepositorySkills implements SkillSource {
     this.repository = Objects.requireNonNull(repository, "repository");
   }
 
-  /**
-   * Writes the repository's knowledge graphs into {@code folder}, one N-Triples file each, for the server's
-   * warm knowledge ({@link ServerSettings.Builder#knowledge}): the knowledge a plan query resolves with, as
-   * {@code pddls plan --repo} does. The domains stay in the repository.
-   *
-   * @return the files written, in the repository's order
-   */
-  public List<Path> writeKnowledge(Path folder) throws IOException {
-    Files.createDirectories(folder);
-    List<Path> written = new ArrayList<>();
-    List<KnowledgeEntry> entries = repository.knowledge();
-    for (int i = 0; i < entries.size(); i++) {
-      Path file = folder.resolve("knowledge-" + (i + 1) + ".nt");
-      try (OutputStream out = Files.newOutputStream(file)) {
-        RDFDataMgr.write(out, repository.knowledgeGraph(entries.get(i)), Lang.NTRIPLES);
-      }
-      written.add(file);
+  /** The repository's knowledge graphs, each under its file name: what a plan query resolves with. */
+  @Override
+  public void addKnowledge(KnowledgeBase.Builder knowledge) {
+    for (KnowledgeEntry entry : repository.knowledge()) {
+      StringWriter text = new StringWriter();
+      RDFDataMgr.write(text, repository.knowledgeGraph(entry), Lang.NTRIPLES);
+      knowledge.add(entry.fileName(), text.toString(), KnowledgeFormat.N_TRIPLES, null);
     }
-    return written;
+  }
+
+  @Override
+  public Optional<SkillRepository> repository() {
+    return Optional.of(repository);
   }
 
   @Override

@@ -29,12 +29,30 @@ final class Client {
     }
   }
 
-  Reply get(String path) {
-    return send(HttpRequest.newBuilder(base.resolve(path)).GET());
+  Reply get(String path, String... headers) {
+    HttpRequest.Builder b = HttpRequest.newBuilder(base.resolve(path)).GET();
+    if (headers.length > 0) {
+      b.headers(headers);
+    }
+    return send(b);
   }
 
-  Reply delete(String path) {
-    return send(HttpRequest.newBuilder(base.resolve(path)).DELETE());
+  Reply delete(String path, String... headers) {
+    HttpRequest.Builder b = HttpRequest.newBuilder(base.resolve(path)).DELETE();
+    if (headers.length > 0) {
+      b.headers(headers);
+    }
+    return send(b);
+  }
+
+  /** Any method with a body of the given media type. */
+  Reply send(String method, String path, String type, String body, String... headers) {
+    HttpRequest.Builder b = HttpRequest.newBuilder(base.resolve(path)).header("Content-Type", type)
+        .method(method, HttpRequest.BodyPublishers.ofString(body));
+    if (headers.length > 0) {
+      b.headers(headers);
+    }
+    return send(b);
   }
 
   Reply post(String path, JsonObject body, String... headers) {

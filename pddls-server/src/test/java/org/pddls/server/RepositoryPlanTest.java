@@ -28,9 +28,8 @@ class RepositoryPlanTest {
           scenario.resolve("mobile-base-domain.pddls"), scenario.resolve("painter-domain.pddls"),
           scenario.resolve("alignment.ttl")), null, ErrorHandler.silent());
       RepositorySkills skills = new RepositorySkills(repository);
-      ServerSettings.Builder settings = ServerSettings.builder().port(0).workers(1);
-      skills.writeKnowledge(dir.resolve("knowledge")).forEach(settings::knowledge);
-      try (PlanningServer server = PlanningServer.start(settings.build(), Optional.of(skills))) {
+      ServerSettings settings = ServerSettings.builder().port(0).workers(1).build();
+      try (PlanningServer server = PlanningServer.start(settings, Optional.of(skills))) {
         Client client = new Client(server.uri());
         JsonObject body = Json.createObjectBuilder()
             .add("problem", Scenes.scenario("skill-repository", "problem.pddls")).build();

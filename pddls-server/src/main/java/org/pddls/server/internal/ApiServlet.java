@@ -41,6 +41,7 @@ public final class ApiServlet extends HttpServlet {
   private final transient Metrics metrics;
   private final transient ScheduledExecutorService timer;
   private final transient Operations operations;
+  private final transient RepositoryEndpoints repository;
   private volatile boolean draining;
 
   public ApiServlet(ServerSettings settings, Optional<SkillSource> skills, WorkerPool pool, Metrics metrics,
@@ -52,6 +53,8 @@ public final class ApiServlet extends HttpServlet {
     this.plans = new PlanService(skills, metrics, settings.workers());
     this.jobs = new Jobs(settings.jobExpiry());
     this.operations = new Operations();
+    this.repository = new RepositoryEndpoints(skills.flatMap(SkillSource::repository), settings.token().isPresent(),
+        pool, settings.defaultTimeout());
   }
 
   /** New requests get 503 from now on (shutdown). */
@@ -97,6 +100,11 @@ public final class ApiServlet extends HttpServlet {
       case "GET /jobs/{id}" -> job(resp, path.substring("/jobs/".length()), endpoint, start);
       case "DELETE /jobs/{id}" -> cancel(resp, path.substring("/jobs/".length()), endpoint, start);
       case "POST /resolve", "POST /validate", "POST /ask" -> operation(req, resp, endpoint, start);
+      case "GET /skills" -> finish(resp, endpoint, start, repository.list(req));
+      case "GET /skills/{iri}" -> finish(resp, endpoint, start, repository.skill(path.substring("/skills/".length())));
+      case "POST /domains" -> finish(resp, endpoint, start, repository.add(req, settings.maxBody()));
+      case "DELETE /domains/{name}" ->
+          finish(resp, endpoint, start, repository.remove(path.substring("/domains/".length())));
       default -> finish(resp, endpoint, start, Answer.error(endpoint.equals("other") ? 404 : 405, "invalid",
           endpoint.equals("other") ? "not-found" : "method-not-allowed", method + " " + path + " is not served"));
     }
@@ -290,9 +298,16 @@ public final class ApiServlet extends HttpServlet {
   private static String endpoint(String path) {
     return switch (path) {
       case "", "/", "/index.html" -> "/";
-      case "/plan", "/jobs", "/resolve", "/validate", "/ask", "/health", "/metrics", "/planners", "/openapi.json" ->
-          path;
-      default -> path.startsWith("/jobs/") && path.length() > 6 && path.indexOf('/', 6) < 0 ? "/jobs/{id}" : "other";
+      case "/plan", "/jobs", "/resolve", "/validate", "/ask", "/health", "/metrics", "/planners", "/openapi.json",
+          "/skills", "/domains" -> path;
+      default -> oneSegmentUnder(path, "/jobs/") ? "/jobs/{id}"
+          : oneSegmentUnder(path, "/skills/") ? "/skills/{iri}"
+          : oneSegmentUnder(path, "/domains/") ? "/domains/{name}" : "other";
     };
+  }
+
+  /** True for {@code prefix} followed by one non-empty path segment (an IRI in it is percent-encoded). */
+  private static boolean oneSegmentUnder(String path, String prefix) {
+    return path.startsWith(prefix) && path.length() > prefix.length() && path.indexOf('/', prefix.length()) < 0;
   }
 }

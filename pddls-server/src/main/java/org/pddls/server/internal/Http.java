@@ -22,12 +22,37 @@ final class Http {
 
   /** The body as a JSON object, or the 4xx answer (413, 415, 400) that refuses it. */
   static Object readJson(HttpServletRequest req, long maxBody) throws IOException {
-    String type = Optional.ofNullable(req.getContentType()).orElse("").toLowerCase(Locale.ROOT);
-    String media = type.split(";", 2)[0].trim();
+    String media = mediaType(req);
     if (!media.equals("application/json")) {
       return Answer.error(415, "invalid", "unsupported-media-type",
           "send the body as application/json (not '" + media + "')");
     }
+    Object read = readBytes(req, maxBody);
+    if (read instanceof Answer refused) {
+      return refused;
+    }
+    ByteArrayOutputStream bytes = (ByteArrayOutputStream) read;
+    try (var reader = Json.createReader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
+      JsonValue v = reader.readValue();
+      if (v instanceof JsonObject o) {
+        return o;
+      }
+      return Answer.error(400, "invalid", "bad-json", "the body must be a JSON object");
+    } catch (JsonParsingException e) {
+      return Answer.error(400, "invalid", "bad-json", "the body is not JSON: " + e.getMessage());
+    } catch (RuntimeException e) {
+      return Answer.error(400, "invalid", "bad-json", "the body is not JSON");
+    }
+  }
+
+  /** The request's media type, lower case, without parameters; empty when none is given. */
+  static String mediaType(HttpServletRequest req) {
+    String type = Optional.ofNullable(req.getContentType()).orElse("").toLowerCase(Locale.ROOT);
+    return type.split(";", 2)[0].trim();
+  }
+
+  /** The body's bytes (a {@link ByteArrayOutputStream}), or the 413 answer when it is over {@code maxBody}. */
+  static Object readBytes(HttpServletRequest req, long maxBody) throws IOException {
     long declared = req.getContentLengthLong();
     if (declared > maxBody) {
       return tooLarge(req, maxBody, declared);
@@ -43,17 +68,7 @@ final class Http {
         }
       }
     }
-    try (var reader = Json.createReader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
-      JsonValue v = reader.readValue();
-      if (v instanceof JsonObject o) {
-        return o;
-      }
-      return Answer.error(400, "invalid", "bad-json", "the body must be a JSON object");
-    } catch (JsonParsingException e) {
-      return Answer.error(400, "invalid", "bad-json", "the body is not JSON: " + e.getMessage());
-    } catch (RuntimeException e) {
-      return Answer.error(400, "invalid", "bad-json", "the body is not JSON");
-    }
+    return bytes;
   }
 
   /**

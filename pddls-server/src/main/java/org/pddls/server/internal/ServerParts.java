@@ -12,8 +12,7 @@ public record ServerParts(WorkerPool pool, ApiServlet servlet, Metrics metrics, 
   /** Starts the workers (each warms its resolver) and makes the servlet. */
   public static ServerParts create(ServerSettings settings, Optional<SkillSource> skills,
       ScheduledExecutorService timer) {
-    WorkerPool pool = new WorkerPool(settings.workers(), settings.maxQueue(), settings.knowledge(),
-        () -> skills.map(SkillSource::version).orElse(0L));
+    WorkerPool pool = new WorkerPool(settings.workers(), settings.maxQueue(), settings.knowledge(), skills);
     try {
       pool.start(Duration.ofMinutes(5));
     } catch (InterruptedException e) {

@@ -2,14 +2,16 @@ package org.pddls.server.internal;
 
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Optional;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.KnowledgeReasoner;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.resolver.Resolver;
+import org.pddls.server.SkillSource;
 
 /**
  * One worker's warm state: its own knowledge base and resolver (HermiT classified once), for one version of
- * the server's knowledge. Confined to the worker thread that built it: HermiT is not thread-safe.
+ * the server's knowledge (its files and its skill source's). Confined to the worker thread that built it: HermiT is not thread-safe.
  */
 final class Warm {
 
@@ -24,11 +26,13 @@ final class Warm {
     this.hasKnowledge = hasKnowledge;
   }
 
-  /** Reads the knowledge files and classifies them. */
-  static Warm build(List<Path> knowledge, long version, ErrorHandler handler) {
-    KnowledgeBase kb = knowledge.isEmpty() ? KnowledgeBase.empty()
-        : KnowledgeBase.builder().addAll(knowledge).build(handler);
-    return new Warm(Resolver.builder().knowledge(kb).build(handler), version, !knowledge.isEmpty());
+  /** Reads the knowledge files and the skill source's knowledge, and classifies them. */
+  static Warm build(List<Path> knowledge, Optional<SkillSource> skills, long version, ErrorHandler handler) {
+    KnowledgeBase.Builder kb = KnowledgeBase.builder().addAll(knowledge);
+    skills.ifPresent(s -> s.addKnowledge(kb));
+    KnowledgeBase built = kb.build(handler);
+    boolean any = !knowledge.isEmpty() || !built.sources().isEmpty();
+    return new Warm(Resolver.builder().knowledge(any ? built : KnowledgeBase.empty()).build(handler), version, any);
   }
 
   /**

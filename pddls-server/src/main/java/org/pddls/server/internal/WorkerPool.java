@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.concurrent.ArrayBlockingQueue;
 import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CountDownLatch;
@@ -11,6 +12,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.LongSupplier;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.server.SkillSource;
 
 /**
  * The planning threads and their queue. Each worker builds its own warm state ({@link Warm}) on its own
@@ -26,15 +28,17 @@ public final class WorkerPool {
   private final CountDownLatch warm;
   private final AtomicInteger running = new AtomicInteger();
   private final List<Path> knowledge;
+  private final Optional<SkillSource> skills;
   private final LongSupplier version;
   private volatile boolean stopping;
   private volatile RuntimeException failure;
 
-  WorkerPool(int workers, int maxQueue, List<Path> knowledge, LongSupplier version) {
+  WorkerPool(int workers, int maxQueue, List<Path> knowledge, Optional<SkillSource> skills) {
     this.queue = new ArrayBlockingQueue<>(Math.max(1, maxQueue));
     this.warm = new CountDownLatch(workers);
     this.knowledge = List.copyOf(knowledge);
-    this.version = version;
+    this.skills = skills;
+    this.version = () -> skills.map(SkillSource::version).orElse(0L);
     for (int i = 0; i < workers; i++) {
       Thread t = new Thread(this::work, "pddls-worker-" + i);
       t.setDaemon(true);
@@ -90,7 +94,7 @@ public final class WorkerPool {
   private void work() {
     Warm state;
     try {
-      state = Warm.build(knowledge, version.getAsLong(), ErrorHandler.silent());
+      state = Warm.build(knowledge, skills, version.getAsLong(), ErrorHandler.silent());
     } catch (RuntimeException e) {
       failure = e;
       warm.countDown();
@@ -110,7 +114,7 @@ public final class WorkerPool {
       long v = version.getAsLong();
       if (v != state.version()) {
         try {
-          state = Warm.build(knowledge, v, ErrorHandler.silent());
+          state = Warm.build(knowledge, skills, v, ErrorHandler.silent());
         } catch (RuntimeException e) {
           LOG.warn("rebuilding the warm state failed: {}", e.getMessage());
         }

@@ -49,6 +49,14 @@ class RepositoryDatasetTest {
     repository.close();
   }
 
+  /**
+   * A client of its own for a request Fuseki refuses without reading its body: Jetty then closes the
+   * connection, which a shared client would try to reuse.
+   */
+  static Client fresh() {
+    return new Client(server.uri());
+  }
+
   static Client.Reply query(String sparql) {
     return client.get("/repo/sparql?query=" + URLEncoder.encode(sparql, StandardCharsets.UTF_8),
         "Accept", "application/sparql-results+json");
@@ -81,15 +89,15 @@ class RepositoryDatasetTest {
     String turtle = "<urn:pddls:test:x> <urn:pddls:test:p> 1 .";
     String graph = URLEncoder.encode(repository.knowledge().get(0).graph(), StandardCharsets.UTF_8);
     List<Client.Reply> refused = List.of(
-        client.send("POST", "/repo/sparql", "application/sparql-update", update, AUTH),
-        client.send("POST", "/repo/sparql", "application/x-www-form-urlencoded",
+        fresh().send("POST", "/repo/sparql", "application/sparql-update", update, AUTH),
+        fresh().send("POST", "/repo/sparql", "application/x-www-form-urlencoded",
             "update=" + URLEncoder.encode(update, StandardCharsets.UTF_8), AUTH),
-        client.send("POST", "/repo/update", "application/sparql-update", update, AUTH),
-        client.send("POST", "/repo", "application/sparql-update", update, AUTH),
-        client.send("PUT", "/repo/data?graph=urn:pddls:test:g", "text/turtle", turtle, AUTH),
-        client.send("POST", "/repo/data?graph=urn:pddls:test:g", "text/turtle", turtle, AUTH),
-        client.send("POST", "/repo", "text/turtle", turtle, AUTH),
-        client.delete("/repo/data?graph=" + graph, AUTH));
+        fresh().send("POST", "/repo/update", "application/sparql-update", update, AUTH),
+        fresh().send("POST", "/repo", "application/sparql-update", update, AUTH),
+        fresh().send("PUT", "/repo/data?graph=urn:pddls:test:g", "text/turtle", turtle, AUTH),
+        fresh().send("POST", "/repo/data?graph=urn:pddls:test:g", "text/turtle", turtle, AUTH),
+        fresh().send("POST", "/repo", "text/turtle", turtle, AUTH),
+        fresh().delete("/repo/data?graph=" + graph, AUTH));
     for (Client.Reply r : refused) {
       assertTrue(r.code() >= 400, () -> r.response().request().method() + " " + r.response().uri() + " answered "
           + r.code() + "\n" + r.body());

@@ -75,6 +75,7 @@ public final class ApiServlet extends HttpServlet {
     }
     if (!method.equals("GET") && !method.equals("HEAD") && !Http.authorized(req, settings.token())) {
       resp.setHeader("WWW-Authenticate", "Bearer");
+      Http.discard(req, settings.maxBody());
       finish(resp, endpoint, start, Answer.error(401, "unauthorized", "unauthorized", "unauthorized"));
       return;
     }

@@ -24,6 +24,7 @@ final class Http {
   static Object readJson(HttpServletRequest req, long maxBody) throws IOException {
     String media = mediaType(req);
     if (!media.equals("application/json")) {
+      discard(req, maxBody);
       return Answer.error(415, "invalid", "unsupported-media-type",
           "send the body as application/json (not '" + media + "')");
     }
@@ -76,6 +77,20 @@ final class Http {
    * gets the answer instead of a reset connection; a larger one is cut off.
    */
   private static Answer tooLarge(HttpServletRequest req, long maxBody, long declared) {
+    discard(req, maxBody, declared);
+    return Answer.error(413, "invalid", "body-too-large", "the body is larger than " + maxBody + " bytes");
+  }
+
+  /**
+   * Reads and drops the body of a request refused before its body was read, up to a few times {@code
+   * maxBody}: the client then gets the answer on a connection that stays usable, instead of one closed under
+   * its next request.
+   */
+  static void discard(HttpServletRequest req, long maxBody) {
+    discard(req, maxBody, req.getContentLengthLong());
+  }
+
+  private static void discard(HttpServletRequest req, long maxBody, long declared) {
     long drainable = Math.min(4 * maxBody, 64L << 20);
     if (declared <= drainable) {
       try (InputStream in = req.getInputStream()) {
@@ -85,11 +100,10 @@ final class Http {
         while (read <= drainable && (n = in.read(buffer)) > 0) {
           read += n;
         }
-      } catch (IOException e) {
-        // The client stopped sending: the answer is the same.
+      } catch (IOException | IllegalStateException e) {
+        // The client stopped sending, or the body was read already: the answer is the same.
       }
     }
-    return Answer.error(413, "invalid", "body-too-large", "the body is larger than " + maxBody + " bytes");
   }
 
   static void write(HttpServletResponse resp, Answer answer) throws IOException {

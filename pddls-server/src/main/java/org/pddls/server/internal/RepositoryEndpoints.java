@@ -102,6 +102,12 @@ final class RepositoryEndpoints {
    * nothing written.
    */
   Answer add(HttpServletRequest req, long maxBody) throws IOException {
+    // Read first, so that a refusal leaves the connection usable (see Http.discard).
+    Object read = Http.readBytes(req, maxBody);
+    if (read instanceof Answer tooLarge) {
+      return tooLarge;
+    }
+    byte[] bytes = ((ByteArrayOutputStream) read).toByteArray();
     Optional<Answer> refused = refuseWrite();
     if (refused.isPresent()) {
       return refused.get();
@@ -118,11 +124,6 @@ final class RepositoryEndpoints {
     if (publisher != null && !PUBLISHER.matcher(publisher).matches()) {
       return Answer.error(400, "invalid", "bad-publisher", "not an absolute IRI: " + publisher);
     }
-    Object read = Http.readBytes(req, maxBody);
-    if (read instanceof Answer tooLarge) {
-      return tooLarge;
-    }
-    byte[] bytes = ((ByteArrayOutputStream) read).toByteArray();
     String file = req.getParameter("file");
     if (file != null && (!FILE_NAME.matcher(file).matches() || !extensions.contains(extension(file)))) {
       return Answer.error(400, "invalid", "bad-file-name", "file is a plain file name ending in ."

@@ -11,7 +11,8 @@ import org.pddls.server.SkillSource;
 
 /**
  * One worker's warm state: its own knowledge base and resolver (HermiT classified once), for one version of
- * the server's knowledge (its files and its skill source's). Confined to the worker thread that built it: HermiT is not thread-safe.
+ * the server's knowledge (its files and its skill source's). Confined to the worker thread that built it:
+ * HermiT is not thread-safe.
  */
 final class Warm {
 

@@ -73,7 +73,10 @@ final class RepositoryEndpoints {
     this.refreshWithin = refreshWithin;
   }
 
-  /** {@code GET /skills[?adds=IRI][&publisher=IRI]}: the listing, filtered as {@code --adds} and {@code --publisher}. */
+  /**
+   * {@code GET /skills[?adds=IRI][&publisher=IRI]}: the listing, filtered as {@code --adds} and {@code
+   * --publisher} filter it.
+   */
   Answer list(HttpServletRequest req) {
     if (repository.isEmpty()) {
       return noRepository();

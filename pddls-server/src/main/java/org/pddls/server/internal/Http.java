@@ -21,12 +21,38 @@ final class Http {
 
   /** The body as a JSON object, or the 4xx answer (413, 415, 400) that refuses it. */
   static Object readJson(HttpServletRequest req, long maxBody) throws IOException {
-    String type = Optional.ofNullable(req.getContentType()).orElse("").toLowerCase(Locale.ROOT);
-    String media = type.split(";", 2)[0].trim();
+    String media = mediaType(req);
     if (!media.equals("application/json")) {
+      discard(req, maxBody);
       return Answer.error(415, "invalid", "unsupported-media-type",
           "send the body as application/json (not '" + media + "')");
     }
+    Object read = readBytes(req, maxBody);
+    if (read instanceof Answer refused) {
+      return refused;
+    }
+    ByteArrayOutputStream bytes = (ByteArrayOutputStream) read;
+    try (var reader = Jsons.reader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
+      JsonValue v = reader.readValue();
+      if (v instanceof JsonObject o) {
+        return o;
+      }
+      return Answer.error(400, "invalid", "bad-json", "the body must be a JSON object");
+    } catch (JsonParsingException e) {
+      return Answer.error(400, "invalid", "bad-json", "the body is not JSON: " + e.getMessage());
+    } catch (RuntimeException e) {
+      return Answer.error(400, "invalid", "bad-json", "the body is not JSON");
+    }
+  }
+
+  /** The request's media type, lower case, without parameters; empty when none is given. */
+  static String mediaType(HttpServletRequest req) {
+    String type = Optional.ofNullable(req.getContentType()).orElse("").toLowerCase(Locale.ROOT);
+    return type.split(";", 2)[0].trim();
+  }
+
+  /** The body's bytes (a {@link ByteArrayOutputStream}), or the 413 answer when it is over {@code maxBody}. */
+  static Object readBytes(HttpServletRequest req, long maxBody) throws IOException {
     long declared = req.getContentLengthLong();
     if (declared > maxBody) {
       return tooLarge(req, maxBody, declared);
@@ -42,17 +68,7 @@ final class Http {
         }
       }
     }
-    try (var reader = Jsons.reader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
-      JsonValue v = reader.readValue();
-      if (v instanceof JsonObject o) {
-        return o;
-      }
-      return Answer.error(400, "invalid", "bad-json", "the body must be a JSON object");
-    } catch (JsonParsingException e) {
-      return Answer.error(400, "invalid", "bad-json", "the body is not JSON: " + e.getMessage());
-    } catch (RuntimeException e) {
-      return Answer.error(400, "invalid", "bad-json", "the body is not JSON");
-    }
+    return bytes;
   }
 
   /**
@@ -60,6 +76,20 @@ final class Http {
    * gets the answer instead of a reset connection; a larger one is cut off.
    */
   private static Answer tooLarge(HttpServletRequest req, long maxBody, long declared) {
+    discard(req, maxBody, declared);
+    return Answer.error(413, "invalid", "body-too-large", "the body is larger than " + maxBody + " bytes");
+  }
+
+  /**
+   * Reads and drops the body of a request refused before its body was read, up to a few times {@code
+   * maxBody}: the client then gets the answer on a connection that stays usable, instead of one closed under
+   * its next request.
+   */
+  static void discard(HttpServletRequest req, long maxBody) {
+    discard(req, maxBody, req.getContentLengthLong());
+  }
+
+  private static void discard(HttpServletRequest req, long maxBody, long declared) {
     long drainable = Math.min(4 * maxBody, 64L << 20);
     if (declared <= drainable) {
       try (InputStream in = req.getInputStream()) {
@@ -69,11 +99,10 @@ final class Http {
         while (read <= drainable && (n = in.read(buffer)) > 0) {
           read += n;
         }
-      } catch (IOException e) {
-        // The client stopped sending: the answer is the same.
+      } catch (IOException | IllegalStateException e) {
+        // The client stopped sending, or the body was read already: the answer is the same.
       }
     }
-    return Answer.error(413, "invalid", "body-too-large", "the body is larger than " + maxBody + " bytes");
   }
 
   static void write(HttpServletResponse resp, Answer answer) throws IOException {

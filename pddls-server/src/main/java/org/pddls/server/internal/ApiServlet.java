@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonObject;
 import jakarta.servlet.AsyncContext;
 import jakarta.servlet.AsyncEvent;
@@ -94,7 +93,7 @@ public final class ApiServlet extends HttpServlet {
     switch (method + " " + endpoint) {
       case "GET /" -> resource(resp, "index.html", "text/html", endpoint, start);
       case "GET /openapi.json" -> resource(resp, "openapi.json", "application/json", endpoint, start);
-      case "GET /health" -> finish(resp, endpoint, start, new Answer(draining ? 503 : 200, Json.createObjectBuilder()
+      case "GET /health" -> finish(resp, endpoint, start, new Answer(draining ? 503 : 200, Jsons.object()
           .add("status", draining ? "stopping" : "ready").add("workers", pool.workers())
           .add("queued", pool.queued()).add("running", pool.running()).build()));
       case "GET /planners" -> finish(resp, endpoint, start, new Answer(200, PlannerManifest.json(
@@ -198,7 +197,7 @@ public final class ApiServlet extends HttpServlet {
     Disconnects.Watch watch = id == null ? disconnects.watch(req, () -> abandon(task)) : null;
     if (id != null) {
       timer.schedule(() -> respond(async, responded, null, endpoint, start, new Answer(202,
-          Json.createObjectBuilder().add("status", status(task)).add("id", id).build())), waitMillis,
+          Jsons.object().add("status", status(task)).add("id", id).build())), waitMillis,
           TimeUnit.MILLISECONDS);
     }
     task.answer().thenAccept(a -> respond(async, responded, watch, endpoint, start, id == null ? a : withId(a, id)));
@@ -248,7 +247,7 @@ public final class ApiServlet extends HttpServlet {
     }
     Task t = task.get();
     Answer a = t.answer().isDone() ? withId(t.answer().join(), id)
-        : new Answer(200, Json.createObjectBuilder().add("status", status(t)).add("id", id).build());
+        : new Answer(200, Jsons.object().add("status", status(t)).add("id", id).build());
     finish(resp, endpoint, start, a);
   }
 
@@ -262,7 +261,7 @@ public final class ApiServlet extends HttpServlet {
     if (!t.answer().isDone()) {
       abandon(t);
     }
-    finish(resp, endpoint, start, new Answer(200, Json.createObjectBuilder()
+    finish(resp, endpoint, start, new Answer(200, Jsons.object()
         .add("status", t.answer().isDone() ? t.answer().join().status() : "cancelling").add("id", id).build()));
   }
 

@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
@@ -89,13 +88,13 @@ final class AskOperation {
     } catch (InputException e) {
       return Answer.invalid(diagnostics.with(e));
     }
-    JsonArrayBuilder answers = Json.createArrayBuilder();
+    JsonArrayBuilder answers = Jsons.array();
     for (LiteralQuestion q : questions) {
       LiteralAnswer a = LiteralQuestions.answer(q, result);
-      answers.add(Json.createObjectBuilder().add("literal", q.text()).add("answer", a.word())
+      answers.add(Jsons.object().add("literal", q.text()).add("answer", a.word())
           .add("reason", a.reason()).add("line", a.line()));
     }
-    return new Answer(200, Json.createObjectBuilder().add("status", "answered").add("answers", answers)
+    return new Answer(200, Jsons.object().add("status", "answered").add("answers", answers)
         .add("warnings", Diagnostics.toJson(diagnostics.warnings())).build());
   }
 

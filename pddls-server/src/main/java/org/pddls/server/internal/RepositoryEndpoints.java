@@ -1,6 +1,5 @@
 package org.pddls.server.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.servlet.http.HttpServletRequest;
@@ -148,10 +147,10 @@ final class RepositoryEndpoints {
         refreshWorkers();
       }
       boolean changed = !result.added().isEmpty() || !result.replaced().isEmpty() || !result.knowledge().isEmpty();
-      return new Answer(changed ? 201 : 200, Json.createObjectBuilder()
+      return new Answer(changed ? 201 : 200, Jsons.object()
           .add("status", changed ? "added" : "unchanged")
           .add("added", domains(result.added())).add("replaced", domains(result.replaced()))
-          .add("unchanged", Json.createArrayBuilder(result.unchanged().stream()
+          .add("unchanged", Jsons.array(result.unchanged().stream()
               .map(u -> u.equals(written.toString()) ? name : u).toList()))
           .add("knowledge", RepositoryListing.json(List.of(), result.knowledge()).getJsonArray("knowledge"))
           .add("triples", result.triples())
@@ -188,8 +187,8 @@ final class RepositoryEndpoints {
       return Answer.error(404, "invalid", "repo-nothing-removed",
           "no domain or knowledge graph of the repository has the name or IRI " + name);
     }
-    return new Answer(200, Json.createObjectBuilder().add("status", "removed")
-        .add("removed", Json.createArrayBuilder(removed)).build());
+    return new Answer(200, Jsons.object().add("status", "removed")
+        .add("removed", Jsons.array(removed)).build());
   }
 
   private Optional<Answer> refuseWrite() {
@@ -237,9 +236,9 @@ final class RepositoryEndpoints {
   }
 
   private static JsonArrayBuilder domains(List<DomainEntry> entries) {
-    JsonArrayBuilder a = Json.createArrayBuilder();
+    JsonArrayBuilder a = Jsons.array();
     for (DomainEntry d : entries) {
-      a.add(Json.createObjectBuilder().add("name", d.name()).add("iri", d.iri() == null ? "" : d.iri())
+      a.add(Jsons.object().add("name", d.name()).add("iri", d.iri() == null ? "" : d.iri())
           .add("publisher", d.publisher()).add("version", d.version()).add("graph", d.graph())
           .add("file", d.fileName()).add("sha256", d.sha256()));
     }

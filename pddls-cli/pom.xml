@@ -128,7 +128,7 @@
         <configuration>
           <archive>
             <manifest>
-              <mainClass>org.pddls.cli.PddlsCommand</mainClass>
+              <mainClass>org.pddls.cli.Main</mainClass>
             </manifest>
           </archive>
         </configuration>
@@ -191,7 +191,7 @@
                   <addHeader>false</addHeader>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
-                  <mainClass>org.pddls.cli.PddlsCommand</mainClass>
+                  <mainClass>org.pddls.cli.Main</mainClass>
                   <manifestEntries>
                     <Multi-Release>true</Multi-Release>
                   </manifestEntries>

@@ -166,6 +166,37 @@ class LauncherIT {
         "the new cache is newer than the jar");
   }
 
+  /**
+   * {@code java -jar} with the cache the launcher made for that jar and that Java: the command runs in a JVM
+   * that maps it (its class-loading log, asked for through PDDLS_JAVA_OPTS, which the relaunched JVM takes as
+   * the launcher does), with exactly the output and exit code of {@code java -jar} without it.
+   */
+  @ParameterizedTest(name = "Java {0}-{1}")
+  @CsvSource({"17, 24, jsa", "25, 1000, aot"})
+  void javaDashJarUsesTheLaunchersCache(int min, int max, String kind) throws Exception {
+    Optional<InstalledJdks.Jdk> found = InstalledJdks.find(min, max);
+    assumeTrue(found.isPresent(), "no JDK " + min + "-" + max + " installed (set pddls.it.jdks to a JDK home): skipped");
+    InstalledJdks.Jdk jdk = found.get();
+    Path dist = Files.createDirectories(dir.resolve("dist"));
+    Path copiedLauncher = Files.copy(launcher, dist.resolve("pddls"));
+    Path copiedJar = Files.copy(jar, dist.resolve("pddls-cli.jar"));
+    String[] example = example().toArray(String[]::new);
+    Run without = run(Map.of("PDDLS_CDS", "0"), viaJar(jdk.java(), copiedJar, example));
+    assertEquals(0, without.exitCode(), without::toString);
+    assertEquals(without, run(Map.of("PDDLS_JAVA", jdk.java().toString()), viaLauncher(copiedLauncher, example)));
+    onlyCache(dist, kind);
+
+    Path log = dir.resolve("class-load.log");
+    Run with = run(Map.of("PDDLS_JAVA_OPTS", "-Xlog:class+load=info:file=" + log), viaJar(jdk.java(), copiedJar, example));
+    assertEquals(without, with);
+    assertTrue(Files.readString(log).lines().anyMatch(l -> l.contains(" org.pddls.cli.PddlsCommand ")
+        && l.contains("source: shared objects file")), "java -jar's command maps the launcher's cache");
+    Run bad = run(Map.of(), viaJar(jdk.java(), copiedJar, "check", dir.resolve("missing.pddl").toString()));
+    assertEquals(run(Map.of("PDDLS_CDS", "0"), viaJar(jdk.java(), copiedJar, "check",
+        dir.resolve("missing.pddl").toString())), bad);
+    assertEquals(2, bad.exitCode(), bad::toString);
+  }
+
   @Test
   void javaIsPddlsJavaThenJavaHomeThenThePath() throws Exception {
     Optional<InstalledJdks.Jdk> older = InstalledJdks.find(17, 24);

@@ -15,8 +15,8 @@ import java.util.stream.Stream;
 import picocli.CommandLine;
 
 /**
- * The training run of the {@code pddls} launcher's class-data-sharing archive (AppCDS): run once with
- * {@code -XX:ArchiveClassesAtExit}, it goes through every command on the paper's pegs and holes (bundled in
+ * The training run of the {@code pddls} launcher's class cache (a static AppCDS archive made from the class
+ * list of this run, or JDK 25's AOT cache made with {@code -XX:AOTCacheOutput}): it goes through every command on the paper's pegs and holes (bundled in
  * {@code org/pddls/cli/cds/}), so the archive holds the classes of picocli, the parser, Titanium, Jena, the OWL
  * API and HermiT that real runs load; later runs map them instead of reading, inflating and verifying them
  * from the jar. Not a subcommand: the launcher calls this class directly. Output is discarded; the exit code

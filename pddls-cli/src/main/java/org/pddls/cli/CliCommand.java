@@ -28,6 +28,7 @@ abstract class CliCommand implements Callable<Integer> {
 
   @Override
   public final Integer call() {
+    StartupPreload.awaitJena();
     Reporter reporter = new Reporter(err());
     try {
       InputChecks.of(spec, maxInputSize).checkAll();

@@ -1,20 +1,29 @@
 package org.pddls.cli;
 
 import java.util.Set;
+import java.util.concurrent.CountDownLatch;
+import org.apache.jena.sys.JenaSystem;
 import org.semanticweb.owlapi.apibinding.OWLManager;
 
 /**
- * For the commands that read knowledge, initializes the OWL API and HermiT on a daemon thread while the main
- * thread sets up picocli, reads the PDDL files and starts Jena: on a cold start that initialization is a large
+ * For the commands that read knowledge, initializes Jena, then the OWL API and HermiT, on a daemon thread
+ * while the main thread sets up picocli and parses the options: on a cold start that initialization is a large
  * part of the run, and the second core is otherwise mostly idle then. Only classes are prepared, nothing of the
  * command's own, and class initialization is thread-safe (a thread that needs a class another is initializing
- * waits for it). Not Jena: {@code JenaSystem.init()} marks itself done when it starts, so a second thread
- * calling it meanwhile would go on with Jena half set up. Whatever fails here fails again, and is reported,
- * where the command itself meets it.
+ * waits for it).
+ *
+ * <p>Jena needs more: {@code JenaSystem.init()} marks itself done when it starts, so a thread calling it while
+ * another is still in it would go on with Jena half set up. Hence {@link #awaitJena()}, which every command
+ * calls before it does anything (the options are parsed by then, and picocli's set-up and parsing touch no
+ * Jena class); nothing before it uses Jena. Whatever fails here fails again, and is reported, where the
+ * command itself meets it.
  */
 final class StartupPreload {
 
   private static final Set<String> READ_KNOWLEDGE = Set.of("resolve", "plan", "ask");
+
+  /** Counted down once Jena's initialization on the preload thread has ended; null when none was started. */
+  private static volatile CountDownLatch jena;
 
   private StartupPreload() {}
 
@@ -22,12 +31,40 @@ final class StartupPreload {
     if (args.length == 0 || !READ_KNOWLEDGE.contains(args[0])) {
       return;
     }
+    jena = new CountDownLatch(1);
     Thread t = new Thread(StartupPreload::prepare, "pddls-preload");
     t.setDaemon(true);
     t.start();
   }
 
+  /** Returns once Jena's initialization on the preload thread, if one was started, has ended. */
+  static void awaitJena() {
+    CountDownLatch started = jena;
+    if (started == null) {
+      return;
+    }
+    boolean interrupted = false;
+    while (true) {
+      try {
+        started.await();
+        break;
+      } catch (InterruptedException e) {
+        interrupted = true;
+      }
+    }
+    if (interrupted) {
+      Thread.currentThread().interrupt();
+    }
+  }
+
   private static void prepare() {
+    try {
+      JenaSystem.init();
+    } catch (RuntimeException | LinkageError e) {
+      // The command meets the same problem where it can report it.
+    } finally {
+      jena.countDown();
+    }
     try {
       OWLManager.createOWLOntologyManager().createOntology();
       Class.forName("org.semanticweb.HermiT.Reasoner", true, StartupPreload.class.getClassLoader());

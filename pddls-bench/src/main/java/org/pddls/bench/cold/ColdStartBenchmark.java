@@ -18,7 +18,8 @@ import org.pddls.bench.Samples;
 /**
  * Cold {@code pddls resolve} against IBM's {@code pddlsc} in the same run: IBM's demo2, the paper's two
  * examples and demo2 scaled to N pillars and holes, each through the launcher on JDK 25 (AOT cache), the
- * launcher on JDK 17 (class-data archive), {@code java -jar} on JDK 17 and IBM's tool. Per case and contender:
+ * launcher on JDK 17 (class-data archive), {@code java -jar} on JDK 17 (which uses the launcher's cache, made by
+ * the launcher's first run), the same with {@code PDDLS_CDS=0} (no cache) and IBM's tool. Per case and contender:
  * one untimed run first (it makes the launcher's cache), then {@code --runs} rounds, each running every
  * contender once (so load changes hit all alike); the table gives the median wall time, the range, and the
  * facts each tool added (the same work: both add the rule's facts). Prints the table and the targets.
@@ -76,6 +77,9 @@ public final class ColdStartBenchmark {
       Path j = java17.get();
       contenders.add(new Contender("launcher, JDK 17", viaLauncher, Map.of("PDDLS_JAVA", j.toString()), false));
       contenders.add(new Contender("java -jar, JDK 17", List.of(j.toString(), "-jar", jar.toString()), Map.of(), false));
+      // The same without the launcher's cache, which java -jar otherwise uses (the launcher ran first).
+      contenders.add(new Contender("java -jar, no cache", List.of(j.toString(), "-jar", jar.toString()),
+          Map.of("PDDLS_CDS", "0"), false));
     }
     if (ibm != null) {
       contenders.add(new Contender("IBM pddlsc", List.of(ibm.toString()), Map.of(), true));
@@ -96,7 +100,7 @@ public final class ColdStartBenchmark {
       cases.add(DemoScaledInputs.write(n, seed, demo.resolve("demo2_domain.pddls"), work.resolve("inputs")));
     }
 
-    System.out.printf(Locale.ROOT, "%-22s %-18s %9s %17s %8s %8s%n", "case", "contender", "median s", "(min-max, runs)",
+    System.out.printf(Locale.ROOT, "%-22s %-20s %9s %17s %8s %8s%n", "case", "contender", "median s", "(min-max, runs)",
         "CPU s", "facts");
     Map<String, Map<String, ColdOutcome>> table = new LinkedHashMap<>();
     for (ColdCase c : cases) {
@@ -105,10 +109,10 @@ public final class ColdStartBenchmark {
       for (Contender k : contenders) {
         ColdOutcome o = row.get(k.name());
         if (o.failure() != null) {
-          System.out.printf(Locale.ROOT, "%-22s %-18s %s%n", c.name(), k.name(), o.failure());
+          System.out.printf(Locale.ROOT, "%-22s %-20s %s%n", c.name(), k.name(), o.failure());
         } else {
           Samples s = o.wall();
-          System.out.printf(Locale.ROOT, "%-22s %-18s %9.2f %17s %8.2f %8d%n", c.name(), k.name(), s.median() / 1e9,
+          System.out.printf(Locale.ROOT, "%-22s %-20s %9.2f %17s %8.2f %8d%n", c.name(), k.name(), s.median() / 1e9,
               String.format(Locale.ROOT, "(%.2f-%.2f, %d)", s.min() / 1e9, s.max() / 1e9, s.count()),
               o.cpu().median() / 1e9, o.facts());
         }

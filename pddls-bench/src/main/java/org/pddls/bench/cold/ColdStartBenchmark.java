@@ -67,7 +67,7 @@ public final class ColdStartBenchmark {
     }
     jar = jar != null ? jar : root.resolve("pddls-cli/target/pddls-cli.jar");
     launcher = launcher != null ? launcher : jar.resolveSibling("pddls");
-    work = work != null ? work : Files.createTempDirectory("pddls-cold-");
+    work = work != null ? Files.createDirectories(work) : Files.createTempDirectory("pddls-cold-");
 
     List<Contender> contenders = new ArrayList<>();
     List<String> viaLauncher = List.of("sh", launcher.toString());

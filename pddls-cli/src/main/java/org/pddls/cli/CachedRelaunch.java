@@ -20,7 +20,8 @@ import java.util.Optional;
  * <p>Only a plain {@code java [-D..|-Xmx..|-Xms..|-Xss..] -jar pddls-cli.jar} relaunches: any other JVM option
  * (an agent, a debugger, a class cache of the caller's, flight recording), {@code JAVA_TOOL_OPTIONS} or
  * {@code JDK_JAVA_OPTIONS}, or {@code PDDLS_CDS=0} keeps the command in this JVM, as does a missing, empty
- * or stale cache: {@code java -jar} never makes one (the launcher does, on its first run).
+ * or stale cache: {@code java -jar} never makes one (the launcher does, on its first run). {@code serve} stays
+ * too: a service starts once, and its supervisor's signals must reach the process that holds the port.
  */
 final class CachedRelaunch {
 
@@ -73,6 +74,9 @@ final class CachedRelaunch {
       Optional<Path> jar, Path javaBinary, int javaFeature, List<String> args) {
     if ("0".equals(environment.get("PDDLS_CDS")) || jar.isEmpty() || jvmCommandLine.isEmpty()
         || !isEmpty(environment.get("JAVA_TOOL_OPTIONS")) || !isEmpty(environment.get("JDK_JAVA_OPTIONS"))) {
+      return Optional.empty();
+    }
+    if (!args.isEmpty() && "serve".equals(args.get(0))) {
       return Optional.empty();
     }
     List<String> line = jvmCommandLine.get();

@@ -67,14 +67,17 @@ record ClassCache(Path file, int javaFeature) {
     return List.of("-XX:SharedArchiveFile=" + file, "-Xshare:auto", "-Xlog:cds=off", "-Xlog:cds+dynamic=off");
   }
 
-  /** The launcher's tuning for a command line: none for {@code plan}, else the short commands' options. */
+  /**
+   * The launcher's tuning for a command line: none for {@code plan} and {@code serve} (a search, a service's
+   * warm requests, gain from the optimizing compiler), else the short commands' options.
+   */
   static List<String> tuningFor(Map<String, String> environment, String firstArgument) {
     String chosen = environment.get("PDDLS_JAVA_OPTS");
     if (chosen != null) {
       String trimmed = chosen.trim();
       return trimmed.isEmpty() ? List.of() : List.of(trimmed.split("\\s+"));
     }
-    return "plan".equals(firstArgument) ? List.of() : SHORT_COMMAND_OPTIONS;
+    return "plan".equals(firstArgument) || "serve".equals(firstArgument) ? List.of() : SHORT_COMMAND_OPTIONS;
   }
 
   /** POSIX {@code cksum}'s CRC of {@code data} (what the launcher tags its files with). */

@@ -83,6 +83,8 @@ class CachedRelaunchTest {
     Path cache = cache(17, "archive");
     assertTrue(relaunch(Map.of(), List.of(), 17, args).isPresent());
     assertEquals(Optional.empty(), relaunch(Map.of("PDDLS_CDS", "0"), List.of(), 17, args));
+    assertEquals(Optional.empty(), relaunch(Map.of(), List.of(), 17, List.of("serve", "--port", "0")),
+        "a service stays in the process its supervisor signals");
     assertEquals(Optional.empty(), relaunch(Map.of("JAVA_TOOL_OPTIONS", "-javaagent:a.jar"), List.of(), 17, args));
     assertEquals(Optional.empty(), relaunch(Map.of("JDK_JAVA_OPTIONS", "-Xint"), List.of(), 17, args));
     for (String option : List.of("-agentlib:jdwp=transport=dt_socket", "-javaagent:a.jar", "-Xshare:off",

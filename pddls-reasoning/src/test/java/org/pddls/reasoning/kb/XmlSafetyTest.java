@@ -61,6 +61,43 @@ class XmlSafetyTest {
     assertFalse(e.getMessage().contains(SECRET));
   }
 
+  /**
+   * The internal subset is read as XML reads it: a {@code ]>} in a comment or an entity's value does not end
+   * it, a DOCTYPE after a long comment is still seen, and UTF-32 with a byte order mark is decoded.
+   */
+  @ParameterizedTest(name = "{0}, {1}: refused")
+  @CsvSource({
+      "RDF_XML, comment", "RDF_XML, value", "RDF_XML, long-comment", "RDF_XML, utf-32",
+      "OWL_XML, comment", "OWL_XML, value", "OWL_XML, long-comment", "OWL_XML, utf-32"})
+  void externalEntityIsRefusedWhereverTheSubsetHidesIt(KnowledgeFormat format, String disguise)
+      throws IOException {
+    Path secret = Files.writeString(dir.resolve("secret.txt"), SECRET);
+    String external = "<!ENTITY xxe SYSTEM \"" + secret.toUri() + "\">";
+    String doctype = switch (disguise) {
+      case "comment" -> "<!DOCTYPE r [ <!-- ]> --> " + external + " ]>\n";
+      case "value" -> "<!DOCTYPE r [ <!ENTITY a \"]>\"> " + external + " ]>\n";
+      case "long-comment" -> "<!--" + "x".repeat(1_100_000) + "-->\n<!DOCTYPE r [" + external + "]>\n";
+      default -> "<!DOCTYPE r [" + external + "]>\n";
+    };
+    String text = document(format, doctype, "&xxe;");
+    byte[] content = disguise.equals("utf-32")
+        ? ("\uFEFF" + text.replace("<?xml version=\"1.0\"?>", "<?xml version=\"1.0\" encoding=\"UTF-32\"?>"))
+            .getBytes(Charset.forName("UTF-32BE"))
+        : text.getBytes(java.nio.charset.StandardCharsets.UTF_8);
+    Path file = Files.write(dir.resolve("xxe-" + disguise + "." + format.extensions().get(0)), content);
+    KnowledgeException e = assertThrows(KnowledgeException.class, () -> load(file));
+    assertEquals("xml-unsafe", e.errors().get(0).code());
+    assertFalse(e.getMessage().contains(SECRET));
+  }
+
+  @ParameterizedTest(name = "{0}: internal entities and comments in the subset pass")
+  @EnumSource(value = KnowledgeFormat.class, names = {"RDF_XML", "OWL_XML"})
+  void internalEntitiesPass(KnowledgeFormat format) throws IOException {
+    String doctype = "<!DOCTYPE r [ <!-- the ]> of a comment --> <!ENTITY label 'a ]> label'> ]>\n";
+    Path file = Files.writeString(dir.resolve("ok." + format.extensions().get(0)), document(format, doctype, "&label;"));
+    assertEquals(false, load(file) == null);
+  }
+
   @ParameterizedTest(name = "{0}: billion laughs fails fast")
   @EnumSource(value = KnowledgeFormat.class, names = {"RDF_XML", "OWL_XML"})
   void billionLaughsFailsFast(KnowledgeFormat format) throws IOException {

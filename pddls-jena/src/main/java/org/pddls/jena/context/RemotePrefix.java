@@ -2,20 +2,28 @@ package org.pddls.jena.context;
 
 import java.net.URI;
 import java.net.URISyntaxException;
+import java.net.URLDecoder;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
+import java.util.regex.Pattern;
 
 /**
  * An allowed remote prefix ({@code --allow-remote}), compared with an IRI component by component, never as
  * text: the same scheme, the same host (case-insensitive), the same port (the scheme's default when none is
  * written), and a path that is the prefix's path or lies under it at a segment boundary, both with their
  * {@code .} and {@code ..} segments resolved. IRIs with user information ({@code https://host@other/}) are
- * never admitted: whose host is meant is what the trick is about. A prefix that is not an absolute
- * hierarchical IRI with a host admits nothing.
+ * never admitted: whose host is meant is what the trick is about. Segments are compared percent-decoded
+ * ({@code %2e%2e} is {@code ..}); a path that encodes a slash, a backslash or a percent sign ({@code %2f},
+ * {@code %5c}, {@code %25}) is never admitted, since servers disagree on whether such a segment is one
+ * segment or climbs out of the folder. A prefix that is not an absolute hierarchical IRI with a host admits
+ * nothing.
  */
 public final class RemotePrefix {
+
+  private static final Pattern AMBIGUOUS_ESCAPE = Pattern.compile("%(2[fF]|5[cC]|25)");
 
   private final String scheme;
   private final String host;
@@ -84,9 +92,12 @@ public final class RemotePrefix {
       String scheme = uri.getScheme().toLowerCase(Locale.ROOT);
       int port = uri.getPort() >= 0 ? uri.getPort() : defaultPort(scheme);
       String rawPath = uri.getRawPath() == null ? "" : uri.getRawPath();
+      if (AMBIGUOUS_ESCAPE.matcher(rawPath).find()) {
+        return Optional.empty();
+      }
       List<String> segments = new ArrayList<>();
       for (String s : rawPath.split("/", -1)) {
-        String decoded = decodeDots(s);
+        String decoded = decode(s);
         if (s.isEmpty() || decoded.equals(".")) {
           continue;
         }
@@ -96,7 +107,7 @@ public final class RemotePrefix {
           }
           continue;
         }
-        segments.add(s);
+        segments.add(decoded);
       }
       boolean trailing = rawPath.isEmpty() || rawPath.endsWith("/") || rawPath.endsWith("/.")
           || rawPath.endsWith("/..");
@@ -104,9 +115,9 @@ public final class RemotePrefix {
           uri.getRawQuery() != null));
     }
 
-    /** {@code %2e} is a dot too, as far as a server resolving the path is concerned. */
-    private static String decodeDots(String segment) {
-      return segment.replace("%2e", ".").replace("%2E", ".");
+    /** The segment as a server reads it: {@code %2e} is a dot, {@code %61} an {@code a}. */
+    private static String decode(String segment) {
+      return URLDecoder.decode(segment.replace("+", "%2B"), StandardCharsets.UTF_8);
     }
 
     private static int defaultPort(String scheme) {

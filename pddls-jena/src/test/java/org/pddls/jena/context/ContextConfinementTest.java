@@ -47,6 +47,14 @@ class ContextConfinementTest {
       "https://host.org/ctx/./b/../a.jsonld,   https://host.org/ctx/,       true",
       "https://host.org.evil.org/ctx/a,        https://host.org,            false",
       "http://host.org/ctx/a,                  https://host.org/,           false",
+      "https://host.org/ctx/..%2fsecret/a,     https://host.org/ctx/,       false",
+      "https://host.org/ctx/%2E%2e%2Fsecret/a, https://host.org/ctx/,       false",
+      "https://host.org/ctx/..%5csecret/a,     https://host.org/ctx/,       false",
+      "https://host.org/ctx/%252e%252e/a,      https://host.org/ctx/,       false",
+      "https://host.org/%63tx/a.jsonld,        https://host.org/ctx/,       true",
+      "HTTPS://[::1]:443/ctx/a.jsonld,         https://[::1]/ctx/,          true",
+      "https://[::1]:8443/ctx/a.jsonld,        https://[::1]/ctx/,          false",
+      "https://host.org./ctx/a.jsonld,         https://host.org/ctx/,       false",
   })
   void remotePrefixesCompareComponents(String iri, String prefix, boolean admitted) {
     assertEquals(admitted, RemotePrefix.parse(prefix).orElseThrow().admits(iri), iri + " under " + prefix);

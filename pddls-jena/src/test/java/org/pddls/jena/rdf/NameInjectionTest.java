@@ -120,4 +120,38 @@ class NameInjectionTest {
     assertEquals("rdf-bad-name", e.errors().get(0).code(), e.getMessage());
     assertTrue(e.errors().get(0).message().contains("blank node"), e.getMessage());
   }
+
+  /**
+   * A number read from PDDL-JSON or RDF is a plain decimal, as PDDL text writes it: an exponent
+   * ({@code 1e999999999} would be written as a billion digits) or text around the digits is refused.
+   */
+  @ParameterizedTest(name = "{0}")
+  @ValueSource(strings = {"1e999999999", "2.5E+3", "1) (:goal (evil", "NaN", "0x10"})
+  void numbersThatAreNoPddlNumberAreRefused(String value, @TempDir Path dir) throws IOException {
+    String problem = "(define (problem p) (:domain d) (:objects a) (:init (= (f a) 3.5)) (:goal (= (f a) 1)))";
+    PddlDocument doc = PddlParser.create().parse(problem, "p.pddl", ErrorHandler.silent());
+    String json = PddlJson.create().toJson(doc);
+    String bad = json.replace("\"3.5\"", jsonString(value));
+    assertTrue(!bad.equals(json), "the number was found");
+    PddlJsonException e = assertThrows(PddlJsonException.class,
+        () -> PddlJson.create().read(bad, "p.json", ErrorHandler.silent()));
+    assertEquals("json-wrong-shape", e.errors().get(0).code(), e.getMessage());
+    PddlRdf rdf = PddlRdf.create();
+    ByteArrayOutputStream out = new ByteArrayOutputStream();
+    rdf.writeRdf(rdf.toRdf(doc), Lang.TURTLE, out);
+    String turtle = out.toString(StandardCharsets.UTF_8);
+    String badTurtle = turtle.replaceFirst("\"?3\\.5\"?(\\^\\^\\S+)?", java.util.regex.Matcher.quoteReplacement(
+        "\"" + value + "\"^^<http://www.w3.org/2001/XMLSchema#decimal>"));
+    assertTrue(!badTurtle.equals(turtle), "the number was found in " + turtle);
+    Path file = Files.writeString(dir.resolve("p.ttl"), badTurtle);
+    InputException r = assertThrows(InputException.class,
+        () -> rdf.fromRdf(rdf.readRdf(file, Lang.TURTLE, ErrorHandler.silent()), file.toString(), ErrorHandler.silent()));
+    assertEquals("rdf-wrong-shape", r.errors().get(0).code(), r.getMessage());
+  }
+
+  @Test
+  void plainDecimalsStillRead() {
+    assertEquals(new java.math.BigDecimal("1.50"), org.pddls.core.model.NumberLiteral.parseDecimal("+1.50").orElseThrow());
+    assertEquals(new java.math.BigDecimal("-.5"), org.pddls.core.model.NumberLiteral.parseDecimal("-.5").orElseThrow());
+  }
 }

@@ -9,8 +9,10 @@ import java.math.BigDecimal;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
+import java.util.Optional;
 import java.util.Set;
 import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.model.NumberLiteral;
 import org.pddls.core.model.SourceSpan;
 
 /**
@@ -208,10 +210,9 @@ final class JsonNode implements DecodeNode {
 
   private BigDecimal decimalOf(JsonValue v, String key) {
     if (v instanceof JsonString s) {
-      try {
-        return new BigDecimal(s.getString());
-      } catch (NumberFormatException e) {
-        // reported below
+      Optional<BigDecimal> d = NumberLiteral.parseDecimal(s.getString());
+      if (d.isPresent()) {
+        return d.get();
       }
     }
     cx.error(cx.span(v), "json-wrong-shape", "\"" + key + "\" must be a decimal number written as a string",

@@ -6,6 +6,7 @@ import java.math.BigDecimal;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
+import java.util.Optional;
 import java.util.Set;
 import org.apache.jena.rdf.model.Model;
 import org.apache.jena.rdf.model.Property;
@@ -134,10 +135,9 @@ public final class GraphReader {
 
   BigDecimal decimal(RDFNode v) {
     if (v.isLiteral()) {
-      try {
-        return new BigDecimal(v.asLiteral().getLexicalForm());
-      } catch (NumberFormatException e) {
-        // reported below
+      Optional<BigDecimal> d = NumberLiteral.parseDecimal(v.asLiteral().getLexicalForm());
+      if (d.isPresent()) {
+        return d.get();
       }
     }
     error("rdf-wrong-shape", "expected a decimal literal, found " + v, "write e.g. \"1.5\"^^xsd:decimal");

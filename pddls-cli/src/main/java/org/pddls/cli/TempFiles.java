@@ -6,6 +6,7 @@ import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.Path;
+import java.nio.file.attribute.UserPrincipal;
 import java.security.SecureRandom;
 import java.util.ArrayList;
 import java.util.List;
@@ -19,7 +20,7 @@ import java.util.stream.Stream;
  * The hidden temporary files and folders outputs are written into before they are moved into place. Their
  * names say whose they are, {@code .NAME.pddls-PID-RANDOM.tmp} (a folder: without {@code .tmp}), so that a
  * later run into the same folder can remove those of a process that no longer lives (killed with -9, or
- * the machine stopped), and nothing else. Those of this process are removed when it is asked to stop
+ * the machine stopped), and nothing else: never another user's. Those of this process are removed when it is asked to stop
  * (SIGTERM, Ctrl-C: the JVM's shutdown hooks run). They are created without explicit permissions, so the
  * operating system applies the umask as it does for any file the user creates.
  */
@@ -94,7 +95,7 @@ final class TempFiles {
     try (DirectoryStream<Path> entries = Files.newDirectoryStream(folder, ".*.pddls-*")) {
       for (Path entry : entries) {
         Long pid = writerOf(entry.getFileName().toString());
-        if (pid != null && pid != PID && ProcessHandle.of(pid).isEmpty()) {
+        if (pid != null && pid != PID && ProcessHandle.of(pid).isEmpty() && ownedByThisUser(entry)) {
           try {
             deleteTree(entry);
           } catch (IOException | RuntimeException e) {
@@ -105,6 +106,17 @@ final class TempFiles {
     } catch (IOException | RuntimeException e) {
       // An unreadable folder is reported by the write itself.
     }
+  }
+
+  /**
+   * Whether the entry belongs to the user this process runs as: a temporary name of another user's (in a
+   * shared folder such as /tmp) is not provably ours, even for root, who could delete it.
+   */
+  private static boolean ownedByThisUser(Path entry) throws IOException {
+    UserPrincipal owner = Files.getOwner(entry, LinkOption.NOFOLLOW_LINKS);
+    UserPrincipal self = entry.getFileSystem().getUserPrincipalLookupService()
+        .lookupPrincipalByName(System.getProperty("user.name"));
+    return owner.equals(self);
   }
 
   /** The process id in a temporary name of ours, or null when the name is not one. */

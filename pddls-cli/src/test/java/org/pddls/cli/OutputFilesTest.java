@@ -110,6 +110,36 @@ class OutputFilesTest {
     assertTrue(Files.exists(user), "a name that is not ours stays");
   }
 
+  /** A dead writer's folder is removed without following its links; another user's temporaries stay. */
+  @Test
+  void staleCleaningFollowsNoLinkAndLeavesOtherUsersFiles() throws Exception {
+    Process gone = new ProcessBuilder("true").start();
+    gone.waitFor();
+    long dead = gone.pid();
+    Path victim = Files.createDirectories(dir.resolve("victim"));
+    Files.writeString(victim.resolve("keep"), "keep");
+    Path staleFolder = Files.createDirectories(dir.resolve(".out.pddls-" + dead + "-abcdef12"));
+    Files.createSymbolicLink(staleFolder.resolve("sub"), victim);
+    Path staleLink = Files.createSymbolicLink(dir.resolve(".y.pddl.pddls-" + dead + "-abcdef12.tmp"), victim);
+    Path others = Files.writeString(dir.resolve(".z.pddl.pddls-" + dead + "-abcdef12.tmp"), "theirs");
+    boolean chowned = chownToNobody(others);
+    CliRun r = CliRun.run("convert", DOMAIN, "--to", "pddl", "-o", dir.resolve("x.pddl").toString());
+    assertEquals(0, r.exitCode(), r::toString);
+    assertFalse(Files.exists(staleFolder, java.nio.file.LinkOption.NOFOLLOW_LINKS));
+    assertFalse(Files.exists(staleLink, java.nio.file.LinkOption.NOFOLLOW_LINKS));
+    assertEquals("keep", Files.readString(victim.resolve("keep")), "a link's target is never cleaned");
+    assertEquals(chowned, Files.exists(others), "another user's temporary stays");
+  }
+
+  private static boolean chownToNobody(Path file) {
+    try {
+      Files.setOwner(file, file.getFileSystem().getUserPrincipalLookupService().lookupPrincipalByName("nobody"));
+      return true;
+    } catch (IOException | UnsupportedOperationException e) {
+      return false;
+    }
+  }
+
   @Test
   void temporariesOfThisProcessAreRemovedWhenItStops() throws IOException {
     Path temp = TempFiles.newFile(dir, "x.pddl");

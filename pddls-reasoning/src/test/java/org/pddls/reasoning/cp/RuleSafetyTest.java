@@ -52,6 +52,14 @@ class RuleSafetyTest {
       SELECT ?x ?y WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.listMember> ?y } | 2 | cp-java-refused | listMember
       SELECT ?x ?y WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.listMember>/<urn:ex:near> ?y } | 2 | cp-java-refused | listMember
       SELECT ?x ?y WHERE { ?x ?q ?y FILTER NOT EXISTS { ?x <java:Evil> ?y } } | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (<java:org.apache.jena.sparql.function.library.sha1sum>(STR(?x))) | 2 | cp-java-refused | sha1sum
+      SELECT ?x ?y WHERE { ?x ?q ?y } GROUP BY ?x ?y ORDER BY (<java:Evil>(?x)) | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { { SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (<java:Evil>(?y)) LIMIT 9 } } | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } GROUP BY ?x ?y HAVING (COUNT(<java:Evil>(?x)) > 0) | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } GROUP BY (<java:Evil>(?x) AS ?g) ?x ?y | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (EXISTS { ?x <java:Evil> ?y }) | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (<http://jena.apache.org/ARQ/jsFunction#f>(?x)) | 2 | cp-script-refused | script function
+      SELECT ?x ?y WHERE { ?x ^<JAVA:Evil>/<urn:ex:near> ?y } | 2 | cp-java-refused | JAVA:Evil
       SELECT ?x ?y WHERE { ?x ?q ?y                                              | 2 | cp-sparql-syntax   | line 1, column
       SELECT ?x WHERE { ?x ?q ?y }                                               | 2 | cp-arity           | SELECT of 1 variable, but the predicate has 2 arguments
       SELECT * WHERE { ?x ?q ?y }                                                | 2 | cp-arity           | SELECT *

@@ -14,13 +14,18 @@ import org.apache.jena.sparql.algebra.Algebra;
 import org.apache.jena.sparql.algebra.Op;
 import org.apache.jena.sparql.algebra.OpVisitorBase;
 import org.apache.jena.sparql.algebra.op.OpBGP;
+import org.apache.jena.sparql.algebra.op.OpGroup;
+import org.apache.jena.sparql.algebra.op.OpOrder;
+import org.apache.jena.sparql.algebra.op.OpTopN;
 import org.apache.jena.sparql.algebra.op.OpPath;
 import org.apache.jena.sparql.algebra.op.OpService;
 import org.apache.jena.sparql.algebra.op.OpTriple;
 import org.apache.jena.sparql.path.P_Link;
 import org.apache.jena.sparql.algebra.walker.Walker;
 import org.apache.jena.sparql.expr.E_Function;
+import org.apache.jena.sparql.expr.ExprAggregator;
 import org.apache.jena.sparql.expr.ExprFunctionN;
+import org.apache.jena.sparql.expr.ExprFunctionOp;
 import org.apache.jena.sparql.expr.ExprVisitorBase;
 import org.apache.jena.sparql.function.scripting.ScriptFunction;
 import org.apache.jena.sparql.syntax.ElementService;
@@ -115,9 +120,32 @@ final class SparqlCheck {
         services.add(name(el.getServiceNode()));
       }
     });
-    // The algebra walk also reaches EXISTS patterns and every expression (FILTER, BIND, SELECT expressions).
+    OpVisitorBase[] ops = new OpVisitorBase[1];
+    ExprVisitorBase calls = new ExprVisitorBase() {
+      // EXISTS in ORDER BY or GROUP BY: its pattern, walked as the query's.
+      @Override
+      public void visit(ExprFunctionOp f) {
+        if (f.getGraphPattern() != null && ops[0] != null) {
+          Walker.walk(f.getGraphPattern(), ops[0], this);
+        }
+      }
+
+      @Override
+      public void visit(ExprFunctionN f) {
+        if (f instanceof E_Function fn && fn.getFunctionIRI() != null) {
+          if (ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
+            scripts.add(fn.getFunctionIRI());
+          } else if (isJava(fn.getFunctionIRI())) {
+            javaCalls.add(fn.getFunctionIRI());
+          }
+        }
+      }
+    };
+    // The algebra walk also reaches EXISTS patterns and the expressions of FILTER, BIND and SELECT; those of
+    // ORDER BY, GROUP BY and aggregates (of the query and of every subquery) are walked here, since the
+    // walker does not visit them.
     Op op = Algebra.compile(query);
-    Walker.walk(op, new OpVisitorBase() {
+    ops[0] = new OpVisitorBase() {
       @Override
       public void visit(OpService s) {
         services.add(name(s.getService()));
@@ -139,22 +167,32 @@ final class SparqlCheck {
         org.apache.jena.sparql.path.Path p = path.getTriplePath().getPath();
         if (p instanceof P_Link link) {
           addIfJava(link.getNode(), javaCalls);
-        } else if (path.getTriplePath().getPath().toString().contains("<java:")) {
-          javaCalls.add(path.getTriplePath().getPath().toString());
+        } else if (p.toString().toLowerCase(java.util.Locale.ROOT).contains("<java:")) {
+          javaCalls.add(p.toString());
         }
       }
-    }, new ExprVisitorBase() {
+
       @Override
-      public void visit(ExprFunctionN f) {
-        if (f instanceof E_Function fn && fn.getFunctionIRI() != null) {
-          if (ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
-            scripts.add(fn.getFunctionIRI());
-          } else if (isJava(fn.getFunctionIRI())) {
-            javaCalls.add(fn.getFunctionIRI());
+      public void visit(OpOrder order) {
+        order.getConditions().forEach(c -> Walker.walk(c.getExpression(), calls));
+      }
+
+      @Override
+      public void visit(OpTopN top) {
+        top.getConditions().forEach(c -> Walker.walk(c.getExpression(), calls));
+      }
+
+      @Override
+      public void visit(OpGroup group) {
+        group.getGroupVars().getExprs().values().forEach(e -> Walker.walk(e, calls));
+        for (ExprAggregator agg : group.getAggregators()) {
+          if (agg.getAggregator().getExprList() != null) {
+            agg.getAggregator().getExprList().forEach(e -> Walker.walk(e, calls));
           }
         }
       }
-    });
+    };
+    Walker.walk(op, ops[0], calls);
     if (!services.isEmpty()) {
       return refused(Codes.SERVICE_REFUSED,
           ruleName + " calls SERVICE " + services.get(0) + ": federated queries are refused",

@@ -80,6 +80,9 @@ class RuleSafetyTest {
   @CsvSource(delimiter = '|', textBlock = """
       sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x FILTER (<java:org.apache.jena.sparql.function.library.sha1sum>(?x) != '') }"
       sh:prefixes ex:javaPrefixes ; sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x BIND (j:sha1sum(?x) AS ?h) }"
+      sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x FILTER (<\\\\u006Aava:org.apache.jena.sparql.function.library.sha1sum>(?x) != '') }"
+      sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x } ORDER BY (<\\\\U0000006Aava:Evil>(?x))"
+      sh:construct "PREFIX j: <j\\\\u0061va:org.apache.jena.sparql.function.library.> CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x BIND (j:sha1sum(?x) AS ?h) }"
       """)
   void shaclSparqlRefusesJavaFunctions(String rule) {
     Graph data = TestKnowledge.turtle("""

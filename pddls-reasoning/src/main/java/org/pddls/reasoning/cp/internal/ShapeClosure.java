@@ -26,6 +26,7 @@ final class ShapeClosure {
       "http://www.w3.org/1999/02/22-rdf-syntax-ns#first", "http://www.w3.org/1999/02/22-rdf-syntax-ns#rest");
   private static final Pattern SERVICE = Pattern.compile("(?i)\\bSERVICE\\b");
   private static final Pattern JAVA = Pattern.compile("(?i)(?:^|[<\"'\\s])java:");
+  private static final Pattern CODE_POINT_ESCAPE = Pattern.compile("\\\\u([0-9A-Fa-f]{4})|\\\\U([0-9A-Fa-f]{8})");
   private static final Set<String> QUERY_PROPERTIES =
       Set.of(SH + "construct", SH + "select", SH + "ask");
 
@@ -61,7 +62,7 @@ final class ShapeClosure {
     for (String property : QUERY_PROPERTIES) {
       for (Triple t : closure.find(Node.ANY, org.apache.jena.graph.NodeFactory.createURI(property), Node.ANY)
           .toList()) {
-        if (t.getObject().isLiteral() && SERVICE.matcher(t.getObject().getLiteralLexicalForm()).find()) {
+        if (t.getObject().isLiteral() && SERVICE.matcher(unescaped(t.getObject().getLiteralLexicalForm())).find()) {
           return t.getObject().getLiteralLexicalForm();
         }
       }
@@ -77,7 +78,7 @@ final class ShapeClosure {
   static String firstJavaReference(Graph closure) {
     for (Triple t : closure.find().toList()) {
       for (Node n : List.of(t.getPredicate(), t.getObject())) {
-        String text = n.isURI() ? n.getURI() : n.isLiteral() ? n.getLiteralLexicalForm() : "";
+        String text = unescaped(n.isURI() ? n.getURI() : n.isLiteral() ? n.getLiteralLexicalForm() : "");
         Matcher m = JAVA.matcher(text);
         if (m.find()) {
           return text.substring(m.start(), Math.min(text.length(), m.start() + 80)).replace('\n', ' ');
@@ -85,6 +86,25 @@ final class ShapeClosure {
       }
     }
     return null;
+  }
+
+  /**
+   * The text with SPARQL's code point escapes ({@code \\u006A}, {@code \\U0000006A}) decoded, as ARQ
+   * decodes them anywhere in a query before parsing it, so that an escaped letter cannot hide a scheme.
+   */
+  static String unescaped(String text) {
+    if (text.indexOf('\\') < 0) {
+      return text;
+    }
+    Matcher m = CODE_POINT_ESCAPE.matcher(text);
+    StringBuilder out = new StringBuilder();
+    while (m.find()) {
+      String hex = m.group(1) != null ? m.group(1) : m.group(2);
+      int cp = Integer.parseInt(hex, 16);
+      m.appendReplacement(out, Matcher.quoteReplacement(Character.isValidCodePoint(cp) ? Character.toString(cp) : ""));
+    }
+    m.appendTail(out);
+    return out.toString();
   }
 
   static boolean hasRules(Graph closure, Node shape) {

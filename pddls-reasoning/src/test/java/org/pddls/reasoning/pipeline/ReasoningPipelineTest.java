@@ -84,4 +84,23 @@ class ReasoningPipelineTest {
     assertEquals(false, r.fixpoint());
     assertEquals("cp-no-fixpoint", r.warnings().get(r.warnings().size() - 1).code());
   }
+
+  /** A predicate with rules in two files: a rule's error names both files, not only the first one read. */
+  @Test
+  void aRuleErrorNamesEverySourceWithRulesOfItsPredicate() {
+    AssertedGraph first = new AssertedGraph("first.ttl", TestKnowledge.turtle(
+        "<urn:ex:p> <uri:pddls#establishedWith> \"SELECT ?x ?y WHERE { ?x <urn:ex:q> ?y }\"@sparql ."));
+    AssertedGraph second = new AssertedGraph("second.ttl", TestKnowledge.turtle(
+        "<urn:ex:p> <uri:pddls#establishedWith> \"SELECT ?x ?y WHERE { ?x ?q ?y FILTER (<java:Evil>(?x)) }\"@sparql ."));
+    List<org.pddls.core.diag.Diagnostic> seen = new java.util.ArrayList<>();
+    try {
+      ReasoningPipeline.create(Materializers.jenaRdfs()).run(List.of(first, second),
+          List.of(PredicateSignature.of("urn:ex:p", 2)), seen::add);
+    } catch (org.pddls.core.diag.InputException e) {
+      // the refusal is reported to the handler too
+    }
+    org.pddls.core.diag.Diagnostic refusal = seen.stream().filter(d -> d.code().equals("cp-java-refused"))
+        .findFirst().orElseThrow(() -> new AssertionError("no refusal in " + seen));
+    assertTrue(refusal.span().file().contains("second.ttl"), refusal.format());
+  }
 }

@@ -48,7 +48,8 @@ public final class PipelineRun {
   // The triples added, in order; no duplicates since add() checks the ledger first. (A list, not a second
   // hash set of the 177,665 established triples: the result sees it as a set through AddedTriples.)
   private final List<Triple> added = new ArrayList<>();
-  // Predicate IRI → the first source that states a rule of it, where that rule's errors are placed.
+  // Predicate IRI → the sources that state rules of it (", "-separated, in order), where those rules' errors
+  // are placed: every source when several state rules of one predicate, never only the first.
   private final Map<String, String> ruleSources = new HashMap<>();
   // How many of the added triples the materializer has seen (those before its last call).
   private int seenByMaterializer;
@@ -117,7 +118,8 @@ public final class PipelineRun {
     for (AssertedGraph source : sources) {
       source.graph().find(Node.ANY, establishedWith, Node.ANY).forEach(t -> {
         if (t.getSubject().isURI()) {
-          ruleSources.putIfAbsent(t.getSubject().getURI(), source.name());
+          ruleSources.merge(t.getSubject().getURI(), source.name(),
+              (known, name) -> List.of(known.split(", ")).contains(name) ? known : known + ", " + name);
         }
       });
       source.graph().find().forEach(t -> {

@@ -158,4 +158,17 @@ class RuleSafetyTest {
     assertEquals(List.of(), r.facts());
     assertEquals(List.of("cp-non-iri-argument"), r.warnings().stream().map(Diagnostic::code).toList());
   }
+
+  /** A query nested deeper than the limit is refused with its position, before ARQ's recursive parser. */
+  @org.junit.jupiter.api.Test
+  void deeplyNestedQueriesAreRefusedWithTheirPosition() {
+    for (String query : List.of(
+        "SELECT ?x ?y WHERE { ?x ?q ?y FILTER (" + "(".repeat(50_000) + "true" + ")".repeat(50_000) + ") }",
+        "SELECT ?x ?y WHERE { " + "{ ".repeat(50_000) + "?x ?q ?y" + " }".repeat(50_000) + " }")) {
+      CpException e = refused(query, 2, CpSettings.builder().build());
+      Diagnostic d = e.errors().get(0);
+      assertEquals("cp-sparql-syntax", d.code(), d::format);
+      assertTrue(d.message().contains("deeper than 1000 levels at line 1, column"), d::format);
+    }
+  }
 }

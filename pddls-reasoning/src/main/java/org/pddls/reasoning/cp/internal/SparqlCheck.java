@@ -32,6 +32,7 @@ import org.apache.jena.sparql.syntax.ElementService;
 import org.apache.jena.sparql.syntax.ElementVisitorBase;
 import org.apache.jena.sparql.syntax.ElementWalker;
 import org.apache.jena.update.UpdateFactory;
+import org.pddls.reasoning.kb.internal.NestingDepth;
 
 /**
  * Parses a rule's SPARQL text and refuses what a rule must not do: update, describe, call remote services,
@@ -81,6 +82,23 @@ final class SparqlCheck {
   }
 
   private static Outcome checkNow(String text, String ruleName) {
+    int tooDeep = NestingDepth.sparql(text);
+    if (tooDeep >= 0) {
+      int line = 1;
+      int column = 1;
+      for (int i = 0; i < tooDeep; i++) {
+        if (text.charAt(i) == '\n') {
+          line++;
+          column = 1;
+        } else {
+          column++;
+        }
+      }
+      return refused(Codes.SPARQL_SYNTAX,
+          ruleName + ": the query nests deeper than " + NestingDepth.MAX_DEPTH + " levels at line " + line
+              + ", column " + column + ": refused before parsing",
+          "flatten the query; lines and columns count from the start of the literal");
+    }
     Query query;
     try {
       query = QueryFactory.create(text, Syntax.syntaxSPARQL_11);
@@ -99,6 +117,11 @@ final class SparqlCheck {
         line = Integer.parseInt(m.group(1));
         column = Integer.parseInt(m.group(2));
         detail = (detail.substring(0, m.start()) + detail.substring(m.end())).strip();
+      }
+      if (line < 1) {
+        return refused(Codes.SPARQL_SYNTAX,
+            ruleName + ": SPARQL syntax error in the query" + (detail.isEmpty() ? "" : ": " + detail),
+            "check the query's syntax");
       }
       return refused(Codes.SPARQL_SYNTAX,
           ruleName + ": SPARQL syntax error at line " + line + ", column " + column + " of the query: "

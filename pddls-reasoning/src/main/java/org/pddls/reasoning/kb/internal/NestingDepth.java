@@ -14,10 +14,10 @@ import org.pddls.reasoning.kb.KnowledgeFormat;
  * position of the first bracket too deep. Hand-written knowledge nests a few levels; a long RDF list written
  * {@code ( a b c ... )} is one level.
  */
-final class NestingDepth {
+public final class NestingDepth {
 
   /** The deepest nesting read; documented in the module README. */
-  static final int MAX_DEPTH = 1000;
+  public static final int MAX_DEPTH = 1000;
 
   private NestingDepth() {}
 
@@ -48,6 +48,14 @@ final class NestingDepth {
     return Optional.of(Diagnostic.error(SourceSpan.at(in.name(), line, column), "kb-too-deep",
         "nested deeper than " + MAX_DEPTH + " levels: refused before parsing",
         "flatten the nesting (name the inner nodes) or split the document"));
+  }
+
+  /**
+   * The offset of the first bracket of a SPARQL query's text ({@code ( { [}) beyond the limit, or -1: ARQ
+   * parses by recursion too, and its parser turns the overflow into an error with no position.
+   */
+  public static int sparql(String text) {
+    return brackets(text, "({[", ")}]", true, true);
   }
 
   /** The offset of the first opening bracket beyond the limit, or -1. */

@@ -113,6 +113,23 @@ class ContextConfinementTest {
     assertFalse(e.errors().get(0).message().contains("[Fatal Error]"));
   }
 
+  /** A context document nested some thousands of levels is refused with its position, not a stack overflow. */
+  @ParameterizedTest(name = "{0}")
+  @CsvSource({"scoped contexts", "arrays"})
+  void deeplyNestedContextDocumentsAreRefused(String what) throws IOException {
+    Path folder = Files.createDirectories(dir.resolve("deep"));
+    int n = 20_000;
+    String body = what.equals("arrays")
+        ? "{\"@context\": {\"available\": \"http://example.org/r/available\", \"x\": " + "[".repeat(n) + "]".repeat(n) + "}}"
+        : "{\"@context\": " + "{\"t\": {\"@id\": \"http://e/t\", \"@context\": ".repeat(n)
+            + "{\"available\": \"http://example.org/r/available\"}" + "}}".repeat(n) + "}";
+    Files.writeString(folder.resolve("deep.jsonld"), body);
+    Path catalog = catalog(folder, "<uri name=\"https://example.org/deep.jsonld\" uri=\"deep.jsonld\"/>");
+    List<Diagnostic> seen = resolves(settings(catalog), "https://example.org/deep.jsonld");
+    assertEquals("context-unavailable", seen.get(0).code(), seen::toString);
+    assertTrue(seen.get(0).message().contains("deeper than 1000 levels (at line 1, column"), seen::toString);
+  }
+
   private static ContextSettings settings(Path catalog) {
     return ContextSettings.builder().catalog(catalog).build();
   }

@@ -22,6 +22,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import org.pddls.jena.context.Catalog;
 import org.pddls.jena.context.ContextSettings;
 import org.pddls.jena.context.RemotePrefix;
+import org.pddls.jena.json.PddlJsonSettings;
 
 /**
  * The only way context documents are read: Titanium gets this loader, and so does Jena's JSON-LD reader.
@@ -154,7 +155,7 @@ public final class GuardedDocumentLoader implements DocumentLoader {
     }
     remoteRequests.incrementAndGet();
     try {
-      return parse(new ByteArrayInputStream(https.get(uri)), iri);
+      return parse(https.get(uri), iri);
     } catch (IOException e) {
       return LoadResult.refused("fetching failed: "
           + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()), "");
@@ -170,7 +171,7 @@ public final class GuardedDocumentLoader implements DocumentLoader {
       return LoadResult.refused(file + " is not a regular file (a device, a FIFO or a socket)", "");
     }
     try (InputStream in = Files.newInputStream(file)) {
-      return parse(new ByteArrayInputStream(Bounded.read(in, settings.maxDocumentBytes())), iri);
+      return parse(Bounded.read(in, settings.maxDocumentBytes()), iri);
     } catch (NoSuchFileException e) {
       return LoadResult.refused("no such file " + file, "");
     } catch (IOException e) {
@@ -178,9 +179,17 @@ public final class GuardedDocumentLoader implements DocumentLoader {
     }
   }
 
-  private static LoadResult parse(InputStream in, String iri) {
+  /** The deepest JSON nesting of a context document read (as PDDL-JSON's). */
+  private static final int MAX_NESTING = PddlJsonSettings.DEFAULT.maxNestingDepth();
+
+  private static LoadResult parse(byte[] content, String iri) {
+    int[] tooDeep = JsonNesting.firstTooDeep(content, MAX_NESTING);
+    if (tooDeep != null) {
+      return LoadResult.refused("the document nests deeper than " + MAX_NESTING + " levels (at line " + tooDeep[0]
+          + ", column " + tooDeep[1] + ")", "flatten the context (fewer nested scoped contexts)");
+    }
     try {
-      JsonDocument doc = JsonDocument.of(MediaType.JSON_LD, in);
+      JsonDocument doc = JsonDocument.of(MediaType.JSON_LD, new ByteArrayInputStream(content));
       // Relative references inside the document resolve against the IRI it was asked for.
       doc.setDocumentUrl(URI.create(iri));
       return LoadResult.ok(doc);

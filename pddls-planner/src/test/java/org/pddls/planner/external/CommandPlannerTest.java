@@ -66,6 +66,16 @@ class CommandPlannerTest {
     assertEquals(List.of(PlanStep.of("Drive", "Home", "Work")), plan.steps());
   }
 
+  /** Lone CRs and CRLFs end lines on stdout as they do in a plan file. */
+  @Test
+  void readsStdoutWhateverItsLineEnds() throws IOException {
+    String planner = script("printf 'searching...\\r(drive home work)\\r; cost = 1\\r\\ndone\\r'");
+    Plan plan = assertInstanceOf(PlanningResult.Solved.class,
+        run(planner + " {domain} {problem}", Duration.ofSeconds(20))).plan();
+    assertEquals(List.of(PlanStep.of("Drive", "Home", "Work")), plan.steps());
+    assertEquals(OptionalDouble.of(1), plan.cost());
+  }
+
   @Test
   void runsInTheWorkspaceSoRelativeOutputIsCleanedUp() throws IOException {
     String planner = script("pwd > where.txt; echo litter > litter.txt; echo '(drive home work)' > \"$3\"");

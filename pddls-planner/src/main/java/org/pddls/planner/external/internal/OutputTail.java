@@ -40,7 +40,7 @@ public final class OutputTail {
       in.seek(length - size);
       in.readFully(bytes);
       String text = new String(bytes, StandardCharsets.UTF_8);
-      String[] lines = text.split("\r?\n");
+      String[] lines = text.split("\\R");
       int from = Math.max(0, lines.length - MAX_LINES);
       // The first line of a cut-off window is usually partial; drop it unless it is all there is.
       if (from == 0 && size < length && lines.length > 1) {

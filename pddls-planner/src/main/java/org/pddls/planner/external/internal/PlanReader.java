@@ -56,7 +56,7 @@ public final class PlanReader {
    */
   public static String stepLines(String output) {
     StringBuilder plan = new StringBuilder();
-    for (String line : output.split("\r?\n")) {
+    for (String line : output.split("\\R")) {
       if (STEP_LINE.matcher(line).matches() || COST_LINE.matcher(line).matches()) {
         plan.append(line).append('\n');
       }

@@ -170,6 +170,23 @@ abstract class RepositoryContract {
     assertEquals(4, repo.domains().size());
   }
 
+  /** What rules may not call, queries may not either: java: and script functions, SERVICE inside EXISTS. */
+  @Test
+  void queriesCallingCodeOrOtherEndpointsAreRefusedUnexecuted() {
+    repo.add(Scenario.all(), null, SILENT);
+    for (String q : List.of(
+        "SELECT ?s WHERE { GRAPH ?g { ?s ?p ?o } FILTER (<java:org.apache.jena.sparql.function.library.sha1sum>(STR(?s)) != '') }",
+        "SELECT ?s WHERE { GRAPH ?g { ?s ?p ?o } } ORDER BY (<java:Evil>(?s))",
+        "SELECT ?x WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.splitIRI> (?a ?b) }",
+        "SELECT ?s WHERE { GRAPH ?g { ?s ?p ?o } FILTER (<http://jena.apache.org/ARQ/jsFunction#f>(?s)) }")) {
+      RepositoryException refused = assertThrows(RepositoryException.class, () -> repo.query(q, 10_000, 10, "q"), q);
+      assertEquals("repo-function-refused", refused.code(), q);
+    }
+    RepositoryException service = assertThrows(RepositoryException.class, () -> repo.query(
+        "SELECT * WHERE { ?s ?p ?o FILTER EXISTS { SERVICE <http://127.0.0.1:9/sparql> { ?s ?p ?o } } }", 10_000, 10, "q"));
+    assertEquals("repo-service-refused", service.code());
+  }
+
   @Test
   void aPlanQuerySelectsTheRelevantSkillsOfThreeVendorsAndNotThePainters() {
     repo.add(Scenario.all(), null, SILENT);

@@ -2,6 +2,7 @@ package org.pddls.repository.internal;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
@@ -13,16 +14,15 @@ import org.apache.jena.sparql.engine.binding.Binding;
 import org.apache.jena.sparql.exec.QueryExec;
 import org.apache.jena.sparql.exec.RowSet;
 import org.apache.jena.sparql.graph.GraphFactory;
-import org.apache.jena.sparql.syntax.ElementService;
-import org.apache.jena.sparql.syntax.ElementVisitorBase;
-import org.apache.jena.sparql.syntax.ElementWalker;
+import org.pddls.reasoning.cp.QueryCalls;
 import org.pddls.repository.QueryResult;
 import org.pddls.repository.RepositoryException;
 
 /**
  * {@code repo query}: one read-only SPARQL query (SELECT, ASK, CONSTRUCT, DESCRIBE) with a timeout and a cap on
  * the rows or triples kept. The text must parse as a query: an update does not, and is refused before anything
- * is sent. {@code SERVICE} is refused too: a query never makes the store fetch from elsewhere.
+ * is sent. {@code SERVICE} is refused too: a query never makes the store fetch from elsewhere; so are java: and
+ * script functions, which would run code in this process ({@link QueryCalls}, the rules' check).
  */
 public final class QueryOperation {
 
@@ -43,9 +43,16 @@ public final class QueryOperation {
       throw new RepositoryException(source, "repo-bad-query",
           "not a SPARQL query: " + e.getMessage().replaceAll("\\s+", " "), "fix the query");
     }
-    if (usesService(query)) {
+    Optional<QueryCalls.Refusal> refusal = QueryCalls.refusal(query);
+    if (refusal.isPresent() && refusal.get().kind() == QueryCalls.Kind.SERVICE) {
       throw new RepositoryException(source, "repo-service-refused", "SERVICE is not allowed in repository queries",
           "query the other endpoint yourself");
+    }
+    if (refusal.isPresent()) {
+      throw new RepositoryException(source, "repo-function-refused", "the query calls <" + refusal.get().what()
+          + ">: " + (refusal.get().kind() == QueryCalls.Kind.JAVA
+              ? "java: functions load classes by name" : "script functions run code") + " and are refused",
+          "use the SPARQL 1.1 built-in functions");
     }
     return store.call(link -> {
       try (QueryExec exec = link.newQuery().query(query).timeout(timeoutMillis, TimeUnit.MILLISECONDS).build()) {
@@ -87,17 +94,4 @@ public final class QueryOperation {
     });
   }
 
-  private static boolean usesService(Query query) {
-    if (query.getQueryPattern() == null) {
-      return false;
-    }
-    boolean[] found = {false};
-    ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
-      @Override
-      public void visit(ElementService el) {
-        found[0] = true;
-      }
-    });
-    return found[0];
-  }
 }

@@ -38,7 +38,7 @@ import org.pddls.reasoning.kb.internal.NestingDepth;
  * Parses a rule's SPARQL text and refuses what a rule must not do: update, describe, call remote services,
  * script functions or {@code java:} extension functions. Nothing is executed here; an UPDATE is only parsed, to say what it is.
  */
-final class SparqlCheck {
+public final class SparqlCheck {
 
   /**
    * A parsed, allowed query, or the reason it is refused (a code and a message). {@code withoutDistinct}: for
@@ -134,9 +134,55 @@ final class SparqlCheck {
       return refused(Codes.FORM_REFUSED,
           ruleName + " is a " + query.queryType() + " query: only SELECT, ASK and CONSTRUCT establish facts", "");
     }
+    Calls found = calls(query);
+    List<String> services = found.services();
+    List<String> scripts = found.scripts();
+    List<String> javaCalls = found.javaCalls();
+    if (!services.isEmpty()) {
+      return refused(Codes.SERVICE_REFUSED,
+          ruleName + " calls SERVICE " + services.get(0) + ": federated queries are refused",
+          "rules run over the local knowledge base only");
+    }
+    if (!scripts.isEmpty()) {
+      return refused(Codes.SCRIPT_REFUSED,
+          ruleName + " calls the script function <" + scripts.get(0) + ">: script functions are refused", "");
+    }
+    if (!javaCalls.isEmpty()) {
+      return refused(Codes.JAVA_REFUSED,
+          ruleName + " calls <" + javaCalls.get(0) + ">: java: extension functions load classes by name and"
+              + " are refused", "use the SPARQL 1.1 built-in functions");
+    }
+    Query withoutDistinct = null;
+    if (query.isSelectType() && query.isDistinct() && !query.hasLimit() && !query.hasOffset()) {
+      withoutDistinct = query.cloneQuery();
+      withoutDistinct.setDistinct(false);
+      withoutDistinct.getResultVars();
+    }
+    // Fixes the result variables now (ARQ computes them on first use), so that runs that share the query
+    // only read it.
+    query.getResultVars();
+    return new Outcome(query, withoutDistinct, "", "", "");
+  }
+
+  private static String name(org.apache.jena.graph.Node n) {
+    return n.isURI() ? "<" + n.getURI() + ">" : n.toString();
+  }
+
+  /** What a query calls beyond the local data: SERVICE endpoints, script functions, java: functions. */
+  public record Calls(List<String> services, List<String> scripts, List<String> javaCalls) {
+    public boolean none() {
+      return services.isEmpty() && scripts.isEmpty() && javaCalls.isEmpty();
+    }
+  }
+
+  /** Every SERVICE, script function and java: function or property function the query names, anywhere. */
+  public static Calls calls(Query query) {
     List<String> services = new ArrayList<>();
     List<String> scripts = new ArrayList<>();
     List<String> javaCalls = new ArrayList<>();
+    if (query.getQueryPattern() == null) {
+      return new Calls(List.of(), List.of(), List.of());
+    }
     ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
       @Override
       public void visit(ElementService el) {
@@ -216,34 +262,7 @@ final class SparqlCheck {
       }
     };
     Walker.walk(op, ops[0], calls);
-    if (!services.isEmpty()) {
-      return refused(Codes.SERVICE_REFUSED,
-          ruleName + " calls SERVICE " + services.get(0) + ": federated queries are refused",
-          "rules run over the local knowledge base only");
-    }
-    if (!scripts.isEmpty()) {
-      return refused(Codes.SCRIPT_REFUSED,
-          ruleName + " calls the script function <" + scripts.get(0) + ">: script functions are refused", "");
-    }
-    if (!javaCalls.isEmpty()) {
-      return refused(Codes.JAVA_REFUSED,
-          ruleName + " calls <" + javaCalls.get(0) + ">: java: extension functions load classes by name and"
-              + " are refused", "use the SPARQL 1.1 built-in functions");
-    }
-    Query withoutDistinct = null;
-    if (query.isSelectType() && query.isDistinct() && !query.hasLimit() && !query.hasOffset()) {
-      withoutDistinct = query.cloneQuery();
-      withoutDistinct.setDistinct(false);
-      withoutDistinct.getResultVars();
-    }
-    // Fixes the result variables now (ARQ computes them on first use), so that runs that share the query
-    // only read it.
-    query.getResultVars();
-    return new Outcome(query, withoutDistinct, "", "", "");
-  }
-
-  private static String name(org.apache.jena.graph.Node n) {
-    return n.isURI() ? "<" + n.getURI() + ">" : n.toString();
+    return new Calls(List.copyOf(services), List.copyOf(scripts), List.copyOf(javaCalls));
   }
 
   /** Whether ARQ would load a class for this function or property IRI. */

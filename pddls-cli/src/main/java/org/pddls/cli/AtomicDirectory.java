@@ -78,6 +78,7 @@ final class AtomicDirectory {
    * work too, so that a folder in the way is reported before minutes of reasoning.
    */
   void checkTargets() {
+    AtomicOutput.refuseEmpty(given);
     if (target.getParent() == null) {
       throw AtomicOutput.refused(given, "is the root folder: outputs are not written there",
           "give a folder of its own, e.g. --out resolved/");

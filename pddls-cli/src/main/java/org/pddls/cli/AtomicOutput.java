@@ -62,6 +62,7 @@ final class AtomicOutput {
 
   /** The file to write: {@code target}, or what its symbolic link points to; a folder is refused. */
   private static Path destination(Path target) {
+    refuseEmpty(target);
     Path absolute = target.toAbsolutePath().normalize();
     if (absolute.getFileName() == null || Files.isDirectory(absolute)) {
       throw refused(target, "is a folder, not a file", "give a file name, e.g. " + suggestion(absolute));
@@ -121,6 +122,17 @@ final class AtomicOutput {
 
   private static String suggestion(Path folder) {
     return folder.resolve("out.txt").toString();
+  }
+
+  /**
+   * An empty output path ({@code -o "$OUT"} with OUT unset) would be the current folder: refused rather than
+   * written into (or over the files of) wherever the command runs.
+   */
+  static void refuseEmpty(Path given) {
+    if (given.toString().isEmpty()) {
+      throw new InputException(Diagnostic.error(new SourceSpan("pddls", 0, 0, 0, 0), "cannot-write",
+          "the output path is empty", "give a file or folder name"));
+    }
   }
 
   static InputException refused(Path target, String problem, String hint) {

@@ -123,6 +123,9 @@ public final class PddlsCommand implements Callable<Integer> {
         cli.addSubcommand(subcommand(name));
       }
     }
+    // picocli would read an argument @FILE as more arguments, with no check: @/dev/zero or @FIFO never ended.
+    // Commands read their files themselves, through the input checks (repo query's @FILE too).
+    cli.setExpandAtFiles(false);
     boolean debugFromEnvironment = "1".equals(environment.get("PDDLS_DEBUG"));
     cli.setExitCodeExceptionMapper(ExitCodes.MAPPER);
     cli.setParameterExceptionHandler(ErrorHandlers.usage());

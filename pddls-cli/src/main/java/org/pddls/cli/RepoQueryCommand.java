@@ -17,6 +17,8 @@ import org.apache.jena.sparql.core.Var;
 import org.apache.jena.sparql.engine.binding.Binding;
 import org.apache.jena.sparql.engine.binding.BindingBuilder;
 import org.apache.jena.sparql.exec.RowSetStream;
+import org.pddls.core.diag.Diagnostic;
+import org.pddls.core.diag.InputException;
 import org.pddls.repository.QueryResult;
 import org.pddls.repository.SkillRepository;
 import picocli.CommandLine.Command;
@@ -74,6 +76,10 @@ final class RepoQueryCommand extends RepoSubcommand {
       source = file.toString();
       try {
         InputFiles.requireReadable(file);
+        Diagnostic unfit = InputChecks.check(file, maxInputSize);
+        if (unfit != null) {
+          throw new InputException(unfit);
+        }
         text = Files.readString(file, StandardCharsets.UTF_8);
       } catch (IOException e) {
         reporter.error(source, "cannot-read", "cannot read the file: " + e.getMessage(), "check the path");

@@ -35,6 +35,28 @@ class InputLimitsTest {
         resolve::toString);
   }
 
+  /**
+   * An argument {@code @FILE} is not expanded by the command line (picocli would read {@code @/dev/zero} or a
+   * FIFO without end): it is a name like any other, and repo query's {@code @FILE} goes through the checks.
+   */
+  @Test
+  void anAtFileIsNeverReadByTheCommandLine() throws Exception {
+    Assumptions.assumeTrue(Files.exists(Path.of("/dev/zero")), "no /dev/zero");
+    Path fifo = dir.resolve("fifo");
+    Process mk = new ProcessBuilder("mkfifo", fifo.toString()).start();
+    Assumptions.assumeTrue(mk.waitFor() == 0, "no mkfifo");
+    CliRun check = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(java.time.Duration.ofSeconds(120),
+        () -> CliRun.run("check", "@" + fifo));
+    assertEquals(2, check.exitCode(), check::toString);
+    assertTrue(check.err().contains("@" + fifo), check::toString);
+    for (String at : List.of("@/dev/zero", "@" + fifo)) {
+      CliRun query = org.junit.jupiter.api.Assertions.assertTimeoutPreemptively(java.time.Duration.ofSeconds(120),
+          () -> CliRun.run("repo", "query", "--repo", dir.resolve("repo").toString(), at));
+      assertEquals(2, query.exitCode(), query::toString);
+      assertTrue(query.err().contains("is not a regular file") && query.err().contains("[not-a-file]"), query::toString);
+    }
+  }
+
   @Test
   void everyKindOfInputIsBoundedBySize() throws IOException {
     String domain = Fixtures.path("stacking", "domain.pddls");

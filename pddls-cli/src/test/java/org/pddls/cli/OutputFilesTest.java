@@ -47,6 +47,24 @@ class OutputFilesTest {
     assertTrue(Files.exists(fifo, LinkOption.NOFOLLOW_LINKS));
   }
 
+  /** An empty output path ({@code --out "$UNSET"}) is refused, never taken as the current folder. */
+  @Test
+  void anEmptyOutputPathIsBadInputForEveryOutput() {
+    List<List<String>> commands = new ArrayList<>();
+    commands.add(new ArrayList<>(List.of("convert", DOMAIN, "--to", "pddl", "-o", "")));
+    List<String> resolve = new ArrayList<>(List.of("resolve", "--quiet", "--out", ""));
+    resolve.addAll(Fixtures.example("stacking"));
+    commands.add(resolve);
+    List<String> plan = new ArrayList<>(List.of("plan", "--out", ""));
+    plan.addAll(Fixtures.example("stacking"));
+    commands.add(plan);
+    for (List<String> args : commands) {
+      CliRun r = CliRun.run(args.toArray(String[]::new));
+      assertEquals(2, r.exitCode(), r::toString);
+      assertTrue(r.err().contains("pddls: error: the output path is empty"), r::toString);
+    }
+  }
+
   @Test
   void theRootFolderIsBadInputForEveryOutput() {
     CliRun convert = CliRun.run("convert", DOMAIN, "--to", "pddl", "-o", "/");

@@ -185,6 +185,10 @@ abstract class RepositoryContract {
     RepositoryException service = assertThrows(RepositoryException.class, () -> repo.query(
         "SELECT * WHERE { ?s ?p ?o FILTER EXISTS { SERVICE <http://127.0.0.1:9/sparql> { ?s ?p ?o } } }", 10_000, 10, "q"));
     assertEquals("repo-service-refused", service.code());
+    String deep = "SELECT ?s WHERE { " + "{ ".repeat(50_000) + "?s ?p ?o" + " }".repeat(50_000) + " }";
+    RepositoryException tooDeep = assertThrows(RepositoryException.class, () -> repo.query(deep, 10_000, 10, "q"));
+    assertEquals("repo-bad-query", tooDeep.code());
+    assertTrue(tooDeep.getMessage().contains("deeper than 1000 levels at line 1, column"), tooDeep::getMessage);
   }
 
   @Test

@@ -20,6 +20,14 @@ public final class QueryCalls {
 
   private QueryCalls() {}
 
+  /**
+   * Why a query's text is refused before it is parsed, or empty: nested deeper than the rules' limit (ARQ's
+   * parser recurses; the message gives the line and column).
+   */
+  public static Optional<String> refusalBeforeParsing(String text) {
+    return Optional.ofNullable(SparqlCheck.tooDeep(text));
+  }
+
   /** The first refused call of the query, or empty when it reads the local data only. */
   public static Optional<Refusal> refusal(Query query) {
     SparqlCheck.Calls calls = SparqlCheck.calls(query);

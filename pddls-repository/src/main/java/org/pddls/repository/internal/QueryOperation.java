@@ -29,6 +29,10 @@ public final class QueryOperation {
   private QueryOperation() {}
 
   public static QueryResult run(Store store, String sparql, long timeoutMillis, int cap, String source) {
+    Optional<String> unparsable = QueryCalls.refusalBeforeParsing(sparql);
+    if (unparsable.isPresent()) {
+      throw new RepositoryException(source, "repo-bad-query", unparsable.get(), "flatten the query");
+    }
     Query query;
     try {
       query = QueryFactory.create(sparql);
@@ -41,7 +45,7 @@ public final class QueryOperation {
             "change the repository with pddls repo add / remove");
       }
       throw new RepositoryException(source, "repo-bad-query",
-          "not a SPARQL query: " + e.getMessage().replaceAll("\\s+", " "), "fix the query");
+          "not a SPARQL query: " + String.valueOf(e.getMessage()).replaceAll("\\s+", " "), "fix the query");
     }
     Optional<QueryCalls.Refusal> refusal = QueryCalls.refusal(query);
     if (refusal.isPresent() && refusal.get().kind() == QueryCalls.Kind.SERVICE) {

@@ -82,21 +82,9 @@ public final class SparqlCheck {
   }
 
   private static Outcome checkNow(String text, String ruleName) {
-    int tooDeep = NestingDepth.sparql(text);
-    if (tooDeep >= 0) {
-      int line = 1;
-      int column = 1;
-      for (int i = 0; i < tooDeep; i++) {
-        if (text.charAt(i) == '\n') {
-          line++;
-          column = 1;
-        } else {
-          column++;
-        }
-      }
-      return refused(Codes.SPARQL_SYNTAX,
-          ruleName + ": the query nests deeper than " + NestingDepth.MAX_DEPTH + " levels at line " + line
-              + ", column " + column + ": refused before parsing",
+    String tooDeep = tooDeep(text);
+    if (tooDeep != null) {
+      return refused(Codes.SPARQL_SYNTAX, ruleName + ": " + tooDeep,
           "flatten the query; lines and columns count from the start of the literal");
     }
     Query query;
@@ -263,6 +251,29 @@ public final class SparqlCheck {
     };
     Walker.walk(op, ops[0], calls);
     return new Calls(List.copyOf(services), List.copyOf(scripts), List.copyOf(javaCalls));
+  }
+
+  /**
+   * "the query nests deeper than N levels at line L, column C: refused before parsing", or null: ARQ parses
+   * by recursion, and its parser turns a stack overflow into an error with no message or position.
+   */
+  public static String tooDeep(String text) {
+    int at = NestingDepth.sparql(text);
+    if (at < 0) {
+      return null;
+    }
+    int line = 1;
+    int column = 1;
+    for (int i = 0; i < at; i++) {
+      if (text.charAt(i) == '\n') {
+        line++;
+        column = 1;
+      } else {
+        column++;
+      }
+    }
+    return "the query nests deeper than " + NestingDepth.MAX_DEPTH + " levels at line " + line + ", column "
+        + column + ": refused before parsing";
   }
 
   /** Whether ARQ would load a class for this function or property IRI. */

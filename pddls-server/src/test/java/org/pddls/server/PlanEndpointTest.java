@@ -81,6 +81,11 @@ class PlanEndpointTest {
     assertEquals(415, client.post("/plan", "text/plain", "(define)").code());
     String big = "{\"problem\": \"" + "x".repeat(2 << 20) + "\"}";
     assertEquals(413, client.post("/plan", "application/json", big).code());
+    // A body nested deeper than the JSON limit is 400 with its position, not a stack overflow (500).
+    String deep = "{\"problem\": " + "[".repeat(100_000) + "]".repeat(100_000) + "}";
+    Client.Reply tooDeep = client.post("/plan", "application/json", deep);
+    assertEquals(400, tooDeep.code(), tooDeep.body());
+    assertTrue(tooDeep.body().contains("deeper than 1000 levels"), tooDeep.body());
     assertEquals(400, client.post("/plan", "application/json", "{not json").code());
   }
 

@@ -14,6 +14,7 @@ import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.Locale;
 import java.util.Optional;
+import org.pddls.jena.json.JsonNesting;
 
 /** Reading bounded JSON bodies and writing JSON answers. */
 final class Http {
@@ -42,6 +43,11 @@ final class Http {
           return tooLarge(req, maxBody, -1);
         }
       }
+    }
+    int[] tooDeep = JsonNesting.firstTooDeep(bytes.toByteArray(), JsonNesting.MAX_DEPTH);
+    if (tooDeep != null) {
+      return Answer.error(400, "invalid", "bad-json", "the body nests deeper than " + JsonNesting.MAX_DEPTH
+          + " levels (at line " + tooDeep[0] + ", column " + tooDeep[1] + ")");
     }
     try (var reader = Json.createReader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
       JsonValue v = reader.readValue();

@@ -22,7 +22,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import org.pddls.jena.context.Catalog;
 import org.pddls.jena.context.ContextSettings;
 import org.pddls.jena.context.RemotePrefix;
-import org.pddls.jena.json.PddlJsonSettings;
+import org.pddls.jena.json.JsonNesting;
 
 /**
  * The only way context documents are read: Titanium gets this loader, and so does Jena's JSON-LD reader.
@@ -180,7 +180,7 @@ public final class GuardedDocumentLoader implements DocumentLoader {
   }
 
   /** The deepest JSON nesting of a context document read (as PDDL-JSON's). */
-  private static final int MAX_NESTING = PddlJsonSettings.DEFAULT.maxNestingDepth();
+  private static final int MAX_NESTING = JsonNesting.MAX_DEPTH;
 
   private static LoadResult parse(byte[] content, String iri) {
     int[] tooDeep = JsonNesting.firstTooDeep(content, MAX_NESTING);

@@ -1,16 +1,20 @@
-package org.pddls.jena.context.internal;
+package org.pddls.jena.json;
 
 /**
- * How deeply a JSON text nests, found without parsing it: the JSON parsers that read context documents
- * build and process nesting by recursion, so a document of some thousands of levels would overflow the
- * stack. Counts {@code {} and {@code [} outside strings.
+ * How deeply a JSON text nests, found without parsing it: the JSON parsers that read context documents and
+ * request bodies build and process nesting by recursion, so a document of some thousands of levels would
+ * overflow the stack. Counts {@code {} and {@code [} outside strings, in UTF-8 (or any ASCII-compatible)
+ * bytes.
  */
-final class JsonNesting {
+public final class JsonNesting {
+
+  /** The deepest nesting read where nothing else is said: PDDL-JSON's default. */
+  public static final int MAX_DEPTH = PddlJsonSettings.DEFAULT.maxNestingDepth();
 
   private JsonNesting() {}
 
   /** The line and column (from 1) of the first bracket deeper than {@code max}, or null. */
-  static int[] firstTooDeep(byte[] json, int max) {
+  public static int[] firstTooDeep(byte[] json, int max) {
     int depth = 0;
     int line = 1;
     int column = 0;

@@ -62,7 +62,7 @@ final class OwlApiReader {
         throw DeadlineInput.timedOut(in.name(), deadline);
       }
       // OWLParserException and the OWL API's other runtime exceptions are bad input as well
-      collector.report(diagnostic(in.name(), format, e));
+      collector.report(diagnostic(in.name(), format, e, in.content()));
       return null;
     }
     ByteArrayOutputStream turtle = new ByteArrayOutputStream();
@@ -100,7 +100,7 @@ final class OwlApiReader {
   }
 
   /** The parser's own error with its line and column; OWL/XML errors carry them in a SAX exception. */
-  static Diagnostic diagnostic(String name, KnowledgeFormat format, Exception e) {
+  static Diagnostic diagnostic(String name, KnowledgeFormat format, Exception e, byte[] content) {
     Throwable cause = e;
     if (e instanceof UnparsableOntologyException u && !u.getExceptions().isEmpty()) {
       Map.Entry<?, OWLParserException> first = u.getExceptions().entrySet().iterator().next();
@@ -137,6 +137,13 @@ final class OwlApiReader {
     if (format == KnowledgeFormat.MANCHESTER && line > 1) {
       // the OWL API's Manchester tokenizer counts columns from 0 after the first line (from 1 on it)
       column++;
+    }
+    // The functional syntax parser ends lines at LF only; the XML parser and Manchester's tokenizer count
+    // lone CRs themselves.
+    if (format == KnowledgeFormat.OWL_FUNCTIONAL) {
+      int[] at = LineEndPositions.remap(content, line, column);
+      line = at[0];
+      column = at[1];
     }
     return Diagnostic.error(
         SourceSpan.at(name, line, column), "owl-syntax", clean(message), "fix the OWL syntax here");

@@ -36,7 +36,7 @@ final class RdfReader {
       return null;
     }
     Graph graph = Graphs.newGraph();
-    RiotReporter reporter = new RiotReporter(collector, in.name());
+    RiotReporter reporter = new RiotReporter(collector, in.name(), format == KnowledgeFormat.RDF_XML ? null : in.content());
     org.apache.jena.riot.RDFParserBuilder parser =
         RDFParser.create()
             .source(DeadlineInput.of(in.content(), deadline))

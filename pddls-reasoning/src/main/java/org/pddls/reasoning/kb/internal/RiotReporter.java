@@ -11,11 +11,13 @@ final class RiotReporter implements ErrorHandler {
 
   private final DiagnosticCollector collector;
   private final String source;
+  private final byte[] content;
   private boolean reported;
 
-  RiotReporter(DiagnosticCollector collector, String source) {
+  RiotReporter(DiagnosticCollector collector, String source, byte[] content) {
     this.collector = collector;
     this.source = source;
+    this.content = content;
   }
 
   @Override
@@ -49,7 +51,11 @@ final class RiotReporter implements ErrorHandler {
   }
 
   private SourceSpan at(long line, long col) {
-    return line > 0 ? SourceSpan.at(source, (int) line, (int) Math.max(col, 1)) : SourceSpan.at(source, 0, 0);
+    if (line <= 0) {
+      return SourceSpan.at(source, 0, 0);
+    }
+    int[] at = LineEndPositions.remap(content, (int) line, (int) Math.max(col, 1));
+    return SourceSpan.at(source, at[0], at[1]);
   }
 
   static String firstLine(String message) {

@@ -47,6 +47,24 @@ class OutputFilesTest {
     assertTrue(Files.exists(fifo, LinkOption.NOFOLLOW_LINKS));
   }
 
+  /** An empty output path ({@code --out "$UNSET"}) is refused, never taken as the current folder. */
+  @Test
+  void anEmptyOutputPathIsBadInputForEveryOutput() {
+    List<List<String>> commands = new ArrayList<>();
+    commands.add(new ArrayList<>(List.of("convert", DOMAIN, "--to", "pddl", "-o", "")));
+    List<String> resolve = new ArrayList<>(List.of("resolve", "--quiet", "--out", ""));
+    resolve.addAll(Fixtures.example("stacking"));
+    commands.add(resolve);
+    List<String> plan = new ArrayList<>(List.of("plan", "--out", ""));
+    plan.addAll(Fixtures.example("stacking"));
+    commands.add(plan);
+    for (List<String> args : commands) {
+      CliRun r = CliRun.run(args.toArray(String[]::new));
+      assertEquals(2, r.exitCode(), r::toString);
+      assertTrue(r.err().contains("pddls: error: the output path is empty"), r::toString);
+    }
+  }
+
   @Test
   void theRootFolderIsBadInputForEveryOutput() {
     CliRun convert = CliRun.run("convert", DOMAIN, "--to", "pddl", "-o", "/");
@@ -108,6 +126,36 @@ class OutputFilesTest {
     assertFalse(Files.exists(staleFolder), "a dead writer's folder is removed");
     assertTrue(Files.exists(running), "a living process's file stays");
     assertTrue(Files.exists(user), "a name that is not ours stays");
+  }
+
+  /** A dead writer's folder is removed without following its links; another user's temporaries stay. */
+  @Test
+  void staleCleaningFollowsNoLinkAndLeavesOtherUsersFiles() throws Exception {
+    Process gone = new ProcessBuilder("true").start();
+    gone.waitFor();
+    long dead = gone.pid();
+    Path victim = Files.createDirectories(dir.resolve("victim"));
+    Files.writeString(victim.resolve("keep"), "keep");
+    Path staleFolder = Files.createDirectories(dir.resolve(".out.pddls-" + dead + "-abcdef12"));
+    Files.createSymbolicLink(staleFolder.resolve("sub"), victim);
+    Path staleLink = Files.createSymbolicLink(dir.resolve(".y.pddl.pddls-" + dead + "-abcdef12.tmp"), victim);
+    Path others = Files.writeString(dir.resolve(".z.pddl.pddls-" + dead + "-abcdef12.tmp"), "theirs");
+    boolean chowned = chownToNobody(others);
+    CliRun r = CliRun.run("convert", DOMAIN, "--to", "pddl", "-o", dir.resolve("x.pddl").toString());
+    assertEquals(0, r.exitCode(), r::toString);
+    assertFalse(Files.exists(staleFolder, java.nio.file.LinkOption.NOFOLLOW_LINKS));
+    assertFalse(Files.exists(staleLink, java.nio.file.LinkOption.NOFOLLOW_LINKS));
+    assertEquals("keep", Files.readString(victim.resolve("keep")), "a link's target is never cleaned");
+    assertEquals(chowned, Files.exists(others), "another user's temporary stays");
+  }
+
+  private static boolean chownToNobody(Path file) {
+    try {
+      Files.setOwner(file, file.getFileSystem().getUserPrincipalLookupService().lookupPrincipalByName("nobody"));
+      return true;
+    } catch (IOException | UnsupportedOperationException e) {
+      return false;
+    }
   }
 
   @Test

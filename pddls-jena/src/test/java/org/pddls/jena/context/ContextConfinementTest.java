@@ -47,6 +47,14 @@ class ContextConfinementTest {
       "https://host.org/ctx/./b/../a.jsonld,   https://host.org/ctx/,       true",
       "https://host.org.evil.org/ctx/a,        https://host.org,            false",
       "http://host.org/ctx/a,                  https://host.org/,           false",
+      "https://host.org/ctx/..%2fsecret/a,     https://host.org/ctx/,       false",
+      "https://host.org/ctx/%2E%2e%2Fsecret/a, https://host.org/ctx/,       false",
+      "https://host.org/ctx/..%5csecret/a,     https://host.org/ctx/,       false",
+      "https://host.org/ctx/%252e%252e/a,      https://host.org/ctx/,       false",
+      "https://host.org/%63tx/a.jsonld,        https://host.org/ctx/,       true",
+      "HTTPS://[::1]:443/ctx/a.jsonld,         https://[::1]/ctx/,          true",
+      "https://[::1]:8443/ctx/a.jsonld,        https://[::1]/ctx/,          false",
+      "https://host.org./ctx/a.jsonld,         https://host.org/ctx/,       false",
   })
   void remotePrefixesCompareComponents(String iri, String prefix, boolean admitted) {
     assertEquals(admitted, RemotePrefix.parse(prefix).orElseThrow().admits(iri), iri + " under " + prefix);
@@ -103,6 +111,23 @@ class ContextConfinementTest {
     assertEquals("catalog-unreadable", e.errors().get(0).code());
     assertEquals(2, e.errors().get(0).span().line(), e.errors()::toString);
     assertFalse(e.errors().get(0).message().contains("[Fatal Error]"));
+  }
+
+  /** A context document nested some thousands of levels is refused with its position, not a stack overflow. */
+  @ParameterizedTest(name = "{0}")
+  @CsvSource({"scoped contexts", "arrays"})
+  void deeplyNestedContextDocumentsAreRefused(String what) throws IOException {
+    Path folder = Files.createDirectories(dir.resolve("deep"));
+    int n = 20_000;
+    String body = what.equals("arrays")
+        ? "{\"@context\": {\"available\": \"http://example.org/r/available\", \"x\": " + "[".repeat(n) + "]".repeat(n) + "}}"
+        : "{\"@context\": " + "{\"t\": {\"@id\": \"http://e/t\", \"@context\": ".repeat(n)
+            + "{\"available\": \"http://example.org/r/available\"}" + "}}".repeat(n) + "}";
+    Files.writeString(folder.resolve("deep.jsonld"), body);
+    Path catalog = catalog(folder, "<uri name=\"https://example.org/deep.jsonld\" uri=\"deep.jsonld\"/>");
+    List<Diagnostic> seen = resolves(settings(catalog), "https://example.org/deep.jsonld");
+    assertEquals("context-unavailable", seen.get(0).code(), seen::toString);
+    assertTrue(seen.get(0).message().contains("deeper than 1000 levels (at line 1, column"), seen::toString);
   }
 
   private static ContextSettings settings(Path catalog) {

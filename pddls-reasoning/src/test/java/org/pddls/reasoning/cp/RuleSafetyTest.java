@@ -52,6 +52,14 @@ class RuleSafetyTest {
       SELECT ?x ?y WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.listMember> ?y } | 2 | cp-java-refused | listMember
       SELECT ?x ?y WHERE { ?x <java:org.apache.jena.sparql.pfunction.library.listMember>/<urn:ex:near> ?y } | 2 | cp-java-refused | listMember
       SELECT ?x ?y WHERE { ?x ?q ?y FILTER NOT EXISTS { ?x <java:Evil> ?y } } | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (<java:org.apache.jena.sparql.function.library.sha1sum>(STR(?x))) | 2 | cp-java-refused | sha1sum
+      SELECT ?x ?y WHERE { ?x ?q ?y } GROUP BY ?x ?y ORDER BY (<java:Evil>(?x)) | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { { SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (<java:Evil>(?y)) LIMIT 9 } } | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } GROUP BY ?x ?y HAVING (COUNT(<java:Evil>(?x)) > 0) | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } GROUP BY (<java:Evil>(?x) AS ?g) ?x ?y | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (EXISTS { ?x <java:Evil> ?y }) | 2 | cp-java-refused | java:Evil
+      SELECT ?x ?y WHERE { ?x ?q ?y } ORDER BY (<http://jena.apache.org/ARQ/jsFunction#f>(?x)) | 2 | cp-script-refused | script function
+      SELECT ?x ?y WHERE { ?x ^<JAVA:Evil>/<urn:ex:near> ?y } | 2 | cp-java-refused | JAVA:Evil
       SELECT ?x ?y WHERE { ?x ?q ?y                                              | 2 | cp-sparql-syntax   | line 1, column
       SELECT ?x WHERE { ?x ?q ?y }                                               | 2 | cp-arity           | SELECT of 1 variable, but the predicate has 2 arguments
       SELECT * WHERE { ?x ?q ?y }                                                | 2 | cp-arity           | SELECT *
@@ -72,6 +80,9 @@ class RuleSafetyTest {
   @CsvSource(delimiter = '|', textBlock = """
       sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x FILTER (<java:org.apache.jena.sparql.function.library.sha1sum>(?x) != '') }"
       sh:prefixes ex:javaPrefixes ; sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x BIND (j:sha1sum(?x) AS ?h) }"
+      sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x FILTER (<\\\\u006Aava:org.apache.jena.sparql.function.library.sha1sum>(?x) != '') }"
+      sh:construct "CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x } ORDER BY (<\\\\U0000006Aava:Evil>(?x))"
+      sh:construct "PREFIX j: <j\\\\u0061va:org.apache.jena.sparql.function.library.> CONSTRUCT { $this ex:p ?x } WHERE { $this ex:near ?x BIND (j:sha1sum(?x) AS ?h) }"
       """)
   void shaclSparqlRefusesJavaFunctions(String rule) {
     Graph data = TestKnowledge.turtle("""
@@ -146,5 +157,18 @@ class RuleSafetyTest {
         .evaluate(data, List.of(PredicateSignature.of("urn:ex:p", 2)), ErrorHandler.silent());
     assertEquals(List.of(), r.facts());
     assertEquals(List.of("cp-non-iri-argument"), r.warnings().stream().map(Diagnostic::code).toList());
+  }
+
+  /** A query nested deeper than the limit is refused with its position, before ARQ's recursive parser. */
+  @org.junit.jupiter.api.Test
+  void deeplyNestedQueriesAreRefusedWithTheirPosition() {
+    for (String query : List.of(
+        "SELECT ?x ?y WHERE { ?x ?q ?y FILTER (" + "(".repeat(50_000) + "true" + ")".repeat(50_000) + ") }",
+        "SELECT ?x ?y WHERE { " + "{ ".repeat(50_000) + "?x ?q ?y" + " }".repeat(50_000) + " }")) {
+      CpException e = refused(query, 2, CpSettings.builder().build());
+      Diagnostic d = e.errors().get(0);
+      assertEquals("cp-sparql-syntax", d.code(), d::format);
+      assertTrue(d.message().contains("deeper than 1000 levels at line 1, column"), d::format);
+    }
   }
 }

@@ -13,6 +13,7 @@ import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.Locale;
 import java.util.Optional;
+import org.pddls.jena.json.JsonNesting;
 
 /** Reading bounded JSON bodies and writing JSON answers. */
 final class Http {
@@ -32,6 +33,11 @@ final class Http {
       return refused;
     }
     ByteArrayOutputStream bytes = (ByteArrayOutputStream) read;
+    int[] tooDeep = JsonNesting.firstTooDeep(bytes.toByteArray(), JsonNesting.MAX_DEPTH);
+    if (tooDeep != null) {
+      return Answer.error(400, "invalid", "bad-json", "the body nests deeper than " + JsonNesting.MAX_DEPTH
+          + " levels (at line " + tooDeep[0] + ", column " + tooDeep[1] + ")");
+    }
     try (var reader = Jsons.reader(new StringReader(bytes.toString(StandardCharsets.UTF_8)))) {
       JsonValue v = reader.readValue();
       if (v instanceof JsonObject o) {

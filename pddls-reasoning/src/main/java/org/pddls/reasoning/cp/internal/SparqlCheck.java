@@ -14,25 +14,31 @@ import org.apache.jena.sparql.algebra.Algebra;
 import org.apache.jena.sparql.algebra.Op;
 import org.apache.jena.sparql.algebra.OpVisitorBase;
 import org.apache.jena.sparql.algebra.op.OpBGP;
+import org.apache.jena.sparql.algebra.op.OpGroup;
+import org.apache.jena.sparql.algebra.op.OpOrder;
+import org.apache.jena.sparql.algebra.op.OpTopN;
 import org.apache.jena.sparql.algebra.op.OpPath;
 import org.apache.jena.sparql.algebra.op.OpService;
 import org.apache.jena.sparql.algebra.op.OpTriple;
 import org.apache.jena.sparql.path.P_Link;
 import org.apache.jena.sparql.algebra.walker.Walker;
 import org.apache.jena.sparql.expr.E_Function;
+import org.apache.jena.sparql.expr.ExprAggregator;
 import org.apache.jena.sparql.expr.ExprFunctionN;
+import org.apache.jena.sparql.expr.ExprFunctionOp;
 import org.apache.jena.sparql.expr.ExprVisitorBase;
 import org.apache.jena.sparql.function.scripting.ScriptFunction;
 import org.apache.jena.sparql.syntax.ElementService;
 import org.apache.jena.sparql.syntax.ElementVisitorBase;
 import org.apache.jena.sparql.syntax.ElementWalker;
 import org.apache.jena.update.UpdateFactory;
+import org.pddls.reasoning.kb.internal.NestingDepth;
 
 /**
  * Parses a rule's SPARQL text and refuses what a rule must not do: update, describe, call remote services,
  * script functions or {@code java:} extension functions. Nothing is executed here; an UPDATE is only parsed, to say what it is.
  */
-final class SparqlCheck {
+public final class SparqlCheck {
 
   /**
    * A parsed, allowed query, or the reason it is refused (a code and a message). {@code withoutDistinct}: for
@@ -76,6 +82,11 @@ final class SparqlCheck {
   }
 
   private static Outcome checkNow(String text, String ruleName) {
+    String tooDeep = tooDeep(text);
+    if (tooDeep != null) {
+      return refused(Codes.SPARQL_SYNTAX, ruleName + ": " + tooDeep,
+          "flatten the query; lines and columns count from the start of the literal");
+    }
     Query query;
     try {
       query = QueryFactory.create(text, Syntax.syntaxSPARQL_11);
@@ -95,6 +106,11 @@ final class SparqlCheck {
         column = Integer.parseInt(m.group(2));
         detail = (detail.substring(0, m.start()) + detail.substring(m.end())).strip();
       }
+      if (line < 1) {
+        return refused(Codes.SPARQL_SYNTAX,
+            ruleName + ": SPARQL syntax error in the query" + (detail.isEmpty() ? "" : ": " + detail),
+            "check the query's syntax");
+      }
       return refused(Codes.SPARQL_SYNTAX,
           ruleName + ": SPARQL syntax error at line " + line + ", column " + column + " of the query: "
               + detail,
@@ -106,55 +122,10 @@ final class SparqlCheck {
       return refused(Codes.FORM_REFUSED,
           ruleName + " is a " + query.queryType() + " query: only SELECT, ASK and CONSTRUCT establish facts", "");
     }
-    List<String> services = new ArrayList<>();
-    List<String> scripts = new ArrayList<>();
-    List<String> javaCalls = new ArrayList<>();
-    ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
-      @Override
-      public void visit(ElementService el) {
-        services.add(name(el.getServiceNode()));
-      }
-    });
-    // The algebra walk also reaches EXISTS patterns and every expression (FILTER, BIND, SELECT expressions).
-    Op op = Algebra.compile(query);
-    Walker.walk(op, new OpVisitorBase() {
-      @Override
-      public void visit(OpService s) {
-        services.add(name(s.getService()));
-      }
-
-      // ARQ loads a property function named <java:CLASS> by class name.
-      @Override
-      public void visit(OpBGP bgp) {
-        bgp.getPattern().forEach(t -> addIfJava(t.getPredicate(), javaCalls));
-      }
-
-      @Override
-      public void visit(OpTriple triple) {
-        addIfJava(triple.getTriple().getPredicate(), javaCalls);
-      }
-
-      @Override
-      public void visit(OpPath path) {
-        org.apache.jena.sparql.path.Path p = path.getTriplePath().getPath();
-        if (p instanceof P_Link link) {
-          addIfJava(link.getNode(), javaCalls);
-        } else if (path.getTriplePath().getPath().toString().contains("<java:")) {
-          javaCalls.add(path.getTriplePath().getPath().toString());
-        }
-      }
-    }, new ExprVisitorBase() {
-      @Override
-      public void visit(ExprFunctionN f) {
-        if (f instanceof E_Function fn && fn.getFunctionIRI() != null) {
-          if (ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
-            scripts.add(fn.getFunctionIRI());
-          } else if (isJava(fn.getFunctionIRI())) {
-            javaCalls.add(fn.getFunctionIRI());
-          }
-        }
-      }
-    });
+    Calls found = calls(query);
+    List<String> services = found.services();
+    List<String> scripts = found.scripts();
+    List<String> javaCalls = found.javaCalls();
     if (!services.isEmpty()) {
       return refused(Codes.SERVICE_REFUSED,
           ruleName + " calls SERVICE " + services.get(0) + ": federated queries are refused",
@@ -183,6 +154,126 @@ final class SparqlCheck {
 
   private static String name(org.apache.jena.graph.Node n) {
     return n.isURI() ? "<" + n.getURI() + ">" : n.toString();
+  }
+
+  /** What a query calls beyond the local data: SERVICE endpoints, script functions, java: functions. */
+  public record Calls(List<String> services, List<String> scripts, List<String> javaCalls) {
+    public boolean none() {
+      return services.isEmpty() && scripts.isEmpty() && javaCalls.isEmpty();
+    }
+  }
+
+  /** Every SERVICE, script function and java: function or property function the query names, anywhere. */
+  public static Calls calls(Query query) {
+    List<String> services = new ArrayList<>();
+    List<String> scripts = new ArrayList<>();
+    List<String> javaCalls = new ArrayList<>();
+    if (query.getQueryPattern() == null) {
+      return new Calls(List.of(), List.of(), List.of());
+    }
+    ElementWalker.walk(query.getQueryPattern(), new ElementVisitorBase() {
+      @Override
+      public void visit(ElementService el) {
+        services.add(name(el.getServiceNode()));
+      }
+    });
+    OpVisitorBase[] ops = new OpVisitorBase[1];
+    ExprVisitorBase calls = new ExprVisitorBase() {
+      // EXISTS in ORDER BY or GROUP BY: its pattern, walked as the query's.
+      @Override
+      public void visit(ExprFunctionOp f) {
+        if (f.getGraphPattern() != null && ops[0] != null) {
+          Walker.walk(f.getGraphPattern(), ops[0], this);
+        }
+      }
+
+      @Override
+      public void visit(ExprFunctionN f) {
+        if (f instanceof E_Function fn && fn.getFunctionIRI() != null) {
+          if (ScriptFunction.isScriptFunction(fn.getFunctionIRI())) {
+            scripts.add(fn.getFunctionIRI());
+          } else if (isJava(fn.getFunctionIRI())) {
+            javaCalls.add(fn.getFunctionIRI());
+          }
+        }
+      }
+    };
+    // The algebra walk also reaches EXISTS patterns and the expressions of FILTER, BIND and SELECT; those of
+    // ORDER BY, GROUP BY and aggregates (of the query and of every subquery) are walked here, since the
+    // walker does not visit them.
+    Op op = Algebra.compile(query);
+    ops[0] = new OpVisitorBase() {
+      @Override
+      public void visit(OpService s) {
+        services.add(name(s.getService()));
+      }
+
+      // ARQ loads a property function named <java:CLASS> by class name.
+      @Override
+      public void visit(OpBGP bgp) {
+        bgp.getPattern().forEach(t -> addIfJava(t.getPredicate(), javaCalls));
+      }
+
+      @Override
+      public void visit(OpTriple triple) {
+        addIfJava(triple.getTriple().getPredicate(), javaCalls);
+      }
+
+      @Override
+      public void visit(OpPath path) {
+        org.apache.jena.sparql.path.Path p = path.getTriplePath().getPath();
+        if (p instanceof P_Link link) {
+          addIfJava(link.getNode(), javaCalls);
+        } else if (p.toString().toLowerCase(java.util.Locale.ROOT).contains("<java:")) {
+          javaCalls.add(p.toString());
+        }
+      }
+
+      @Override
+      public void visit(OpOrder order) {
+        order.getConditions().forEach(c -> Walker.walk(c.getExpression(), calls));
+      }
+
+      @Override
+      public void visit(OpTopN top) {
+        top.getConditions().forEach(c -> Walker.walk(c.getExpression(), calls));
+      }
+
+      @Override
+      public void visit(OpGroup group) {
+        group.getGroupVars().getExprs().values().forEach(e -> Walker.walk(e, calls));
+        for (ExprAggregator agg : group.getAggregators()) {
+          if (agg.getAggregator().getExprList() != null) {
+            agg.getAggregator().getExprList().forEach(e -> Walker.walk(e, calls));
+          }
+        }
+      }
+    };
+    Walker.walk(op, ops[0], calls);
+    return new Calls(List.copyOf(services), List.copyOf(scripts), List.copyOf(javaCalls));
+  }
+
+  /**
+   * "the query nests deeper than N levels at line L, column C: refused before parsing", or null: ARQ parses
+   * by recursion, and its parser turns a stack overflow into an error with no message or position.
+   */
+  public static String tooDeep(String text) {
+    int at = NestingDepth.sparql(text);
+    if (at < 0) {
+      return null;
+    }
+    int line = 1;
+    int column = 1;
+    for (int i = 0; i < at; i++) {
+      if (text.charAt(i) == '\n') {
+        line++;
+        column = 1;
+      } else {
+        column++;
+      }
+    }
+    return "the query nests deeper than " + NestingDepth.MAX_DEPTH + " levels at line " + line + ", column "
+        + column + ": refused before parsing";
   }
 
   /** Whether ARQ would load a class for this function or property IRI. */

@@ -6,7 +6,8 @@ package org.pddls.planner.internal.search;
  * landmark that is false now and greedy-necessarily ordered before one not yet reached). Path
  * dependent: a state's reached landmarks are its parent's plus those true in the state, so the search
  * passes the parent's set ({@link #evaluate(long[], long[])}) and keeps {@link #reached()} for the
- * state. Each landmark counts one, as lama-first counts actions. Its preferred operators are the
+ * state. A disjunctive landmark holds where one of its facts does. Each landmark counts one, as
+ * lama-first counts actions. Its preferred operators are the
  * actions whose relaxed operator is applicable in the state and adds a landmark still to be achieved
  * (not reached, or required again).
  */
@@ -48,7 +49,7 @@ final class LandmarkCountHeuristic {
     long[] now = parentReached == null ? new long[words] : parentReached.clone();
     boolean[] holds = this.holds;
     for (int i = 0; i < n; i++) {
-      holds[i] = relaxed.holds(state, graph.fact[i]);
+      holds[i] = graph.holds(relaxed, state, i);
       if (holds[i]) {
         now[i >>> 6] |= 1L << i;
       }

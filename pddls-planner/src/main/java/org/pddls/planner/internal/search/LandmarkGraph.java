@@ -1,47 +1,72 @@
 package org.pddls.planner.internal.search;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import org.pddls.planner.internal.Deadline;
 
 /**
- * Fact landmarks of a {@link RelaxedTask} with greedy-necessary orderings, found by backchaining from
- * the goal as in RHW's generation (Richter and Westphal 2010), without its disjunctive landmarks and
- * domain transition graphs: for a landmark l not true initially, the operators that can first achieve
- * l are those adding l whose preconditions are relaxed-reachable from the initial state without any
- * operator adding l; every precondition fact they all share must be true before l is first reached,
- * so it is a landmark p, ordered p -> l (greedy-necessary). Goal facts are landmarks. Negated facts
- * ("not p") are facts of the relaxed task and may be landmarks as any other.
+ * Fact and disjunctive landmarks of a {@link RelaxedTask} with greedy-necessary orderings, found by
+ * backchaining from the goal as in RHW's generation (Richter and Westphal 2010), without its domain
+ * transition graphs: for a landmark l not true initially, the operators that can first achieve l are
+ * those adding a fact of l whose preconditions are relaxed-reachable from the initial state without
+ * any operator adding one; every precondition fact they all share must be true before l is first
+ * reached, so it is a landmark p, ordered p -> l (greedy-necessary). Where every first achiever needs
+ * some fact of one predicate (and no shared one), the set of those facts is a disjunctive landmark,
+ * kept as RHW keeps it: 2 to 4 facts, none true initially, none a fact landmark, not overlapping another
+ * disjunctive landmark but an identical one; a fact landmark found later drops the disjunctive landmarks
+ * it overlaps. Goal facts are landmarks. Negated facts ("not p") may be fact landmarks, never part of a
+ * disjunctive one.
  *
- * <p>Landmark {@code i} is relaxed fact {@code fact[i]}; its greedy-necessary successors are
- * {@code child[childStart[i] .. childStart[i + 1])}, the operators adding it {@code achievers[i]}.
- * Immutable after construction.
+ * <p>Landmark {@code i} holds when one of {@code facts[i]} does; {@code fact[i]} is its fact when it
+ * has one, -1 when it is disjunctive. Its greedy-necessary successors are
+ * {@code child[childStart[i] .. childStart[i + 1])}, the operators adding one of its facts
+ * {@code achievers[i]}. Immutable after construction.
  */
 final class LandmarkGraph {
 
+  /** RHW's bound: disjunctive landmarks of more facts than this say too little. */
+  private static final int MAX_DISJUNCTION = 4;
+
+  final int[][] facts;
   final int[] fact;
   final boolean[] goal;
   final int[] childStart;
   final int[] child;
   final int[][] achievers;
 
-  private LandmarkGraph(int[] fact, boolean[] goal, int[][] children, int[][] achievers) {
-    this.fact = fact;
+  private LandmarkGraph(int[][] facts, boolean[] goal, int[][] children, int[][] achievers) {
+    this.facts = facts;
     this.goal = goal;
     this.achievers = achievers;
-    childStart = new int[fact.length + 1];
-    for (int i = 0; i < fact.length; i++) {
+    fact = new int[facts.length];
+    for (int i = 0; i < facts.length; i++) {
+      fact[i] = facts[i].length == 1 ? facts[i][0] : -1;
+    }
+    childStart = new int[facts.length + 1];
+    for (int i = 0; i < facts.length; i++) {
       childStart[i + 1] = childStart[i] + children[i].length;
     }
-    child = new int[childStart[fact.length]];
-    for (int i = 0; i < fact.length; i++) {
+    child = new int[childStart[facts.length]];
+    for (int i = 0; i < facts.length; i++) {
       System.arraycopy(children[i], 0, child, childStart[i], children[i].length);
     }
   }
 
   int size() {
-    return fact.length;
+    return facts.length;
+  }
+
+  /** Whether landmark {@code i} holds in the state: one of its facts does. */
+  boolean holds(RelaxedTask relaxed, long[] state, int i) {
+    for (int f : facts[i]) {
+      if (relaxed.holds(state, f)) {
+        return true;
+      }
+    }
+    return false;
   }
 
   /**
@@ -49,120 +74,283 @@ final class LandmarkGraph {
    * is a landmark, only fewer are found).
    */
   static LandmarkGraph build(RelaxedTask relaxed, long[] initial, Deadline deadline) {
-    int[][] addOps = achieversByFact(relaxed);
-    Map<Integer, Integer> index = new HashMap<>();
-    IntList facts = new IntList();
-    java.util.List<IntList> children = new java.util.ArrayList<>();
-    for (int g : relaxed.goal) {
-      intern(g, index, facts, children);
+    return new Builder(relaxed, initial).run(deadline);
+  }
+
+  /** The generation's working state: landmarks in the order found, each processed once. */
+  private static final class Builder {
+    private final RelaxedTask relaxed;
+    private final long[] initial;
+    private final int[][] addOps;
+    /** Per relaxed fact, its predicate's number, -1 for a negated fact (never in a disjunction). */
+    private final int[] predicate;
+    private final List<int[]> landmarks = new ArrayList<>();
+    private final List<IntList> children = new ArrayList<>();
+    private final List<Boolean> dropped = new ArrayList<>();
+    /** Fact landmarks by fact. */
+    private final Map<Integer, Integer> simple = new HashMap<>();
+    /** Per relaxed fact, the live disjunctive landmark it is part of, -1 when none. */
+    private final int[] disjunctionOf;
+    private final boolean[] reached;
+    private final int[] unreached;
+    private final int[] stack;
+    private final boolean[] blocked;
+
+    Builder(RelaxedTask relaxed, long[] initial) {
+      this.relaxed = relaxed;
+      this.initial = initial;
+      addOps = achieversByFact(relaxed);
+      predicate = predicates(relaxed);
+      disjunctionOf = new int[relaxed.factCount];
+      Arrays.fill(disjunctionOf, -1);
+      reached = new boolean[relaxed.factCount];
+      unreached = new int[relaxed.operatorCount];
+      stack = new int[relaxed.factCount];
+      blocked = new boolean[relaxed.operatorCount];
     }
-    boolean[] reached = new boolean[relaxed.factCount];
-    int[] unreached = new int[relaxed.operatorCount];
-    int[] stack = new int[relaxed.factCount];
-    boolean stopped = false;
-    for (int next = 0; next < facts.size() && !stopped; next++) {
-      int l = facts.get(next);
-      if (relaxed.holds(initial, l)) {
-        continue;
+
+    LandmarkGraph run(Deadline deadline) {
+      for (int g : relaxed.goal) {
+        addSimple(g);
       }
-      stopped = deadline.passed();
-      reachWithout(relaxed, initial, l, addOps, reached, unreached, stack);
-      int[] shared = null;
-      for (int o : addOps[l]) {
-        if (!allReached(relaxed, o, reached)) {
-          continue;
+      for (int next = 0; next < landmarks.size() && !deadline.passed(); next++) {
+        if (!dropped.get(next) && !holdsInitially(landmarks.get(next))) {
+          backchain(next);
         }
-        int[] row = Arrays.copyOfRange(relaxed.pre, relaxed.preStart[o], relaxed.preStart[o + 1]);
-        Arrays.sort(row);
-        shared = shared == null ? row : intersect(shared, row);
+      }
+      return assemble();
+    }
+
+    private void backchain(int l) {
+      int[] lFacts = landmarks.get(l);
+      reachWithout(lFacts);
+      List<int[]> firstAchievers = new ArrayList<>();
+      int[] shared = null;
+      for (int f : lFacts) {
+        for (int o : addOps[f]) {
+          if (!allReached(o)) {
+            continue;
+          }
+          int[] row = Arrays.copyOfRange(relaxed.pre, relaxed.preStart[o], relaxed.preStart[o + 1]);
+          Arrays.sort(row);
+          firstAchievers.add(row);
+          shared = shared == null ? row : intersect(shared, row);
+        }
       }
       if (shared == null) {
-        continue; // relaxed-unreachable: the heuristics prove the dead end
+        return; // relaxed-unreachable: the heuristics prove the dead end
       }
-      int li = index.get(l);
       for (int p : shared) {
-        int pi = intern(p, index, facts, children);
-        if (pi != li) {
-          children.get(pi).add(li);
+        int pi = addSimple(p);
+        if (pi != l && !dropped.get(pi)) {
+          children.get(pi).add(l);
+        }
+      }
+      for (int[] disjunction : disjunctions(firstAchievers)) {
+        int di = addDisjunctive(disjunction);
+        if (di >= 0 && di != l) {
+          children.get(di).add(l);
         }
       }
     }
-    int n = facts.size();
-    int[] fact = facts.toArray();
-    boolean[] goal = new boolean[n];
-    int[][] childRows = new int[n][];
-    int[][] achievers = new int[n][];
-    for (int i = 0; i < n; i++) {
-      goal[i] = relaxed.goalFact[fact[i]];
-      childRows[i] = distinct(children.get(i).toArray());
-      achievers[i] = addOps[fact[i]];
-    }
-    return new LandmarkGraph(fact, goal, childRows, achievers);
-  }
 
-  private static int intern(int f, Map<Integer, Integer> index, IntList facts, java.util.List<IntList> children) {
-    Integer known = index.get(f);
-    if (known != null) {
-      return known;
+    /**
+     * Per predicate that every first achiever needs a fact of (a fact that is no fact landmark), the
+     * set of those facts, when it has 2 to {@value #MAX_DISJUNCTION} of them.
+     */
+    private List<int[]> disjunctions(List<int[]> firstAchievers) {
+      Map<Integer, IntList> byPredicate = new HashMap<>();
+      Map<Integer, Integer> usedBy = new HashMap<>();
+      for (int[] row : firstAchievers) {
+        java.util.Set<Integer> seen = new java.util.HashSet<>();
+        for (int p : row) {
+          int c = predicate[p];
+          if (c < 0 || simple.containsKey(p)) {
+            continue;
+          }
+          byPredicate.computeIfAbsent(c, k -> new IntList()).add(p);
+          if (seen.add(c)) {
+            usedBy.merge(c, 1, Integer::sum);
+          }
+        }
+      }
+      List<int[]> out = new ArrayList<>();
+      for (Map.Entry<Integer, IntList> e : byPredicate.entrySet()) {
+        if (usedBy.get(e.getKey()) != firstAchievers.size()) {
+          continue;
+        }
+        int[] set = Arrays.stream(e.getValue().toArray()).distinct().sorted().toArray();
+        if (set.length > 1 && set.length <= MAX_DISJUNCTION) {
+          out.add(set);
+        }
+      }
+      out.sort(Arrays::compare); // the order found must not depend on hashing
+      return out;
     }
-    int i = facts.size();
-    index.put(f, i);
-    facts.add(f);
-    children.add(new IntList());
-    return i;
-  }
 
-  /** Marks in {@code reached} the facts relaxed-reachable from the initial state by operators that do not add {@code l}. */
-  private static void reachWithout(RelaxedTask relaxed, long[] initial, int l, int[][] addOps,
-      boolean[] reached, int[] unreached, int[] stack) {
-    Arrays.fill(reached, false);
-    System.arraycopy(relaxed.preconditionCount, 0, unreached, 0, relaxed.operatorCount);
-    boolean[] blocked = new boolean[relaxed.operatorCount];
-    for (int o : addOps[l]) {
-      blocked[o] = true;
+    private int addSimple(int f) {
+      Integer known = simple.get(f);
+      if (known != null) {
+        return known;
+      }
+      int overlapped = disjunctionOf[f];
+      if (overlapped >= 0) {
+        drop(overlapped);
+      }
+      int i = add(new int[] {f});
+      simple.put(f, i);
+      return i;
     }
-    int top = 0;
-    for (int f = 0; f < relaxed.factCount; f++) {
-      if (relaxed.holds(initial, f)) {
-        reached[f] = true;
-        stack[top++] = f;
+
+    /** The disjunctive landmark of the facts (new, or an identical one), or -1 when RHW does not keep it. */
+    private int addDisjunctive(int[] set) {
+      int existing = -1;
+      for (int f : set) {
+        if (relaxed.holds(initial, f) || simple.containsKey(f)) {
+          return -1;
+        }
+        if (disjunctionOf[f] >= 0) {
+          existing = disjunctionOf[f];
+        }
+      }
+      if (existing >= 0) {
+        return Arrays.equals(landmarks.get(existing), set) ? existing : -1;
+      }
+      int i = add(set);
+      for (int f : set) {
+        disjunctionOf[f] = i;
+      }
+      return i;
+    }
+
+    private int add(int[] lFacts) {
+      landmarks.add(lFacts);
+      children.add(new IntList());
+      dropped.add(false);
+      return landmarks.size() - 1;
+    }
+
+    private void drop(int d) {
+      dropped.set(d, true);
+      for (int f : landmarks.get(d)) {
+        disjunctionOf[f] = -1;
       }
     }
-    for (int o : relaxed.withoutPreconditions) {
-      top = fire(relaxed, o, blocked, reached, stack, top);
+
+    private boolean holdsInitially(int[] lFacts) {
+      for (int f : lFacts) {
+        if (relaxed.holds(initial, f)) {
+          return true;
+        }
+      }
+      return false;
     }
-    while (top > 0) {
-      int f = stack[--top];
-      for (int i = relaxed.needStart[f], end = relaxed.needStart[f + 1]; i < end; i++) {
-        int o = relaxed.needOps[i];
-        if (--unreached[o] == 0) {
-          top = fire(relaxed, o, blocked, reached, stack, top);
+
+    private LandmarkGraph assemble() {
+      int n = landmarks.size();
+      int[] renumber = new int[n];
+      int kept = 0;
+      for (int i = 0; i < n; i++) {
+        renumber[i] = dropped.get(i) ? -1 : kept++;
+      }
+      int[][] factRows = new int[kept][];
+      boolean[] goal = new boolean[kept];
+      int[][] childRows = new int[kept][];
+      int[][] achievers = new int[kept][];
+      for (int i = 0; i < n; i++) {
+        int k = renumber[i];
+        if (k < 0) {
+          continue;
+        }
+        int[] lFacts = landmarks.get(i);
+        factRows[k] = lFacts;
+        goal[k] = lFacts.length == 1 && relaxed.goalFact[lFacts[0]];
+        childRows[k] = Arrays.stream(children.get(i).toArray()).map(c -> renumber[c]).filter(c -> c >= 0)
+            .distinct().toArray();
+        achievers[k] = lFacts.length == 1 ? addOps[lFacts[0]] : union(lFacts);
+      }
+      return new LandmarkGraph(factRows, goal, childRows, achievers);
+    }
+
+    private int[] union(int[] lFacts) {
+      IntList ops = new IntList();
+      for (int f : lFacts) {
+        ops.addAll(addOps[f]);
+      }
+      return Arrays.stream(ops.toArray()).distinct().toArray();
+    }
+
+    /** Marks in {@link #reached} the facts relaxed-reachable from the initial state by operators adding none of {@code lFacts}. */
+    private void reachWithout(int[] lFacts) {
+      Arrays.fill(reached, false);
+      Arrays.fill(blocked, false);
+      System.arraycopy(relaxed.preconditionCount, 0, unreached, 0, relaxed.operatorCount);
+      for (int f : lFacts) {
+        for (int o : addOps[f]) {
+          blocked[o] = true;
+        }
+      }
+      int top = 0;
+      for (int f = 0; f < relaxed.factCount; f++) {
+        if (relaxed.holds(initial, f)) {
+          reached[f] = true;
+          stack[top++] = f;
+        }
+      }
+      for (int o : relaxed.withoutPreconditions) {
+        top = fire(o, top);
+      }
+      while (top > 0) {
+        int f = stack[--top];
+        for (int i = relaxed.needStart[f], end = relaxed.needStart[f + 1]; i < end; i++) {
+          int o = relaxed.needOps[i];
+          if (--unreached[o] == 0) {
+            top = fire(o, top);
+          }
         }
       }
     }
-  }
 
-  private static int fire(RelaxedTask relaxed, int o, boolean[] blocked, boolean[] reached, int[] stack, int top) {
-    if (blocked[o]) {
+    private int fire(int o, int top) {
+      if (blocked[o]) {
+        return top;
+      }
+      for (int i = relaxed.addStart[o], end = relaxed.addStart[o + 1]; i < end; i++) {
+        int g = relaxed.add[i];
+        if (!reached[g]) {
+          reached[g] = true;
+          stack[top++] = g;
+        }
+      }
       return top;
     }
-    for (int i = relaxed.addStart[o], end = relaxed.addStart[o + 1]; i < end; i++) {
-      int g = relaxed.add[i];
-      if (!reached[g]) {
-        reached[g] = true;
-        stack[top++] = g;
+
+    private boolean allReached(int o) {
+      for (int i = relaxed.preStart[o], end = relaxed.preStart[o + 1]; i < end; i++) {
+        if (!reached[relaxed.pre[i]]) {
+          return false;
+        }
       }
+      return true;
     }
-    return top;
   }
 
-  private static boolean allReached(RelaxedTask relaxed, int o, boolean[] reached) {
-    for (int i = relaxed.preStart[o], end = relaxed.preStart[o + 1]; i < end; i++) {
-      if (!reached[relaxed.pre[i]]) {
-        return false;
+  /** Per relaxed fact, a number for its predicate (the name's first word), -1 for negated facts. */
+  private static int[] predicates(RelaxedTask relaxed) {
+    int[] out = new int[relaxed.factCount];
+    Arrays.fill(out, -1);
+    Map<String, Integer> numbers = new HashMap<>();
+    List<String> names = relaxed.task.task.facts();
+    for (int f = 0; f < relaxed.task.factCount; f++) {
+      String name = names.get(f);
+      int start = name.startsWith("(") ? 1 : 0;
+      int end = start;
+      while (end < name.length() && name.charAt(end) != ' ' && name.charAt(end) != ')') {
+        end++;
       }
+      out[f] = numbers.computeIfAbsent(name.substring(start, end), k -> numbers.size());
     }
-    return true;
+    return out;
   }
 
   /** The facts of sorted {@code a} also in sorted {@code b}. */
@@ -201,9 +389,5 @@ final class LandmarkGraph {
       }
     }
     return rows;
-  }
-
-  private static int[] distinct(int[] values) {
-    return Arrays.stream(values).distinct().toArray();
   }
 }

@@ -29,8 +29,8 @@ import picocli.CommandLine.Option;
     description = {
       "Plan a PDDLS (or plain PDDL) problem: resolve it against knowledge as 'pddls resolve' does, then"
           + " hand the plain PDDL to a planner and print the plan.",
-      "The embedded planner (default) needs nothing installed: greedy best-first search with h_FF and"
-          + " helpful actions (--optimal: A* with an admissible heuristic); every plan it prints has been"
+      "The embedded planner (default) needs nothing installed: lama-first's greedy search with h_FF and"
+          + " landmark counts (--optimal: A* with an admissible heuristic); every plan it prints has been"
           + " validated against the domain. External planners: fast-downward, enhsp, or any command.",
       "Formats: text (IPC plan, one action per line, '; cost = N'), json and jsonld (each step's action"
           + " and arguments with their IRIs).",

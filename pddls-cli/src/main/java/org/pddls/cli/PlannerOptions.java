@@ -9,6 +9,7 @@ import org.pddls.planner.PlannerOption;
 import org.pddls.planner.PlannerProvider;
 import org.pddls.planner.PlannerRegistry;
 import org.pddls.planner.PlannerRequest;
+import org.pddls.planner.PlannerSettings;
 import org.pddls.planner.SearchAlgorithm;
 import picocli.CommandLine.Option;
 
@@ -39,8 +40,8 @@ final class PlannerOptions {
   boolean optimal;
 
   @Option(names = "--search", paramLabel = "ALGORITHM",
-      description = "Embedded planner: greedy (default; best-first with h_FF and helpful actions), lama"
-          + " (lama-first: h_FF and landmark counts alternated), wastar (weighted A* with h_FF, see --weight)"
+      description = "Embedded planner: lama (default; lama-first: h_FF and landmark counts alternated), greedy"
+          + " (best-first with h_FF and helpful actions), wastar (weighted A* with h_FF, see --weight)"
           + " or astar (optimal, as --optimal).")
   String search;
 
@@ -69,7 +70,7 @@ final class PlannerOptions {
   /** --search, with --optimal meaning astar; null (an error reported) when they disagree or are unknown. */
   private SearchAlgorithm algorithm(Reporter reporter) {
     if (search == null) {
-      return optimal ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY;
+      return optimal ? SearchAlgorithm.ASTAR : PlannerSettings.DEFAULT_SEARCH;
     }
     SearchAlgorithm chosen = switch (search.toLowerCase(Locale.ROOT)) {
       case "greedy" -> SearchAlgorithm.GREEDY;

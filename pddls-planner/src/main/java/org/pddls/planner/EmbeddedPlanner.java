@@ -20,7 +20,7 @@ import org.pddls.planner.validate.ValidationReport;
 
 /**
  * The planner that needs nothing installed: grounds the problem (ADL normalized, relaxed reachability),
- * searches (greedy best-first with h_FF by default, see {@link PlannerSettings}), and validates every
+ * searches (lama-first's search with h_FF and landmark counts by default, see {@link PlannerSettings}), and validates every
  * plan it found against the lifted domain with {@link PlanValidator} before returning it — so a plan it
  * returns is valid, or it throws.
  *

@@ -5,10 +5,16 @@ import java.util.Objects;
 
 /**
  * Typed settings of the embedded planner, built by {@link #builder()}; the defaults suit a robot's
- * control loop: greedy search, 60 s, the search's memory at most {@value #DEFAULT_MEMORY_SHARE} of the
+ * control loop: lama-first's search, 60 s, the search's memory at most {@value #DEFAULT_MEMORY_SHARE} of the
  * heap, no limit on the number of stored states.
  */
 public final class PlannerSettings {
+
+  /**
+   * The search when none is chosen: lama-first's ({@link SearchAlgorithm#LAMA}), which solves every corpus
+   * problem the greedy search with h_FF alone solves, and more.
+   */
+  public static final SearchAlgorithm DEFAULT_SEARCH = SearchAlgorithm.LAMA;
 
   /** The share of the JVM's maximum heap the search may fill by default. */
   public static final double DEFAULT_MEMORY_SHARE = 0.75;
@@ -97,7 +103,7 @@ public final class PlannerSettings {
   }
 
   public static final class Builder {
-    private SearchAlgorithm search = SearchAlgorithm.GREEDY;
+    private SearchAlgorithm search = DEFAULT_SEARCH;
     private double weight = 2.0;
     private Duration timeout = Duration.ofSeconds(60);
     private long maxStates = UNLIMITED_STATES;

@@ -1,6 +1,7 @@
 package org.pddls.bench.planner;
 
 import java.util.Objects;
+import org.pddls.planner.PlanningStatistics;
 
 /**
  * One planner's answer on one problem, after VAL (and our validator) looked at its plan.
@@ -11,8 +12,11 @@ import java.util.Objects;
  * @param val VAL's verdict on the plan
  * @param own our validator's verdict on the plan
  * @param note why there is no plan, or what VAL/our validator said against it; empty otherwise
+ * @param statistics the planner's own figures (expansions, search time); {@link PlanningStatistics#NONE} when
+ *     it reported none
  */
-record Attempt(Status status, double nanos, int length, double cost, Verdict val, Verdict own, String note) {
+record Attempt(Status status, double nanos, int length, double cost, Verdict val, Verdict own, String note,
+    PlanningStatistics statistics) {
 
   /** What came of the attempt. Only {@link #SOLVED} counts as coverage. */
   enum Status {
@@ -53,10 +57,19 @@ record Attempt(Status status, double nanos, int length, double cost, Verdict val
     Objects.requireNonNull(val, "val");
     Objects.requireNonNull(own, "own");
     note = note == null ? "" : note;
+    statistics = statistics == null ? PlanningStatistics.NONE : statistics;
+  }
+
+  Attempt(Status status, double nanos, int length, double cost, Verdict val, Verdict own, String note) {
+    this(status, nanos, length, cost, val, own, note, PlanningStatistics.NONE);
   }
 
   static Attempt failed(Status status, double nanos, String note) {
-    return new Attempt(status, nanos, -1, Double.NaN, Verdict.NONE, Verdict.NONE, note);
+    return failed(status, nanos, note, PlanningStatistics.NONE);
+  }
+
+  static Attempt failed(Status status, double nanos, String note, PlanningStatistics statistics) {
+    return new Attempt(status, nanos, -1, Double.NaN, Verdict.NONE, Verdict.NONE, note, statistics);
   }
 
   boolean solved() {

@@ -108,6 +108,7 @@ public final class PlannerBenchmark {
     }
     PlannerSummary summary = PlannerSummary.of(rows);
     table.summary(summary);
+    table.expansionRates(rows);
     return summary.exitCode();
   }
 

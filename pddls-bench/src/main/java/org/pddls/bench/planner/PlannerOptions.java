@@ -33,7 +33,7 @@ record PlannerOptions(Path corpus, Duration timeout, List<String> categories, Pa
     int quickCount = 5;
     Path val = null;
     Path work = null;
-    org.pddls.planner.SearchAlgorithm search = org.pddls.planner.SearchAlgorithm.GREEDY;
+    org.pddls.planner.SearchAlgorithm search = org.pddls.planner.PlannerSettings.DEFAULT_SEARCH;
     boolean anytime = false;
     for (int i = 0; i < args.length; i++) {
       String a = args[i];

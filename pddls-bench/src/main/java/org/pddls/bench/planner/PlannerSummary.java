@@ -13,11 +13,16 @@ import org.pddls.bench.Samples;
  * @param geomeanTimeRatio geometric mean of the same ratios (less swayed by which problem is the middle one)
  * @param medianLengthRatio median of ours/FD plan length over the problems both solved with non-empty plans
  * @param unchecked problems with a plan VAL gave no verdict on (neither coverage nor invalid)
+ * @param slowFdSolved the problems both solved where Fast Downward needed at least {@link #SLOW_FD_NANOS}
+ * @param medianTimeRatioSlowFd median of ours/FD time over those
  */
 record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble coverageRatio,
     int bothSolved, OptionalDouble medianTimeRatio, OptionalDouble geomeanTimeRatio,
     OptionalDouble medianLengthRatio, int oursInvalid, int fdInvalid, List<String> onlyOurs,
-    List<String> onlyFd, List<String> unchecked) {
+    List<String> onlyFd, List<String> unchecked, int slowFdSolved, OptionalDouble medianTimeRatioSlowFd) {
+
+  /** Where Fast Downward needs a second or more, its start-up no longer dominates the time ratio. */
+  static final double SLOW_FD_NANOS = 1e9;
 
   /** The targets: coverage at least 90 % of Fast Downward's, median time at most 3x, no invalid plan. */
   static final double COVERAGE_TARGET = 0.90;
@@ -34,6 +39,8 @@ record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble
     int fd = (int) rows.stream().filter(r -> r.fd().solved()).count();
     List<PlannerRow> both = rows.stream().filter(PlannerRow::bothSolved).toList();
     double[] time = both.stream().mapToDouble(PlannerRow::timeRatio).toArray();
+    double[] slowTime = both.stream().filter(r -> r.fd().nanos() >= SLOW_FD_NANOS).mapToDouble(PlannerRow::timeRatio)
+        .toArray();
     double[] length = both.stream().filter(r -> r.fd().length() > 0).mapToDouble(PlannerRow::lengthRatio)
         .toArray();
     return new PlannerSummary(rows.size(), ours, fd,
@@ -44,7 +51,8 @@ record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble
         rows.stream().filter(r -> r.ours().solved() && !r.fd().solved()).map(PlannerRow::name).toList(),
         rows.stream().filter(r -> !r.ours().solved() && r.fd().solved()).map(PlannerRow::name).toList(),
         rows.stream().filter(r -> r.ours().status() == Attempt.Status.UNCHECKED
-            || r.fd().status() == Attempt.Status.UNCHECKED).map(PlannerRow::name).toList());
+            || r.fd().status() == Attempt.Status.UNCHECKED).map(PlannerRow::name).toList(),
+        slowTime.length, median(slowTime));
   }
 
   int invalidPlans() {

@@ -44,12 +44,40 @@ final class PlannerTable {
     out.printf(Locale.ROOT, "  time ours/FD        median %s, geometric mean %s   target median <= %.0fx  %s%n",
         ratio(s.medianTimeRatio()), ratio(s.geomeanTimeRatio()), PlannerSummary.TIME_RATIO_TARGET,
         s.timeMet() ? "met" : "NOT MET");
+    out.printf(Locale.ROOT, "  time ours/FD        median %s over the %d where FD needed >= %.0f s%n",
+        ratio(s.medianTimeRatioSlowFd()), s.slowFdSolved(), PlannerSummary.SLOW_FD_NANOS / 1e9);
     out.printf(Locale.ROOT, "  plan length ours/FD median %s%n", ratio(s.medianLengthRatio()));
     out.printf(Locale.ROOT, "  invalid plans       ours %d, FD %d   target 0  %s%n", s.oursInvalid(),
         s.fdInvalid(), s.invalidPlans() == 0 ? "met" : "NOT MET");
     out.println("  only ours solved    " + names(s.onlyOurs()));
     out.println("  only FD solved      " + names(s.onlyFd()));
     out.println("  VAL gave no verdict " + names(s.unchecked()));
+    out.flush();
+  }
+
+  /**
+   * Our search's expansions per second of search time, per domain (the problem's folder), over every
+   * attempt that reported its figures, solved or not.
+   */
+  void expansionRates(List<PlannerRow> rows) {
+    java.util.Map<String, long[]> expanded = new java.util.TreeMap<>();
+    java.util.Map<String, double[]> seconds = new java.util.TreeMap<>();
+    for (PlannerRow r : rows) {
+      org.pddls.planner.PlanningStatistics st = r.ours().statistics();
+      if (st.expanded() < 0) {
+        continue;
+      }
+      String domain = r.name().substring(0, Math.max(0, r.name().indexOf('/')));
+      expanded.computeIfAbsent(domain, k -> new long[1])[0] += st.expanded();
+      seconds.computeIfAbsent(domain, k -> new double[1])[0] += st.search().toNanos() / 1e9;
+    }
+    out.printf(Locale.ROOT, "%nOur expansions per second of search, per domain%n");
+    out.printf(Locale.ROOT, "  %-56s %12s %9s %12s%n", "domain", "expanded", "search s", "expanded/s");
+    for (var e : expanded.entrySet()) {
+      double s = seconds.get(e.getKey())[0];
+      out.printf(Locale.ROOT, "  %-56s %12d %9.2f %12s%n", e.getKey(), e.getValue()[0], s,
+          s > 0 ? String.format(Locale.ROOT, "%.0f", e.getValue()[0] / s) : "-");
+    }
     out.flush();
   }
 

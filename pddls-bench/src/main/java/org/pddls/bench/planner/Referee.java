@@ -32,7 +32,7 @@ final class Referee {
         case UNSOLVABLE -> Attempt.Status.UNSOLVABLE;
         case INCOMPLETE -> Attempt.Status.NO_PLAN;
       };
-      return Attempt.failed(status, nanos, none.explanation());
+      return Attempt.failed(status, nanos, none.explanation(), none.statistics());
     }
     var plan = ((PlanningResult.Solved) result).plan();
     ValCheck.Result verdict = val.check(domainFile, problemFile, plan);
@@ -60,6 +60,6 @@ final class Referee {
         && (ownVerdict == Attempt.Verdict.VALID) != (verdict.verdict() == Attempt.Verdict.VALID)) {
       note = "VAL and our validator disagree" + (note.isEmpty() ? "" : ": " + note);
     }
-    return new Attempt(status, nanos, plan.length(), cost, verdict.verdict(), ownVerdict, note);
+    return new Attempt(status, nanos, plan.length(), cost, verdict.verdict(), ownVerdict, note, result.statistics());
   }
 }

@@ -208,7 +208,7 @@ final class PlanService {
     PlannerRequest.Builder b = PlannerRequest.builder().timeout(call.remaining()).optimal(request.optimal())
         .maxMemory(plannerMemory);
     if (provider.options().contains(PlannerOption.SEARCH)) {
-      SearchAlgorithm algorithm = request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY;
+      SearchAlgorithm algorithm = request.optimal() ? SearchAlgorithm.ASTAR : PlannerSettings.DEFAULT_SEARCH;
       if (request.search() != null) {
         algorithm = switch (request.search()) {
           case "greedy" -> SearchAlgorithm.GREEDY;

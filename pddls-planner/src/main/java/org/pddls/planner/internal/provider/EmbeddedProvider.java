@@ -35,7 +35,7 @@ public final class EmbeddedProvider implements PlannerProvider {
   @Override
   public Planner create(PlannerRequest request) {
     SearchAlgorithm search = request.search()
-        .orElse(request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY);
+        .orElse(request.optimal() ? SearchAlgorithm.ASTAR : PlannerSettings.DEFAULT_SEARCH);
     return EmbeddedPlanner.create(PlannerSettings.builder().search(search).weight(request.weight())
         .timeout(request.timeout()).maxStates(request.maxStates()).maxMemory(request.maxMemory())
         .anytime(request.anytime()).betterPlans(request.betterPlans()).build());

@@ -46,6 +46,20 @@ class PlannerSummaryTest {
   }
 
   @Test
+  void theSlowSubsetKeepsTheProblemsWhereFastDownwardNeededASecondOrMore() {
+    PlannerSummary s = PlannerSummary.of(ROWS);
+    // a (FD 1 s, ratio 1), b (2 s, 4), c (4 s, 0.25) qualify; a row where FD needed 0.5 s does not.
+    assertEquals(3, s.slowFdSolved());
+    assertEquals(1.0, s.medianTimeRatioSlowFd().getAsDouble(), 1e-12);
+    List<PlannerRow> withFast = new java.util.ArrayList<>(ROWS);
+    withFast.add(new PlannerRow("g", solved(5, 5), solved(0.5, 5))); // ratio 10, FD under 1 s
+    PlannerSummary t = PlannerSummary.of(withFast);
+    assertEquals(3, t.slowFdSolved());
+    assertEquals(1.0, t.medianTimeRatioSlowFd().getAsDouble(), 1e-12);
+    assertEquals(2.5, t.medianTimeRatio().getAsDouble(), 1e-12); // 0.25, 1, 4, 10
+  }
+
+  @Test
   void evenCountMedianAndGeomean() {
     assertEquals(2.5, PlannerSummary.median(new double[] {4, 1, 2, 3}).getAsDouble(), 1e-12);
     assertEquals(4.0, PlannerSummary.geomean(new double[] {2, 8}).getAsDouble(), 1e-12);

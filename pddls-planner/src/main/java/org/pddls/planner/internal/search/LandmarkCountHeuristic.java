@@ -17,18 +17,44 @@ final class LandmarkCountHeuristic {
   private final LandmarkGraph graph;
   private final int words;
   private long[] reached;
-  private final int[] preferredStamp;
-  private final int[] opStamp;
-  private int stamp;
+  /** The landmarks still to be achieved in the state evaluated last (not reached, or required again). */
+  private final long[] future;
+  /** The state evaluated last, for {@link #isPreferred(int)}. */
+  private long[] state = new long[0];
+  /** Per action, its relaxed operators; per relaxed operator, the landmarks it adds a fact of. */
+  private final int[][] operatorsOf;
+  private final int[][] landmarksAddedBy;
   private final boolean[] holds;
 
   LandmarkCountHeuristic(RelaxedTask relaxed, LandmarkGraph graph) {
     this.relaxed = relaxed;
     this.graph = graph;
     this.words = Math.max(1, (graph.size() + 63) >>> 6);
-    preferredStamp = new int[relaxed.task.actionCount];
-    opStamp = new int[relaxed.operatorCount];
+    future = new long[words];
     holds = new boolean[graph.size()];
+    operatorsOf = rows(relaxed.task.actionCount, relaxed.operatorCount, o -> new int[] {relaxed.action[o]});
+    landmarksAddedBy = rows(relaxed.operatorCount, graph.size(), i -> graph.achievers[i]);
+  }
+
+  /** Row k of the result lists the j in [0, n) whose {@code keys.apply(j)} contain k. */
+  private static int[][] rows(int rowCount, int n, java.util.function.IntFunction<int[]> keys) {
+    int[] count = new int[rowCount];
+    for (int j = 0; j < n; j++) {
+      for (int k : keys.apply(j)) {
+        count[k]++;
+      }
+    }
+    int[][] out = new int[rowCount][];
+    for (int k = 0; k < rowCount; k++) {
+      out[k] = new int[count[k]];
+      count[k] = 0;
+    }
+    for (int j = 0; j < n; j++) {
+      for (int k : keys.apply(j)) {
+        out[k][count[k]++] = j;
+      }
+    }
+    return out;
   }
 
   LandmarkGraph graph() {
@@ -40,11 +66,11 @@ final class LandmarkCountHeuristic {
    * {@code parentReached} (null for the initial state); {@link #reached()} then holds the state's.
    */
   double evaluate(long[] state, long[] parentReached) {
-    if (++stamp == Integer.MAX_VALUE) {
-      java.util.Arrays.fill(preferredStamp, 0);
-      java.util.Arrays.fill(opStamp, 0);
-      stamp = 1;
+    if (this.state.length != state.length) {
+      this.state = new long[state.length];
     }
+    System.arraycopy(state, 0, this.state, 0, state.length);
+    java.util.Arrays.fill(future, 0L);
     int n = graph.size();
     long[] now = parentReached == null ? new long[words] : parentReached.clone();
     boolean[] holds = this.holds;
@@ -67,7 +93,7 @@ final class LandmarkCountHeuristic {
       }
       if (future) {
         h++;
-        markPreferred(state, i);
+        this.future[i >>> 6] |= 1L << i;
       }
     }
     return h;
@@ -78,8 +104,20 @@ final class LandmarkCountHeuristic {
     return reached;
   }
 
+  /**
+   * Whether the action has a relaxed operator applicable in the state evaluated last that adds a fact of
+   * a landmark still to be achieved there. Computed when asked: the search asks only about applicable
+   * actions, far fewer than the achievers of every such landmark.
+   */
   boolean isPreferred(int action) {
-    return preferredStamp[action] == stamp;
+    for (int o : operatorsOf[action]) {
+      for (int l : landmarksAddedBy[o]) {
+        if (isSet(future, l) && applicable(state, o)) {
+          return true;
+        }
+      }
+    }
+    return false;
   }
 
   private boolean neededBeforeUnreached(long[] now, int i) {
@@ -89,18 +127,6 @@ final class LandmarkCountHeuristic {
       }
     }
     return false;
-  }
-
-  private void markPreferred(long[] state, int landmark) {
-    for (int o : graph.achievers[landmark]) {
-      if (opStamp[o] == stamp) {
-        continue;
-      }
-      opStamp[o] = stamp;
-      if (applicable(state, o)) {
-        preferredStamp[relaxed.action[o]] = stamp;
-      }
-    }
   }
 
   private boolean applicable(long[] state, int o) {

@@ -43,6 +43,22 @@ class PlanEndpointTest {
   }
 
   @Test
+  void everySearchTheManifestListsIsAcceptedAndAnOtherIsNot() {
+    JsonObject embedded = client.get("/planners").json().getJsonArray("planners").getJsonObject(0);
+    var searches = embedded.getJsonArray("search");
+    assertTrue(searches.toString().contains("\"lama\""), embedded.toString());
+    for (var search : searches.getValuesAs(jakarta.json.JsonString.class)) {
+      JsonObject body = Json.createObjectBuilder(Scenes.pegs(Scenes.scene("CylindricalHole", 3.0)))
+          .add("search", search.getString()).build();
+      Client.Reply r = client.post("/plan", body);
+      assertEquals("solved", r.json().getString("status"), search + ": " + r.body());
+    }
+    JsonObject other = Json.createObjectBuilder(Scenes.pegs(Scenes.scene("CylindricalHole", 3.0)))
+        .add("search", "bfs").build();
+    assertEquals(422, client.post("/plan", other).code());
+  }
+
+  @Test
   void aHoleTooSmallIsUnsolvable() {
     Client.Reply r = client.post("/plan", Scenes.pegs(Scenes.scene("CylindricalHole", 1.0)));
     assertEquals(200, r.code(), r.body());

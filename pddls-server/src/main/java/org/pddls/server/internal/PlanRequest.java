@@ -67,7 +67,7 @@ record PlanRequest(String problem, List<String> domains, List<Knowledge> knowled
       search = so.containsKey("algorithm") ? text(so, "algorithm", false).toLowerCase(Locale.ROOT) : null;
       optimal = so.getBoolean("optimal", false);
     } else if (sv != null && sv != JsonValue.NULL) {
-      throw new BadRequest("bad-search", "search is \"greedy\", \"wastar\" or \"astar\"");
+      throw new BadRequest("bad-search", "search is \"lama\", \"greedy\", \"wastar\" or \"astar\"");
     }
     Duration timeout = defaultTimeout;
     JsonValue t = body.get("timeout");

@@ -219,17 +219,18 @@ final class PlanService {
     PlannerRequest.Builder b = PlannerRequest.builder().timeout(call.remaining()).optimal(request.optimal())
         .maxMemory(plannerMemory).cancelled(call::cancelled);
     if (provider.options().contains(PlannerOption.SEARCH)) {
-      SearchAlgorithm algorithm = request.optimal() ? SearchAlgorithm.ASTAR : SearchAlgorithm.GREEDY;
+      SearchAlgorithm algorithm = request.optimal() ? SearchAlgorithm.ASTAR : PlannerSettings.DEFAULT_SEARCH;
       if (request.search() != null) {
         algorithm = switch (request.search()) {
           case "greedy" -> SearchAlgorithm.GREEDY;
+          case "lama" -> SearchAlgorithm.LAMA;
           case "wastar" -> SearchAlgorithm.WEIGHTED_ASTAR;
           case "astar" -> SearchAlgorithm.ASTAR;
           default -> null;
         };
         if (algorithm == null) {
           diagnostics.report(Diagnostic.error(at("request"), "bad-search", "unknown search '" + request.search() + "'",
-              "use greedy, wastar or astar"));
+              "use lama, greedy, wastar or astar"));
           return null;
         }
       }

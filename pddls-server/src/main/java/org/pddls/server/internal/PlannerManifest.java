@@ -19,10 +19,11 @@ final class PlannerManifest {
 
   static JsonObject json(long maxMemory, long maxTimeoutSeconds, long defaultTimeoutSeconds) {
     JsonArrayBuilder planners = Jsons.array();
-    planners.add(entry("embedded", "built in: greedy best-first with h_FF (search greedy), weighted A* (wastar),"
+    planners.add(entry("embedded", "built in: lama-first's search (lama, the default), greedy best-first with h_FF (greedy),"
+            + " weighted A* (wastar),"
             + " A* (astar, or optimal); every plan validated", concat(CLASSICAL, ":derived-predicates", ":action-costs"),
         List.of(":durative-actions", ":object-fluents", ":timed-initial-literals", ":preferences", ":constraints"),
-        List.of("greedy", "wastar", "astar"), maxMemory, maxTimeoutSeconds, defaultTimeoutSeconds));
+        List.of("lama", "greedy", "wastar", "astar"), maxMemory, maxTimeoutSeconds, defaultTimeoutSeconds));
     planners.add(entry("fast-downward", "Fast Downward, when installed on the server (pip install up-fast-downward)",
         concat(CLASSICAL, ":derived-predicates", ":action-costs"),
         List.of(":durative-actions", ":numeric-fluents", ":object-fluents"), List.of(), -1, maxTimeoutSeconds,

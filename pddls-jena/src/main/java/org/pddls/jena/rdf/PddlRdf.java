@@ -5,6 +5,9 @@ import jakarta.json.JsonObject;
 import java.io.OutputStream;
 import java.io.StringReader;
 import java.nio.file.Path;
+import java.util.function.Consumer;
+import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Triple;
 import org.apache.jena.rdf.model.Model;
 import org.apache.jena.rdf.model.ModelFactory;
 import org.apache.jena.riot.Lang;
@@ -24,7 +27,9 @@ import org.pddls.core.model.SourceSpan;
 import org.pddls.jena.rdf.internal.ClasspathContextLoader;
 import org.pddls.jena.rdf.internal.EmbeddedJsonLd;
 import org.pddls.jena.rdf.internal.GraphReader;
+import org.pddls.jena.rdf.internal.GraphWriter;
 import org.pddls.jena.rdf.internal.JsonLdDocuments;
+import org.pddls.jena.rdf.internal.NameIris;
 import org.pddls.jena.rdf.internal.RiotDiagnostics;
 
 /**
@@ -89,8 +94,46 @@ public final class PddlRdf {
     PddlJson.writeText(toJsonLdText(document, form), out);
   }
 
-  /** The RDF graph of a document: its JSON-LD (reference form), expanded by the JSON-LD processor. */
+  /**
+   * The RDF graph of a document: the graph its JSON-LD (reference form) expands to, written straight from the
+   * model ({@link #writeTriples}).
+   */
   public Model toRdf(PddlDocument document) {
+    Model model = withPrefixes(ModelFactory.createDefaultModel());
+    Graph graph = model.getGraph();
+    writeTriples(document, graph::add);
+    return model;
+  }
+
+  /**
+   * The triples of {@link #toRdf} to a sink, without a model in between. The names get their IRIs from one
+   * JSON-LD expansion of the document's context; the rest is written from the model by the vocabulary
+   * context's definitions. A document whose names do not all expand to absolute IRIs (which JSON-LD's RDF
+   * leaves out), or whose context cannot be loaded, goes through {@link #toRdfThroughJsonLd} instead, which
+   * gives the same graph, or the same error.
+   */
+  public void writeTriples(PddlDocument document, Consumer<Triple> sink) {
+    JsonLdOptions options = jsonLdOptions();
+    GraphWriter.Symbols symbols = GraphWriter.symbols(document);
+    NameIris iris = null;
+    try {
+      iris = NameIris.of(document, symbols.instance(), symbols.vocabulary(), options);
+    } catch (NameIris.ExpansionException e) {
+      // reported by the JSON-LD path below, exactly as it reports it
+    }
+    if (iris != null && iris.allAbsolute(options.getUriValidation())) {
+      GraphWriter.write(document, symbols, iris, sink);
+    } else {
+      toRdfThroughJsonLd(document).getGraph().find().forEachRemaining(sink);
+    }
+  }
+
+  /**
+   * The RDF graph of a document by the JSON-LD processor: its PDDL-JSON-LD (reference form) printed and
+   * expanded by Titanium. This is what {@link #toRdf} means; it is kept for the documents {@link #toRdf}
+   * hands over and as the reference the direct writer is tested against.
+   */
+  public Model toRdfThroughJsonLd(PddlDocument document) {
     return jsonLdToRdf(PddlJson.toText(JsonLdDocuments.of(document), false), "<document>", ErrorHandler.silent());
   }
 

@@ -27,6 +27,15 @@ public final class Vocabulary {
           SpecialValue.Kind.CONTINUOUS_TIME, "pddl:ContinuousTime",
           SpecialValue.Kind.UNDEFINED, "pddl:Undefined");
 
+  /** The class of a fluent update operator PDDL spells as a keyword; empty for any other spelling. */
+  public static Optional<String> updateKindOf(String operator) {
+    return Optional.ofNullable(UPDATE_KINDS.get(operator));
+  }
+
+  public static String specialKindOf(SpecialValue.Kind kind) {
+    return SPECIAL_KINDS.get(kind);
+  }
+
   public static Optional<String> updateOperatorOf(String kind) {
     return UPDATE_KINDS.entrySet().stream().filter(e -> e.getValue().equals(kind)).map(Map.Entry::getKey)
         .findFirst();

@@ -4,6 +4,7 @@ import com.apicatalog.jsonld.JsonLdError;
 import com.apicatalog.jsonld.JsonLdErrorCode;
 import com.apicatalog.jsonld.document.Document;
 import com.apicatalog.jsonld.document.JsonDocument;
+import jakarta.json.JsonStructure;
 import com.apicatalog.jsonld.loader.DocumentLoader;
 import com.apicatalog.jsonld.loader.DocumentLoaderOptions;
 import java.io.IOException;
@@ -17,13 +18,15 @@ import org.pddls.jena.rdf.PddlVocabulary;
  * would otherwise fetch http, https and file contexts by default.
  */
 public final class ClasspathContextLoader implements DocumentLoader {
+  /** Parsed once: every conversion makes a loader; each loader wraps the (immutable) JSON in its own document. */
+  private static final JsonStructure VOCABULARY = load(PddlVocabulary.CONTEXT_RESOURCE).getJsonContent().orElseThrow();
+
   private final DocumentLoader delegate;
-  private final Document vocabulary;
+  private final Document vocabulary = JsonDocument.of(VOCABULARY);
   private Document plan;
 
   public ClasspathContextLoader(DocumentLoader delegate) {
     this.delegate = delegate;
-    this.vocabulary = load(PddlVocabulary.CONTEXT_RESOURCE);
   }
 
   @Override

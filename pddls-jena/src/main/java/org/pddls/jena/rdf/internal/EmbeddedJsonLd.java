@@ -2,10 +2,7 @@ package org.pddls.jena.rdf.internal;
 
 import static org.pddls.jena.json.internal.Keys.*;
 
-import com.apicatalog.jsonld.JsonLd;
-import com.apicatalog.jsonld.JsonLdError;
 import com.apicatalog.jsonld.JsonLdOptions;
-import com.apicatalog.jsonld.document.JsonDocument;
 import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
@@ -14,7 +11,6 @@ import jakarta.json.JsonString;
 import jakarta.json.JsonValue;
 import java.io.IOException;
 import java.io.InputStream;
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -59,10 +55,14 @@ public final class EmbeddedJsonLd {
     JsonObject json = JsonEncoder.encode(document);
     SymbolTables symbols = SymbolTables.of(json);
     JsonArray referenceContext = JsonLdDocuments.context(document);
-    List<String> instance = new ArrayList<>(symbols.instance);
-    List<String> vocabulary = new ArrayList<>(symbols.vocabulary);
-    Map<String, String> instanceIris = expand(referenceContext, OBJECT, instance, options);
-    Map<String, String> vocabularyIris = expand(referenceContext, TYPE_NAME, vocabulary, options);
+    NameIris iris;
+    try {
+      iris = NameIris.of(document, symbols.instance, symbols.vocabulary, options);
+    } catch (NameIris.ExpansionException e) {
+      throw new ExpansionException(e.getMessage(), e);
+    }
+    Map<String, String> instanceIris = iris.instanceIris();
+    Map<String, String> vocabularyIris = iris.vocabularyIris();
 
     Map<String, String> terms = new LinkedHashMap<>(instanceIris);
     vocabularyIris.forEach(terms::putIfAbsent);
@@ -111,49 +111,6 @@ public final class EmbeddedJsonLd {
         }
       }
     }
-  }
-
-  /**
-   * The IRI of each name as the reference form's context gives it under {@code key} (one expansion for all
-   * names; a key of the instance rule or of the vocabulary rule).
-   */
-  private static Map<String, String> expand(JsonArray context, String key, List<String> names, JsonLdOptions options)
-      throws ExpansionException {
-    Map<String, String> out = new LinkedHashMap<>();
-    if (names.isEmpty()) {
-      return out;
-    }
-    JsonObject probe = Jsons.PROVIDER.createObjectBuilder()
-        .add(CONTEXT, context)
-        .add(key, Jsons.PROVIDER.createArrayBuilder(names))
-        .build();
-    JsonArray expanded;
-    try {
-      expanded = JsonLd.expand(JsonDocument.of(probe)).options(options).get();
-    } catch (JsonLdError e) {
-      throw new ExpansionException(e.getMessage(), e);
-    }
-    List<String> iris = new ArrayList<>();
-    String property = Terms.expand(key);
-    for (JsonValue node : expanded) {
-      JsonValue values = node.asJsonObject().get(property);
-      if (values instanceof JsonArray a) {
-        for (JsonValue value : a) {
-          JsonValue id = value instanceof JsonObject o ? o.get("@id") : null;
-          iris.add(id instanceof JsonString s ? s.getString() : null);
-        }
-      }
-    }
-    if (iris.size() != names.size()) {
-      throw new ExpansionException("the names of the document do not all expand to IRIs", null);
-    }
-    for (int i = 0; i < names.size(); i++) {
-      if (iris.get(i) == null) {
-        throw new ExpansionException("the name " + names.get(i) + " does not expand to an IRI", null);
-      }
-      out.put(names.get(i), iris.get(i));
-    }
-    return out;
   }
 
   /** The vocabulary context without what processors read differently: scoped contexts, index containers. */

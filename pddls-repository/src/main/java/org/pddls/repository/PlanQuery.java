@@ -20,8 +20,8 @@ import org.pddls.jena.context.LinkedNames;
 import org.pddls.jena.context.SymbolKind;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeFormat;
+import org.pddls.repository.internal.CatalogSnapshot;
 import org.pddls.repository.internal.DomainAnalysis;
-import org.pddls.repository.internal.Graphs;
 import org.pddls.repository.internal.KnowledgeClosure;
 import org.pddls.repository.internal.Selector;
 import org.pddls.resolver.Resolution;
@@ -63,23 +63,23 @@ public final class PlanQuery {
 
   /** The selection alone, without resolving: what {@link #run} would merge. */
   public SkillSelection select(ErrorHandler handler) {
-    return select(handler, repository.knowledgeUnion());
+    return select(handler, repository.snapshot());
   }
 
-  private SkillSelection select(ErrorHandler handler, Graph repositoryKnowledge) {
+  private SkillSelection select(ErrorHandler handler, CatalogSnapshot catalog) {
     String source = problem.span().file() == null ? problem.name() : problem.span().file();
-    DomainEntry primaryEntry = repository.primaryDomain(problem.domain(), source);
-    List<DomainEntry> domains = repository.domainVersions();
-    Graph knowledge = repositoryKnowledge;
+    DomainEntry primaryEntry = repository.primaryDomain(catalog, problem.domain(), source);
+    List<DomainEntry> domains = catalog.domains();
+    Graph knowledge = catalog.knowledgeUnion();
     if (!knowledgeFiles.isEmpty()) {
       KnowledgeBase extra = KnowledgeBase.builder().settings(repository.knowledgeSettings())
           .addAll(knowledgeFiles).build(handler);
       Graph both = org.apache.jena.sparql.graph.GraphFactory.createDefaultGraph();
-      repositoryKnowledge.find().forEachRemaining(both::add);
+      knowledge.find().forEachRemaining(both::add);
       extra.graph().find().forEachRemaining(both::add);
       knowledge = both;
     }
-    Selector selector = new Selector(repository.store(), knowledge, domains);
+    Selector selector = new Selector(catalog, knowledge, domains);
     return switch (choice.mode()) {
       case "all" -> selector.all(primaryEntry);
       case "picked" -> {
@@ -117,16 +117,14 @@ public final class PlanQuery {
    * @throws org.pddls.core.diag.InputException for bad knowledge, conflicting skills, contradicted facts
    */
   public PlanQueryResult run(ErrorHandler handler) {
+    CatalogSnapshot catalog = repository.snapshot();
     KnowledgeBase.Builder kb = KnowledgeBase.builder().settings(repository.knowledgeSettings());
-    Graph union = org.apache.jena.sparql.graph.GraphFactory.createDefaultGraph();
-    for (KnowledgeEntry k : repository.knowledge()) {
-      Graph g = repository.knowledgeGraph(k);
-      g.find().forEachRemaining(union::add);
-      kb.add(k.fileName(), Graphs.toNTriples(g), KnowledgeFormat.N_TRIPLES, null);
+    for (CatalogSnapshot.Knowledge k : catalog.knowledge()) {
+      kb.add(k.entry().fileName(), k.nTriples(), KnowledgeFormat.N_TRIPLES, null);
     }
     kb.addAll(knowledgeFiles);
-    SkillSelection selection = select(handler, union);
-    List<Domain> domains = domainsOf(selection, handler);
+    SkillSelection selection = select(handler, catalog);
+    List<Domain> domains = domainsOf(catalog, selection, handler);
     Resolver resolver = Resolver.builder().knowledge(kb.build(handler)).settings(settings).build(handler);
     Resolution resolution = resolver.resolve(domains, problem, handler);
     return new PlanQueryResult(resolution, selection);
@@ -140,16 +138,17 @@ public final class PlanQuery {
    * @throws RepositoryException for an unknown primary domain or picked skill, or a store failure
    */
   public List<Domain> selectedDomains(ErrorHandler handler) {
-    return domainsOf(select(handler), handler);
+    CatalogSnapshot catalog = repository.snapshot();
+    return domainsOf(catalog, select(handler, catalog), handler);
   }
 
-  private List<Domain> domainsOf(SkillSelection selection, ErrorHandler handler) {
+  private List<Domain> domainsOf(CatalogSnapshot catalog, SkillSelection selection, ErrorHandler handler) {
     Map<String, Set<String>> byDomain = new LinkedHashMap<>();
     for (SelectedSkill s : selection.selected()) {
       byDomain.computeIfAbsent(s.domain() + " " + s.publisher(), k -> new HashSet<>()).add(s.name());
     }
     List<Domain> domains = new ArrayList<>();
-    for (DomainEntry d : repository.domainVersions()) {
+    for (DomainEntry d : catalog.domains()) {
       Set<String> actions = byDomain.get(d.name() + " " + d.publisher());
       if (actions == null) {
         continue;

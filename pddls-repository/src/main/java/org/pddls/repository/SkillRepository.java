@@ -31,6 +31,7 @@ import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.repository.internal.AddOperation;
 import org.pddls.repository.internal.CatalogQueries;
 import org.pddls.repository.internal.CatalogReads;
+import org.pddls.repository.internal.CatalogSnapshot;
 import org.pddls.repository.internal.ContentWrites;
 import org.pddls.repository.internal.Documents;
 import org.pddls.repository.internal.Graphs;
@@ -66,6 +67,15 @@ public final class SkillRepository implements AutoCloseable {
   private final ContextResolver contexts;
   private final KnowledgeSettings knowledgeSettings;
   private final ReasonerSettings reasonerSettings;
+  private volatile CatalogSnapshot snapshot;
+  /** Domains read back from their text, by graph IRI: a graph's content never changes (its IRI is its hash). */
+  private final Map<String, Domain> parsedDomains = java.util.Collections.synchronizedMap(
+      new java.util.LinkedHashMap<>(16, 0.75f, true) {
+        @Override
+        protected boolean removeEldestEntry(Map.Entry<String, Domain> eldest) {
+          return size() > 256;
+        }
+      });
 
   private SkillRepository(Store store, RepositorySettings settings) {
     this.store = store;
@@ -120,7 +130,11 @@ public final class SkillRepository implements AutoCloseable {
    */
   public AddResult add(List<Path> files, String publisher, ErrorHandler handler) {
     Objects.requireNonNull(files, "files");
-    return new AddOperation(store, contexts, knowledgeSettings, reasonerSettings).add(files, publisher, handler);
+    try {
+      return new AddOperation(store, contexts, knowledgeSettings, reasonerSettings).add(files, publisher, handler);
+    } finally {
+      snapshot = null;
+    }
   }
 
   /**
@@ -151,7 +165,8 @@ public final class SkillRepository implements AutoCloseable {
       }
     }
     if (!writes.isEmpty()) {
-      store.update(writes.request());
+      store.apply(writes);
+      snapshot = null;
     }
     return removed;
   }
@@ -164,9 +179,19 @@ public final class SkillRepository implements AutoCloseable {
     return CatalogQueries.domains(store, true);
   }
 
-  /** The domain versions without their skill counts: one query fewer, for plan queries. */
+  /** The domain versions without their skill counts, as the current snapshot has them. */
   List<DomainEntry> domainVersions() {
-    return CatalogQueries.domains(store, false);
+    return snapshot().domains();
+  }
+
+  /**
+   * What plan queries read of the repository's current state: kept while the store's change stamp stays the
+   * same, so that a warm plan query asks the store one question (the stamp) besides what it has not asked yet.
+   */
+  CatalogSnapshot snapshot() {
+    CatalogSnapshot s = CatalogSnapshot.current(store, snapshot);
+    snapshot = s;
+    return s;
   }
 
   public List<KnowledgeEntry> knowledge() {
@@ -184,10 +209,15 @@ public final class SkillRepository implements AutoCloseable {
     return rows.get(0).get("text").getLiteralLexicalForm();
   }
 
-  /** A domain read back from its stored text. */
+  /** A domain read back from its stored text (parsed once per process: a domain version never changes). */
   public Domain domain(DomainEntry entry, ErrorHandler handler) {
-    PddlDocument d = Documents.read(domainText(entry), entry.fileName(), handler);
-    return (Domain) d;
+    Domain cached = parsedDomains.get(entry.graph());
+    if (cached != null) {
+      return cached;
+    }
+    Domain d = (Domain) Documents.read(domainText(entry), entry.fileName(), handler);
+    parsedDomains.put(entry.graph(), d);
+    return d;
   }
 
   /**
@@ -228,12 +258,10 @@ public final class SkillRepository implements AutoCloseable {
     return store.graph(RepoVocabulary.uri(entry.graph()));
   }
 
-  /** Every knowledge graph, merged. */
+  /** Every knowledge graph, merged (a copy). */
   public Graph knowledgeUnion() {
     Graph union = GraphFactory.createDefaultGraph();
-    for (KnowledgeEntry k : knowledge()) {
-      knowledgeGraph(k).find().forEachRemaining(union::add);
-    }
+    snapshot().knowledgeUnion().find().forEachRemaining(union::add);
     return union;
   }
 
@@ -289,8 +317,8 @@ public final class SkillRepository implements AutoCloseable {
   }
 
   /** The domain the name gives, for a problem's {@code :domain}. */
-  DomainEntry primaryDomain(String name, String source) {
-    List<DomainEntry> matches = domainVersions().stream()
+  DomainEntry primaryDomain(CatalogSnapshot catalog, String name, String source) {
+    List<DomainEntry> matches = catalog.domains().stream()
         .filter(d -> d.name().toLowerCase(Locale.ROOT).equals(name.toLowerCase(Locale.ROOT))).toList();
     if (matches.isEmpty()) {
       throw new RepositoryException(source, "repo-unknown-domain",

@@ -7,4 +7,10 @@ class EmbeddedRepositoryTest extends RepositoryContract {
   SkillRepository newRepository() {
     return SkillRepository.open(work.resolve("repo"));
   }
+
+  /** A second repository object on the folder: the process's one dataset, reached as a new client would. */
+  @Override
+  SkillRepository anotherClient() {
+    return SkillRepository.open(work.resolve("repo"));
+  }
 }

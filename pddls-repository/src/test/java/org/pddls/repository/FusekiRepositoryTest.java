@@ -40,6 +40,11 @@ class FusekiRepositoryTest extends RepositoryContract {
   @Override
   SkillRepository newRepository() {
     Txn.executeWrite(dataset, dataset::clear);
+    return anotherClient();
+  }
+
+  @Override
+  SkillRepository anotherClient() {
     return SkillRepository.connect(
         RemoteEndpoint.builder("http://127.0.0.1:" + server.getHttpPort() + "/skills").build());
   }

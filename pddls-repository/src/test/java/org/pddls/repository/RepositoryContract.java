@@ -35,6 +35,9 @@ abstract class RepositoryContract {
   /** A new, empty repository of this kind. */
   abstract SkillRepository newRepository() throws Exception;
 
+  /** Another client of the store {@link #repo} is in (it is not closed by the test). */
+  abstract SkillRepository anotherClient() throws Exception;
+
   @BeforeEach
   void open() throws Exception {
     repo = newRepository();
@@ -214,5 +217,26 @@ abstract class RepositoryContract {
     RepositoryException e = assertThrows(RepositoryException.class,
         () -> PlanQuery.builder(repo).problem(Scenario.problem()).build().run(SILENT));
     assertEquals("repo-unknown-domain", e.code());
+  }
+
+  @Test
+  void aPlanQuerySeesEveryChangeAlsoOneByAnotherClient() throws Exception {
+    repo.add(Scenario.all(), null, SILENT);
+    PlanQuery query = PlanQuery.builder(repo).problem(Scenario.problem()).build();
+    assertTrue(names(query.select(SILENT)).contains("drive"));
+    assertTrue(names(query.select(SILENT)).contains("drive"), "the same answer from what the query kept");
+    SkillRepository other = anotherClient();
+    assertEquals(1, other.remove("mobile-base").size());
+    SkillSelection without = query.select(SILENT);
+    assertFalse(names(without).contains("drive"), names(without)::toString);
+    assertEquals(5, without.considered());
+    other.add(List.of(Scenario.BASE), null, SILENT);
+    assertTrue(names(query.select(SILENT)).contains("drive"));
+    repo.remove("mobile-base");
+    assertFalse(names(query.select(SILENT)).contains("drive"), "a change by this client is seen too");
+  }
+
+  private static Set<String> names(SkillSelection s) {
+    return s.selected().stream().map(SelectedSkill::name).collect(Collectors.toSet());
   }
 }

@@ -200,7 +200,7 @@ public final class AddOperation {
       knowledgeWritten.add(new KnowledgeEntry(g.getURI(), fileName, publisher, k.sha(), k.graph().size()));
     }
     if (!writes.isEmpty()) {
-      store.update(writes.request());
+      store.apply(writes);
     }
     return new AddResult(added, replaced, unchanged, knowledgeWritten, writes.triples());
   }

@@ -14,12 +14,14 @@ import org.pddls.repository.DomainEntry;
  */
 public final class DomainContent {
 
+  private static final PddlRdf RDF = PddlRdf.create();
+
   private DomainContent() {}
 
   public static DomainEntry write(ContentWrites writes, Domain domain, LinkedNames names, String text, String sha,
       String fileName, String publisher, int version) {
     Node g = RepoVocabulary.domainGraph(sha);
-    writes.insertGraph(g, PddlRdf.create().toRdf(domain).getGraph());
+    RDF.writeTriples(domain, t -> writes.insert(g, t));
     writes.insert(g, g, RepoVocabulary.SOURCE_TEXT, ContentWrites.literal(text));
     writes.insert(g, g, RepoVocabulary.SHA256, ContentWrites.literal(sha));
 

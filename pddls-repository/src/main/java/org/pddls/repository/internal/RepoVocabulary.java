@@ -38,6 +38,7 @@ public final class RepoVocabulary {
   public static final Node SUBTYPE_OF = uri(PDDLS + "subtypeOf");
   public static final Node TYPE_IRI = uri(PDDLS + "typeIri");
   public static final Node CONSTANT_TYPE = uri(PDDLS + "constantType");
+  public static final Node CHANGE_STAMP = uri(PDDLS + "changeStamp");
   public static final Node PUBLISHER = uri(DCTERMS + "publisher");
 
   /** The publisher of content added with no {@code --publisher} and no IRI in its context. */

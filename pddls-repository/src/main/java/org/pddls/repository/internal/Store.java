@@ -28,10 +28,12 @@ import org.apache.jena.query.Query;
 import org.apache.jena.rdflink.RDFLink;
 import org.apache.jena.rdflink.RDFLinkHTTP;
 import org.apache.jena.sparql.core.DatasetGraph;
+import org.apache.jena.sparql.core.Quad;
 import org.apache.jena.sparql.core.Var;
 import org.apache.jena.sparql.engine.binding.Binding;
 import org.apache.jena.sparql.exec.QueryExec;
 import org.apache.jena.sparql.exec.RowSet;
+import org.apache.jena.sparql.exec.UpdateExec;
 import org.apache.jena.sparql.syntax.syntaxtransform.QueryTransformOps;
 import org.apache.jena.system.Txn;
 import org.apache.jena.tdb2.DatabaseMgr;
@@ -202,6 +204,27 @@ public final class Store implements AutoCloseable {
   public void update(UpdateRequest request) {
     call(l -> {
       l.update(request);
+      return null;
+    }, true);
+  }
+
+  /**
+   * One change, all or nothing: in TDB2 one write transaction that runs the deletions and then adds the quads
+   * to the dataset directly (no {@code INSERT DATA} to build and execute); in a remote store one SPARQL Update
+   * request.
+   */
+  public void apply(ContentWrites writes) {
+    if (local == null) {
+      update(writes.request());
+      return;
+    }
+    UpdateRequest deletes = writes.deletes();
+    List<Quad> inserts = writes.inserts();
+    call(l -> {
+      UpdateExec.dataset(local).update(deletes).execute();
+      for (Quad q : inserts) {
+        local.add(q);
+      }
       return null;
     }, true);
   }

@@ -65,13 +65,16 @@ public final class RepositoryBenchmark {
     Path problemFile = RepositoryWorkload.writeProblem(work);
     Path embedded = work.resolve("embedded-" + domains);
     long t0 = System.nanoTime();
+    double cpu0 = processCpuSeconds();
     AddResult added;
     try (SkillRepository repo = SkillRepository.open(embedded)) {
       added = repo.add(domainFiles, null, ErrorHandler.silent());
     }
     double s = seconds(t0);
+    double cpu = processCpuSeconds() - cpu0;
     rows.add(row("repo add, embedded TDB2 (" + domains * skills + " skills, one transaction)",
-        fmt("%.1f s", s), fmt("%,.0f triples/s (%,d triples)", added.triples() / s, added.triples())));
+        fmt("%.1f s", s), fmt("%,.0f triples/s (%,d triples); %.1f s CPU of the process, %,.0f triples per CPU second",
+            added.triples() / s, added.triples(), cpu, added.triples() / cpu)));
     Path fusekiData = work.resolve("fuseki-" + domains);
     DatasetGraph dsg = DatabaseMgr.connectDatasetGraph(fusekiData.toString());
     FusekiServer server = FusekiServer.create().loopback(true).port(0).add("/skills", dsg).build().start();
@@ -79,12 +82,15 @@ public final class RepositoryBenchmark {
       RemoteEndpoint endpoint = RemoteEndpoint.builder("http://127.0.0.1:" + server.getHttpPort() + "/skills")
           .readTimeout(java.time.Duration.ofMinutes(10)).build();
       t0 = System.nanoTime();
+      cpu0 = processCpuSeconds();
       try (SkillRepository repo = SkillRepository.connect(endpoint)) {
         added = repo.add(domainFiles, null, ErrorHandler.silent());
       }
       s = seconds(t0);
+      cpu = processCpuSeconds() - cpu0;
       rows.add(row("repo add, Fuseki over loopback (same files)", fmt("%.1f s", s),
-          fmt("%,.0f triples/s", added.triples() / s)));
+          fmt("%,.0f triples/s; %.1f s CPU of the process (client and server), %,.0f triples per CPU second",
+              added.triples() / s, cpu, added.triples() / cpu)));
       try (SkillRepository repo = SkillRepository.connect(endpoint)) {
         Problem problem = parse(problemFile);
         double[] sel = warmSelect(repo, problem, warm);
@@ -111,10 +117,11 @@ public final class RepositoryBenchmark {
         sel = warmSelect(repo, parse(problemFile), warm);
         size = repo.sizeOnDisk();
       }
-      double[] coldRuns = coldRuns("--cold-select", repoDir, problemFile, cold);
+      Object[] coldRuns = coldRuns("--cold-select", repoDir, problemFile, cold);
       rows.add(row("selection, " + g * skills + " skills", fmt("warm p50 %.1f ms (p95 %.1f)", sel[0], sel[1]),
-          fmt("cold %.2f s process, %.0f ms in it; %d selected; %.1f MB on disk", coldRuns[0], coldRuns[1],
-              (long) sel[2], size / 1e6)));
+          fmt("cold %.2f s process, %.0f ms in it (%s); %d selected; on disk %.1f MB (files' length), %.1f MB"
+              + " allocated (du)", coldRuns[0], coldRuns[1], coldRuns[2], (long) sel[2], size / 1e6,
+              allocated(repoDir) / 1e6)));
     }
 
     // 3. the whole plan query: selection + resolve + plan.
@@ -129,10 +136,11 @@ public final class RepositoryBenchmark {
         times.add((System.nanoTime() - t) / 1e6);
         length = ((PlanningResult.Solved) p).plan().length();
       }
-      double[] coldRuns = coldRuns("--cold-plan", embedded, problemFile, cold);
+      Object[] coldRuns = coldRuns("--cold-plan", embedded, problemFile, cold);
       rows.add(row("plan query (select + resolve + plan), " + domains * skills + " skills",
           fmt("warm p50 %.0f ms", percentile(times, 50)),
-          fmt("cold %.2f s process; plan of %d steps", coldRuns[0], length)));
+          fmt("cold %.2f s process, %.0f ms in it (%s); plan of %d steps", coldRuns[0], coldRuns[1], coldRuns[2],
+              length)));
     }
     print(rows);
   }
@@ -152,13 +160,14 @@ public final class RepositoryBenchmark {
     return new double[] {percentile(times, 50), percentile(times, 95), selected};
   }
 
-  /** Median wall time of fresh processes, and the median time the work took inside them (ms). */
-  private static double[] coldRuns(String mode, Path original, Path problem, int runs) throws Exception {
+  /** Median wall time of fresh processes, the median time the work took inside them (ms), and their stages. */
+  private static Object[] coldRuns(String mode, Path original, Path problem, int runs) throws Exception {
     // A copy, so that no lock or cache of this JVM touches the fresh processes' folder.
     Path repo = original.resolveSibling(original.getFileName() + "-cold" + mode);
     copyTree(original, repo);
     List<Double> wall = new ArrayList<>();
     List<Double> inside = new ArrayList<>();
+    String stages = "";
     String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
     for (int i = 0; i < runs; i++) {
       long t = System.nanoTime();
@@ -168,14 +177,27 @@ public final class RepositoryBenchmark {
       String out = new String(p.getInputStream().readAllBytes());
       p.waitFor(10, TimeUnit.MINUTES);
       wall.add(seconds(t));
-      String last = out.strip().lines().reduce((a, b) -> b).orElse("0");
+      List<String> lines = out.strip().lines().toList();
       try {
-        inside.add(Double.parseDouble(last));
-      } catch (NumberFormatException e) {
+        inside.add(Double.parseDouble(lines.get(lines.size() - 1)));
+        stages = lines.stream().filter(l -> l.startsWith("stages:")).findFirst().orElse("");
+      } catch (RuntimeException e) {
         throw new IllegalStateException("the cold run failed:\n" + out);
       }
     }
-    return new double[] {percentile(wall, 50), percentile(inside, 50)};
+    return new Object[] {percentile(wall, 50), percentile(inside, 50), stages};
+  }
+
+  /** The bytes the folder's files occupy on disk ({@code du -sk}): TDB2's files are sparse. */
+  private static double allocated(Path folder) throws Exception {
+    Process p = new ProcessBuilder("du", "-sk", folder.toString()).redirectErrorStream(true).start();
+    String out = new String(p.getInputStream().readAllBytes()).strip();
+    p.waitFor(1, TimeUnit.MINUTES);
+    try {
+      return Double.parseDouble(out.split("\\s+")[0]) * 1024;
+    } catch (RuntimeException e) {
+      return -1;
+    }
   }
 
   private static void copyTree(Path from, Path to) throws java.io.IOException {
@@ -191,18 +213,38 @@ public final class RepositoryBenchmark {
     }
   }
 
+  /**
+   * One fresh process's plan query. Prints where the time went ({@code stages: ...}: opening the repository,
+   * parsing the problem, the first selection or plan query, a second one in the same process), then the
+   * total in ms on the last line.
+   */
   private static void coldChild(String[] args) {
     long t = System.nanoTime();
+    StringBuilder stages = new StringBuilder("stages:");
     try (SkillRepository repo = SkillRepository.open(Path.of(args[1]))) {
+      stages.append(fmt(" open %.0f ms,", (System.nanoTime() - t) / 1e6));
+      long s = System.nanoTime();
       Problem problem = parse(Path.of(args[2]));
-      if (args[0].equals("--cold-select")) {
-        PlanQuery.builder(repo).problem(problem).build().select(ErrorHandler.silent());
-      } else {
-        PlanQueryResult r = PlanQuery.builder(repo).problem(problem).build().run(ErrorHandler.silent());
-        EmbeddedPlanner.create().plan(r.resolution().domain(), r.resolution().problem());
-      }
+      stages.append(fmt(" parse problem %.0f ms,", (System.nanoTime() - s) / 1e6));
+      s = System.nanoTime();
+      runOnce(args[0], repo, problem);
+      stages.append(fmt(" %s %.0f ms", args[0].substring(7), (System.nanoTime() - s) / 1e6));
+      double total = (System.nanoTime() - t) / 1e6;
+      s = System.nanoTime();
+      runOnce(args[0], repo, problem);
+      stages.append(fmt("; a second one in the process %.0f ms", (System.nanoTime() - s) / 1e6));
+      System.out.println(stages);
+      System.out.println(total);
     }
-    System.out.println((System.nanoTime() - t) / 1e6);
+  }
+
+  private static void runOnce(String mode, SkillRepository repo, Problem problem) {
+    if (mode.equals("--cold-select")) {
+      PlanQuery.builder(repo).problem(problem).build().select(ErrorHandler.silent());
+    } else {
+      PlanQueryResult r = PlanQuery.builder(repo).problem(problem).build().run(ErrorHandler.silent());
+      EmbeddedPlanner.create().plan(r.resolution().domain(), r.resolution().problem());
+    }
   }
 
   private static Problem parse(Path file) {
@@ -213,6 +255,12 @@ public final class RepositoryBenchmark {
     List<Double> sorted = values.stream().sorted().toList();
     int i = (int) Math.ceil(p / 100.0 * sorted.size()) - 1;
     return sorted.get(Math.max(0, Math.min(sorted.size() - 1, i)));
+  }
+
+  /** CPU time of this whole process: on a shared machine, wall time also counts the other processes' turns. */
+  private static double processCpuSeconds() {
+    return ((com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory
+        .getOperatingSystemMXBean()).getProcessCpuTime() / 1e9;
   }
 
   private static double seconds(long start) {

@@ -38,9 +38,12 @@ public final class CatalogSnapshot {
   private static final Query STAMP = QueryFactory.create(PREFIXES
       + "SELECT ?stamp WHERE { GRAPH " + CATALOG + " { " + CATALOG + " pddls:changeStamp ?stamp } }");
 
+  /** The skills adding the predicates, each with its requirements and parameter types: one query a round. */
   private static final Query ADDERS = QueryFactory.create(PREFIXES
-      + "SELECT ?e ?iri ?name ?g ?p WHERE { GRAPH " + CATALOG + " {"
-      + " ?e pddls:addsPredicate ?p ; pddls:skillIri ?iri ; pddls:skillName ?name ; pddls:inDomain ?g } }");
+      + "SELECT ?e ?iri ?name ?g ?p ?kind ?x WHERE { GRAPH " + CATALOG + " {"
+      + " ?e pddls:addsPredicate ?p ; pddls:skillIri ?iri ; pddls:skillName ?name ; pddls:inDomain ?g"
+      + " OPTIONAL { { ?e pddls:requiresPredicate ?x BIND(\"requires\" AS ?kind) }"
+      + " UNION { ?e pddls:parameter ?b . ?b pddls:parameterType ?x BIND(\"type\" AS ?kind) } } } }");
 
   private static final Query DETAILS = QueryFactory.create(PREFIXES
       + "SELECT ?e ?kind ?x WHERE { GRAPH " + CATALOG + " {"
@@ -129,18 +132,31 @@ public final class CatalogSnapshot {
     return skillCount.get();
   }
 
-  /** The skills adding each of the predicates; the ones not asked before in one store query. */
+  /**
+   * The skills adding each of the predicates; the ones not asked before in one store query, which also
+   * brings those skills' {@link #details}.
+   */
   public Map<String, List<Adder>> adders(Collection<String> predicates) {
     List<String> missing = predicates.stream().filter(p -> !adders.containsKey(p)).distinct().toList();
     if (!missing.isEmpty()) {
-      Map<String, List<Adder>> found = new HashMap<>();
-      missing.forEach(p -> found.put(p, new ArrayList<>()));
+      Map<String, Map<String, Adder>> found = new HashMap<>();
+      missing.forEach(p -> found.put(p, new LinkedHashMap<>()));
+      Map<String, Set<String>> requires = new HashMap<>();
+      Map<String, Set<String>> types = new HashMap<>();
       for (Binding b : store.select(withValues(ADDERS, "p", missing))) {
         String p = b.get("p").getURI();
-        found.get(p).add(new Adder(b.get("e").getURI(), b.get("iri").getURI(), b.get("name").getLiteralLexicalForm(),
-            b.get("g").getURI(), p));
+        String e = b.get("e").getURI();
+        found.get(p).computeIfAbsent(e, k -> new Adder(e, b.get("iri").getURI(),
+            b.get("name").getLiteralLexicalForm(), b.get("g").getURI(), p));
+        requires.computeIfAbsent(e, k -> new HashSet<>());
+        types.computeIfAbsent(e, k -> new HashSet<>());
+        if (b.get("kind") != null) {
+          Map<String, Set<String>> into = b.get("kind").getLiteralLexicalForm().equals("requires") ? requires : types;
+          into.get(e).add(b.get("x").getURI());
+        }
       }
-      found.forEach((p, list) -> adders.putIfAbsent(p, List.copyOf(list)));
+      requires.forEach((e, r) -> details.putIfAbsent(e, new Details(Set.copyOf(r), Set.copyOf(types.get(e)))));
+      found.forEach((p, byEntry) -> adders.putIfAbsent(p, List.copyOf(byEntry.values())));
     }
     Map<String, List<Adder>> out = new LinkedHashMap<>();
     predicates.forEach(p -> out.put(p, adders.get(p)));

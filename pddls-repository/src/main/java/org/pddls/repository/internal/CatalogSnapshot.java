@@ -17,6 +17,8 @@ import org.apache.jena.sparql.core.Var;
 import org.apache.jena.sparql.engine.binding.Binding;
 import org.apache.jena.sparql.engine.binding.BindingFactory;
 import org.apache.jena.sparql.graph.GraphFactory;
+import org.apache.jena.sparql.syntax.ElementData;
+import org.apache.jena.sparql.syntax.ElementGroup;
 import org.apache.jena.vocabulary.RDFS;
 import org.pddls.repository.DomainEntry;
 import org.pddls.repository.KnowledgeEntry;
@@ -231,13 +233,25 @@ public final class CatalogSnapshot {
     return rows.isEmpty() ? 0 : Integer.parseInt(rows.get(0).get("n").getLiteralLexicalForm());
   }
 
-  /** The query with a {@code VALUES ?var { ... }} block of IRIs: data as nodes, not text. */
+  /**
+   * The query with a {@code VALUES ?var { ... }} block of IRIs first in its pattern: data as nodes, not text.
+   * First, not after the pattern as a query's trailing {@code VALUES}: so the store looks the values up in
+   * its indexes instead of matching the pattern over the whole catalog and joining afterwards.
+   */
   static Query withValues(Query template, String var, Collection<String> iris) {
     Query q = template.cloneQuery();
     Var v = Var.alloc(var);
-    List<Binding> rows = new ArrayList<>(iris.size());
-    iris.forEach(i -> rows.add(BindingFactory.binding(v, RepoVocabulary.uri(i))));
-    q.setValuesDataBlock(List.of(v), rows);
+    ElementData data = new ElementData();
+    data.add(v);
+    iris.forEach(i -> data.add(BindingFactory.binding(v, RepoVocabulary.uri(i))));
+    ElementGroup pattern = new ElementGroup();
+    pattern.addElement(data);
+    if (q.getQueryPattern() instanceof ElementGroup g) {
+      g.getElements().forEach(pattern::addElement);
+    } else {
+      pattern.addElement(q.getQueryPattern());
+    }
+    q.setQueryPattern(pattern);
     return q;
   }
 

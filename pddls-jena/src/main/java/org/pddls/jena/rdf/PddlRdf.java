@@ -1,10 +1,14 @@
 package org.pddls.jena.rdf;
 
 import com.apicatalog.jsonld.JsonLdOptions;
+import jakarta.json.JsonArray;
 import jakarta.json.JsonObject;
+import jakarta.json.JsonString;
+import jakarta.json.JsonValue;
 import java.io.OutputStream;
 import java.io.StringReader;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.function.Consumer;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Triple;
@@ -21,6 +25,7 @@ import org.apache.jena.vocabulary.XSD;
 import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.PddlDocument;
+import org.pddls.jena.context.JsonLdContexts;
 import org.pddls.jena.json.PddlJson;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
@@ -100,9 +105,37 @@ public final class PddlRdf {
    */
   public Model toRdf(PddlDocument document) {
     Model model = withPrefixes(ModelFactory.createDefaultModel());
+    contextPrefixes(document, model);
     Graph graph = model.getGraph();
     writeTriples(document, graph::add);
     return model;
+  }
+
+  /**
+   * The prefixes Jena's JSON-LD reader takes from a document's context, for Turtle that reads as it did
+   * through JSON-LD: each term bound to an IRI ending in {@code /}, {@code #} or {@code :}, and
+   * {@code @vocab} as the empty prefix.
+   */
+  private static void contextPrefixes(PddlDocument document, Model model) {
+    if (document.context() == null) {
+      return;
+    }
+    JsonValue context = JsonLdContexts.toJsonLd(document.context());
+    List<JsonValue> parts = context instanceof JsonArray a ? a : List.of(context);
+    for (JsonValue part : parts) {
+      if (part instanceof JsonObject o) {
+        o.forEach((term, value) -> {
+          if (value instanceof JsonString iri && !iri.getString().isEmpty()
+              && "/#:".indexOf(iri.getString().charAt(iri.getString().length() - 1)) >= 0) {
+            if (term.equals("@vocab")) {
+              model.setNsPrefix("", iri.getString());
+            } else if (!term.startsWith("@")) {
+              model.setNsPrefix(term, iri.getString());
+            }
+          }
+        });
+      }
+    }
   }
 
   /**

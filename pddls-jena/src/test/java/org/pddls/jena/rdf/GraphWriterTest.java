@@ -115,7 +115,9 @@ class GraphWriterTest {
     }
     Model jsonLd = RDF.toRdfThroughJsonLd(doc);
     if (direct.isIsomorphicWith(jsonLd)) {
-      assertTrue(RDF.toRdf(doc).isIsomorphicWith(jsonLd), "toRdf writes the direct graph");
+      Model written = RDF.toRdf(doc);
+      assertTrue(written.isIsomorphicWith(jsonLd), "toRdf writes the direct graph");
+      assertEquals(jsonLd.getNsPrefixMap(), written.getNsPrefixMap(), "Turtle's prefixes are the JSON-LD reader's");
       return null;
     }
     Model extra = direct.difference(jsonLd);

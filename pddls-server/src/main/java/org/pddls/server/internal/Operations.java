@@ -39,8 +39,7 @@ final class Operations {
         case "/resolve" -> resolve(body, warm, call);
         case "/validate" -> validate(body);
         case "/ask" -> new AskOperation().run(body, warm, call);
-        default -> Answer.error(501, "unsupported", "not-implemented",
-            endpoint + " is not served yet: use pddls " + endpoint.substring(1));
+        default -> throw new IllegalArgumentException("no operation " + endpoint);
       };
     } catch (PlanRequest.BadRequest e) {
       return e.answer();

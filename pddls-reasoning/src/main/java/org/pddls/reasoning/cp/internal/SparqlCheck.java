@@ -262,18 +262,9 @@ public final class SparqlCheck {
     if (at < 0) {
       return null;
     }
-    int line = 1;
-    int column = 1;
-    for (int i = 0; i < at; i++) {
-      if (text.charAt(i) == '\n') {
-        line++;
-        column = 1;
-      } else {
-        column++;
-      }
-    }
-    return "the query nests deeper than " + NestingDepth.MAX_DEPTH + " levels at line " + line + ", column "
-        + column + ": refused before parsing";
+    int[] position = NestingDepth.lineAndColumn(text, at);
+    return "the query nests deeper than " + NestingDepth.MAX_DEPTH + " levels at line " + position[0] + ", column "
+        + position[1] + ": refused before parsing";
   }
 
   /** Whether ARQ would load a class for this function or property IRI. */

@@ -35,17 +35,8 @@ public final class NestingDepth {
     if (at < 0) {
       return Optional.empty();
     }
-    int line = 1;
-    int column = 1;
-    for (int i = 0; i < at; i++) {
-      if (text.charAt(i) == '\n') {
-        line++;
-        column = 1;
-      } else {
-        column++;
-      }
-    }
-    return Optional.of(Diagnostic.error(SourceSpan.at(in.name(), line, column), "kb-too-deep",
+    int[] position = lineAndColumn(text, at);
+    return Optional.of(Diagnostic.error(SourceSpan.at(in.name(), position[0], position[1]), "kb-too-deep",
         "nested deeper than " + MAX_DEPTH + " levels: refused before parsing",
         "flatten the nesting (name the inner nodes) or split the document"));
   }
@@ -174,5 +165,20 @@ public final class NestingDepth {
       }
     }
     return -1;
+  }
+
+  /** The 1-based line and column of {@code offset} in {@code text}. */
+  public static int[] lineAndColumn(String text, int offset) {
+    int line = 1;
+    int column = 1;
+    for (int i = 0; i < offset; i++) {
+      if (text.charAt(i) == '\n') {
+        line++;
+        column = 1;
+      } else {
+        column++;
+      }
+    }
+    return new int[] {line, column};
   }
 }

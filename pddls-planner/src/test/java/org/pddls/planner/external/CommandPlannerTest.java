@@ -6,13 +6,16 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
+import java.util.Optional;
 import java.util.OptionalDouble;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.condition.DisabledOnOs;
+import org.junit.jupiter.api.condition.EnabledOnOs;
 import org.junit.jupiter.api.condition.OS;
 import org.junit.jupiter.api.io.TempDir;
 import org.pddls.core.plan.Plan;
@@ -137,6 +140,33 @@ class CommandPlannerTest {
     Duration took = Duration.ofNanos(System.nanoTime() - start);
     assertEquals(NoPlanReason.TIME_LIMIT, assertInstanceOf(PlanningResult.NoPlan.class, result).reason());
     assertTrue(took.compareTo(Duration.ofSeconds(10)) < 0, "returned after " + took);
+  }
+
+  @Test
+  @EnabledOnOs(OS.LINUX)
+  void aBackgroundChildThatIgnoresTermDiesWithThePlannersRun() throws Exception {
+    // Adopted by init once the script exits, the child is no descendant of it any more: only its process
+    // group still ties it to the planner.
+    Path pidFile = scripts.resolve("child.pid");
+    String planner = script("(trap '' TERM; exec sleep 300) &\necho $! > '" + pidFile + "'\n"
+        + "echo '(drive home work)'");
+    assertInstanceOf(PlanningResult.Solved.class, run(planner + " {domain} {problem}", Duration.ofSeconds(20)));
+    long pid = Long.parseLong(Files.readString(pidFile).trim());
+    Optional<ProcessHandle> child = ProcessHandle.of(pid);
+    long until = System.nanoTime() + Duration.ofSeconds(10).toNanos();
+    while (child.isPresent() && child.get().isAlive() && !zombie(pid) && System.nanoTime() < until) {
+      Thread.sleep(20);
+    }
+    assertTrue(child.isEmpty() || !child.get().isAlive() || zombie(pid), "the child " + pid + " still runs");
+  }
+
+  private static boolean zombie(long pid) {
+    try {
+      String stat = Files.readString(Path.of("/proc", Long.toString(pid), "stat"));
+      return stat.charAt(stat.lastIndexOf(')') + 2) == 'Z';
+    } catch (IOException e) {
+      return true;
+    }
   }
 
   @Test

@@ -22,7 +22,8 @@ import org.slf4j.LoggerFactory;
  * outlives its limit is killed with its whole process tree: Fast Downward's driver starts the
  * translator and the search as children, and killing only the driver would leave them running. What
  * will be read of the process's output (the files of its directory a filter names) is bounded too: past
- * the limit the process tree is killed as at the time limit and the outcome says so.
+ * the limit the process tree is killed as at the time limit and the outcome says so. Whatever the command
+ * leaves running in its process group when it ends is killed too ({@link ProcessGroup}).
  */
 public final class ProcessRunner {
 
@@ -56,7 +57,7 @@ public final class ProcessRunner {
       Predicate<String> counted, String program, String installHint) {
     Path stdout = directory.resolve("stdout.txt");
     Path stderr = directory.resolve("stderr.txt");
-    ProcessBuilder builder = new ProcessBuilder(command)
+    ProcessBuilder builder = new ProcessBuilder(ProcessGroup.ownGroup(command))
         .directory(directory.toFile())
         .redirectInput(ProcessBuilder.Redirect.from(nullDevice()))
         .redirectOutput(stdout.toFile())
@@ -71,6 +72,7 @@ public final class ProcessRunner {
       throw new PlanningException("cannot start " + program + " (" + command.get(0) + "): " + e.getMessage()
           + "; " + installHint, e);
     }
+    ProcessGroup.started(process.pid());
     boolean finished = false;
     boolean exceeded = false;
     long deadline = start + timeout.toNanos();
@@ -86,6 +88,7 @@ public final class ProcessRunner {
       }
     } catch (InterruptedException e) {
       killTree(process.toHandle());
+      ProcessGroup.kill(process.pid());
       reap(process);
       Thread.currentThread().interrupt();
       throw new PlanningException(program + " was interrupted", e);
@@ -95,6 +98,8 @@ public final class ProcessRunner {
       killTree(process.toHandle());
       reap(process);
     }
+    // What the command left running in its group (a background child adopted by init) goes with it.
+    ProcessGroup.kill(process.pid());
     Duration wall = Duration.ofNanos(System.nanoTime() - start);
     int exitCode = finished ? process.exitValue() : -1;
     // A process that finished between two measurements may still have written too much.

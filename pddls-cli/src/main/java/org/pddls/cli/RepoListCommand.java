@@ -1,10 +1,10 @@
 package org.pddls.cli;
 
-import jakarta.json.Json;
 import jakarta.json.JsonWriter;
 import jakarta.json.stream.JsonGenerator;
 import java.util.List;
 import java.util.Map;
+import org.pddls.jena.json.Jsons;
 import org.pddls.repository.KnowledgeEntry;
 import org.pddls.repository.RepositoryListing;
 import org.pddls.repository.SkillEntry;
@@ -38,7 +38,7 @@ final class RepoListCommand extends RepoSubcommand {
     List<SkillEntry> skills = repo.skills(new SkillFilter(adds, publisher));
     List<KnowledgeEntry> knowledge = repo.knowledge();
     if (format.equals("json")) {
-      try (JsonWriter w = Json.createWriterFactory(Map.of(JsonGenerator.PRETTY_PRINTING, true)).createWriter(out())) {
+      try (JsonWriter w = Jsons.PROVIDER.createWriterFactory(Map.of(JsonGenerator.PRETTY_PRINTING, true)).createWriter(out())) {
         w.writeObject(RepositoryListing.json(skills, knowledge));
       }
       out().println();

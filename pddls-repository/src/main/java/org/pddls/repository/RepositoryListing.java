@@ -1,9 +1,9 @@
 package org.pddls.repository;
 
-import jakarta.json.Json;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import java.util.List;
+import org.pddls.jena.json.Jsons;
 
 /**
  * A repository's listing as JSON, the one shape {@code pddls repo list --format json} prints and the service's
@@ -20,14 +20,14 @@ public final class RepositoryListing {
   }
 
   public static JsonObject json(List<SkillEntry> skills, List<KnowledgeEntry> knowledge) {
-    JsonArrayBuilder s = Json.createArrayBuilder();
+    JsonArrayBuilder s = Jsons.PROVIDER.createArrayBuilder();
     skills.forEach(k -> s.add(skill(k)));
-    JsonArrayBuilder g = Json.createArrayBuilder();
+    JsonArrayBuilder g = Jsons.PROVIDER.createArrayBuilder();
     for (KnowledgeEntry k : knowledge) {
-      g.add(Json.createObjectBuilder().add("graph", k.graph()).add("file", k.fileName())
+      g.add(Jsons.PROVIDER.createObjectBuilder().add("graph", k.graph()).add("file", k.fileName())
           .add("publisher", k.publisher()).add("sha256", k.sha256()).add("triples", k.triples()));
     }
-    return Json.createObjectBuilder().add("skills", s).add("knowledge", g).build();
+    return Jsons.PROVIDER.createObjectBuilder().add("skills", s).add("knowledge", g).build();
   }
 
   /**
@@ -35,10 +35,10 @@ public final class RepositoryListing {
    * "deletes"}}.
    */
   public static JsonObject skill(SkillEntry k) {
-    return Json.createObjectBuilder().add("iri", k.iri()).add("name", k.name()).add("domain", k.domain())
+    return Jsons.PROVIDER.createObjectBuilder().add("iri", k.iri()).add("name", k.name()).add("domain", k.domain())
         .add("publisher", k.publisher()).add("version", k.version())
-        .add("parameterTypes", Json.createArrayBuilder(k.parameterTypes()))
-        .add("requires", Json.createArrayBuilder(k.requires())).add("adds", Json.createArrayBuilder(k.adds()))
-        .add("deletes", Json.createArrayBuilder(k.deletes())).build();
+        .add("parameterTypes", Jsons.PROVIDER.createArrayBuilder(k.parameterTypes()))
+        .add("requires", Jsons.PROVIDER.createArrayBuilder(k.requires())).add("adds", Jsons.PROVIDER.createArrayBuilder(k.adds()))
+        .add("deletes", Jsons.PROVIDER.createArrayBuilder(k.deletes())).build();
   }
 }

@@ -10,8 +10,8 @@ import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.util.Optional;
 import org.pddls.core.plan.PlanStep;
+import org.pddls.jena.json.Jsons;
 import org.pddls.jena.json.PddlJson;
-import org.pddls.jena.json.internal.Jsons;
 import org.pddls.jena.rdf.JsonLdContextForm;
 import org.pddls.jena.rdf.PddlVocabulary;
 

@@ -22,8 +22,8 @@ import org.apache.jena.riot.RDFDataMgr;
 import org.apache.jena.vocabulary.RDF;
 import org.junit.jupiter.api.Test;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.jena.json.Jsons;
 import org.pddls.jena.json.internal.Keys;
-import org.pddls.jena.json.internal.Jsons;
 
 /** The vocabulary files agree with each other and with the code, and the JSON-LD reader fetches nothing. */
 class VocabularyTest {

@@ -1,6 +1,5 @@
 package org.pddls.repository.internal;
 
-import jakarta.json.Json;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonReader;
 import jakarta.json.JsonValue;
@@ -16,6 +15,7 @@ import org.pddls.core.diag.InputException;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.core.parser.PddlParser;
+import org.pddls.jena.json.Jsons;
 import org.pddls.jena.json.PddlJson;
 import org.pddls.jena.rdf.PddlRdf;
 
@@ -43,7 +43,7 @@ public final class Documents {
       return false;
     }
     // PDDL-JSON and PDDL-JSON-LD documents are typed pddl:Domain / pddl:Problem; other JSON-LD is knowledge.
-    try (JsonReader r = Json.createReader(new StringReader(text))) {
+    try (JsonReader r = Jsons.PROVIDER.createReader(new StringReader(text))) {
       JsonValue v = r.readValue();
       if (v instanceof JsonObject o && o.get("@type") != null) {
         String type = o.get("@type").toString();

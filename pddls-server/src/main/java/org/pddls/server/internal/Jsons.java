@@ -9,14 +9,10 @@ import jakarta.json.spi.JsonProvider;
 import java.io.Reader;
 import java.util.Collection;
 
-/**
- * The server's one JSON provider. {@code jakarta.json.Json}'s static methods look the provider up with a
- * {@link java.util.ServiceLoader} scan of the class path on every call and make a new one (with new buffer
- * pools) each time: a tenth of a warm {@code /plan} call went there. The provider is thread-safe.
- */
+/** The server's JSON values, built by the project's one provider ({@link org.pddls.jena.json.Jsons}). */
 final class Jsons {
 
-  private static final JsonProvider PROVIDER = JsonProvider.provider();
+  private static final JsonProvider PROVIDER = org.pddls.jena.json.Jsons.PROVIDER;
 
   private Jsons() {}
 

@@ -1,6 +1,7 @@
 package org.pddls.jena.context.internal;
 
 import jakarta.json.spi.JsonProvider;
+import org.pddls.jena.json.Jsons;
 
 /**
  * The one JSON provider: {@code jakarta.json.Json}'s static methods look the provider up through the
@@ -8,7 +9,7 @@ import jakarta.json.spi.JsonProvider;
  */
 final class JsonValues {
 
-  static final JsonProvider JSON = JsonProvider.provider();
+  static final JsonProvider JSON = Jsons.PROVIDER;
 
   private JsonValues() {}
 }

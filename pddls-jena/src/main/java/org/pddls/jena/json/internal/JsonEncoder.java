@@ -10,6 +10,7 @@ import java.math.BigDecimal;
 import java.util.List;
 import java.util.function.Function;
 import org.pddls.core.model.*;
+import org.pddls.jena.json.Jsons;
 
 /**
  * Model to PDDL-JSON. Lists keep their order (they are {@code @list}s in the vocabulary context), optional

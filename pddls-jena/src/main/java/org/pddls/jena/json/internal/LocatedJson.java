@@ -17,6 +17,7 @@ import java.util.Set;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.jena.json.Jsons;
 
 /**
  * Reads JSON with the jakarta.json streaming parser into ordinary {@link JsonValue}s, remembering where each

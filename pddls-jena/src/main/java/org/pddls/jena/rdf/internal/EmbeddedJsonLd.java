@@ -16,8 +16,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.pddls.core.model.PddlDocument;
+import org.pddls.jena.json.Jsons;
 import org.pddls.jena.json.internal.JsonEncoder;
-import org.pddls.jena.json.internal.Jsons;
 import org.pddls.jena.rdf.PddlVocabulary;
 
 /**

@@ -1,6 +1,5 @@
 package org.pddls.jena.rdf.internal;
 
-import org.pddls.jena.json.internal.Jsons;
 import static org.pddls.jena.json.internal.Keys.*;
 
 import jakarta.json.JsonArray;
@@ -10,6 +9,7 @@ import jakarta.json.JsonObjectBuilder;
 import java.util.Set;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.jena.context.JsonLdContexts;
+import org.pddls.jena.json.Jsons;
 import org.pddls.jena.json.internal.JsonEncoder;
 import org.pddls.jena.rdf.PddlVocabulary;
 

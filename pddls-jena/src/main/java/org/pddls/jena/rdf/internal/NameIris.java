@@ -18,7 +18,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.pddls.core.model.PddlDocument;
-import org.pddls.jena.json.internal.Jsons;
+import org.pddls.jena.json.Jsons;
 
 /**
  * The IRI each name of a document gets in its PDDL-JSON-LD (reference form): one JSON-LD expansion, by

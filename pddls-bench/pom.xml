@@ -280,8 +280,9 @@
         </plugins>
       </build>
     </profile>
-    <!-- mvn -B -q -Dpddls.target=target-rbench -pl pddls-bench -am -Pbench-repository -DskipTests package
-         runs RepositoryBenchmark (add throughput embedded and Fuseki, selection warm and cold, plan query). -->
+    <!-- mvn -B -q -Dpddls.target=target-rbench -pl pddls-cli,pddls-bench -am -Pbench-repository -DskipTests package
+         runs RepositoryBenchmark (add throughput embedded and Fuseki, selection warm and cold, plan query; cold
+         plan queries through the launcher of the pddls-cli jar built in the same run). -->
     <profile>
       <id>bench-repository</id>
       <build>
@@ -296,7 +297,7 @@
                 <goals><goal>exec</goal></goals>
                 <configuration>
                   <executable>java</executable>
-                  <commandlineArgs>${repobench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -cp %classpath org.pddls.bench.repository.RepositoryBenchmark ${repobench.args}</commandlineArgs>
+                  <commandlineArgs>${repobench.jvm} -Dorg.slf4j.simpleLogger.defaultLogLevel=warn -Dpddls.root=${maven.multiModuleProjectDirectory} -Dpddls.target=${pddls.target} -cp %classpath org.pddls.bench.repository.RepositoryBenchmark ${repobench.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

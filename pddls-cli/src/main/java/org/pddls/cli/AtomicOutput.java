@@ -13,8 +13,8 @@ import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
-import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.PosixFileAttributeView;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.SourceSpan;
@@ -23,7 +23,8 @@ import org.pddls.core.model.SourceSpan;
  * The one way a command writes an output file (-o, --out): completely or not at all. A regular file (or a
  * new one) is written into a temporary file in its folder (same file system, so the move is a rename), then
  * moved over it; a failure leaves it as it was. A special file (a device such as /dev/null, a FIFO, a
- * socket) is never replaced: the content is rendered in full, then written into it. A folder in the way is
+ * socket) is never replaced: the content is rendered in full, then written into it; opening a FIFO waits for
+ * its reader, as shell redirection does, but no longer than the command's deadline. A folder in the way is
  * bad input. A symbolic link is followed, so the file it points to is replaced and the link stays.
  *
  * <p>A new file gets the permissions any new file of the user gets (the umask applies); a replaced file
@@ -41,10 +42,18 @@ final class AtomicOutput {
 
   /** Writes {@code target}; bad targets and failures end in an {@link InputException} naming it. */
   static void write(Path target, Content content) {
+    write(target, content, Deadline.NONE, null, () -> { });
+  }
+
+  /**
+   * Like {@link #write(Path, Content)}, bounded by the command's {@code deadline} (given by {@code option})
+   * where the write itself can wait: a FIFO nobody reads; {@code waiting} runs once when it has waited a second.
+   */
+  static void write(Path target, Content content, Deadline deadline, String option, Runnable waiting) {
     Path file = destination(target);
     try {
       if (Files.exists(file) && !Files.isRegularFile(file)) {
-        writeSpecial(file, content);
+        writeSpecial(target, file, content, deadline, option, waiting);
         return;
       }
       replace(file, content);
@@ -96,10 +105,15 @@ final class AtomicOutput {
   }
 
   /** Rendered in full first, so that a failure while rendering writes nothing into it. */
-  private static void writeSpecial(Path file, Content content) throws IOException {
+  private static void writeSpecial(Path target, Path file, Content content, Deadline deadline, String option,
+      Runnable waiting) throws IOException {
     ByteArrayOutputStream buffer = new ByteArrayOutputStream();
     content.writeTo(buffer);
-    try (OutputStream out = Files.newOutputStream(file, StandardOpenOption.WRITE)) {
+    try (OutputStream out = SpecialFiles.openForWriting(file, deadline, waiting)) {
+      if (out == null) {
+        throw refused(target, "no process opened this FIFO for reading before the deadline ("
+            + Seconds.describe(deadline.budget()) + ")", "start its reader first, or raise " + option);
+      }
       buffer.writeTo(out);
     }
   }

@@ -16,9 +16,10 @@ import picocli.CommandLine;
 
 /**
  * The training run of the {@code pddls} launcher's class cache (a static AppCDS archive made from the class
- * list of this run, or JDK 25's AOT cache made with {@code -XX:AOTCacheOutput}): it goes through every command on the paper's pegs and holes (bundled in
- * {@code org/pddls/cli/cds/}), so the archive holds the classes of picocli, the parser, Titanium, Jena, the OWL
- * API and HermiT that real runs load; later runs map them instead of reading, inflating and verifying them
+ * list of this run, or JDK 25's AOT cache made with {@code -XX:AOTCacheOutput}): it goes through every command
+ * on the paper's pegs and holes (bundled in {@code org/pddls/cli/cds/}), also as a plan query over a skill
+ * repository made from it, so the archive holds the classes of picocli, the parser, Titanium, Jena, TDB2, the
+ * OWL API and HermiT that real runs load; later runs map them instead of reading, inflating and verifying them
  * from the jar. Not a subcommand: the launcher calls this class directly. Output is discarded; the exit code
  * is 0 when every command ran as expected (otherwise the launcher drops the archive).
  */
@@ -54,6 +55,12 @@ public final class CdsTraining {
       // The README's first command: resolve, plan with the embedded planner, print the plan's IRIs.
       runs.add(new String[] {"plan", "--domain", d, "--problem", p, "--kb", kb, "--kb", objects, "--format",
           "jsonld", "--quiet"});
+      // A plan query over a skill repository: TDB2, the catalog's queries and the selection.
+      String repo = dir.resolve("repository").toString();
+      runs.add(new String[] {"repo", "add", "--repo", repo, d, kb, objects});
+      runs.add(new String[] {"repo", "list", "--repo", repo});
+      runs.add(new String[] {"resolve", "--repo", repo, "--problem", p, "--out", dir.resolve("out-repo").toString()});
+      runs.add(new String[] {"plan", "--repo", repo, "--problem", p, "--quiet"});
       failed = 0;
       for (String[] run : runs) {
         CommandLine cli = PddlsCommand.commandLine(Map.of());

@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.io.DocumentFormat;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.PddlDocument;
@@ -92,7 +93,8 @@ final class ConvertCommand extends CliCommand {
       out().print(buffer.toString(StandardCharsets.UTF_8));
       return ExitCodes.OK;
     }
-    AtomicOutput.write(output, content);
+    AtomicOutput.write(output, content, Deadline.NONE, null,
+        () -> err().println("pddls convert: waiting for a process to read the FIFO " + output + " (Ctrl-C stops)"));
     return ExitCodes.OK;
   }
 

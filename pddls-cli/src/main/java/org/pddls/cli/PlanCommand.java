@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.Locale;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.plan.Plan;
 import org.pddls.core.plan.PlanText;
 import org.pddls.jena.plan.LinkedPlan;
@@ -102,6 +103,7 @@ final class PlanCommand extends CliCommand {
           "use --timeout SECONDS (and --search-timeout SECONDS to bound the planner alone)");
     }
     long start = System.nanoTime();
+    Deadline deadline = Deadline.after(timeout);
     Progress progress = progressOption.progress("pddls plan", quiet, err());
     PlannerOptions.Chosen choice = planner.planner(timeout, reporter);
     Planner chosen = choice == null ? null : choice.planner();
@@ -162,7 +164,8 @@ final class PlanCommand extends CliCommand {
     if (outFile == null) {
       out().print(text);
     } else {
-      AtomicOutput.write(outFile, o -> o.write(text.getBytes(StandardCharsets.UTF_8)));
+      AtomicOutput.write(outFile, o -> o.write(text.getBytes(StandardCharsets.UTF_8)), deadline, "--timeout",
+          () -> err().println("pddls plan: waiting for a process to read the FIFO " + outFile + " (until --timeout)"));
     }
     if (!quiet) {
       err().printf(Locale.ROOT, "pddls plan: %d step%s, cost %s, by %s in %.2f s%n", plan.length(),

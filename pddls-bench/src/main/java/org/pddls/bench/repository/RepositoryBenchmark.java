@@ -30,11 +30,12 @@ import org.pddls.repository.SkillSelection;
  * plan query (selection + resolve + embedded plan) warm and cold, and the size on disk.
  *
  * <pre>
- * mvn -B -q -Dpddls.target=target-rbench -pl pddls-bench -am -Pbench-repository -DskipTests package
+ * mvn -B -q -Dpddls.target=target-rbench -pl pddls-cli,pddls-bench -am -Pbench-repository -DskipTests package
  * </pre>
  *
  * Options: {@code --domains N} (1000), {@code --skills N} per domain (10), {@code --growth 10,100,1000}
  * (domain counts of the growth rows), {@code --warm N} (20 runs), {@code --cold N} (3 processes).
+ * {@code --launcher SCRIPT} (the {@code pddls} launcher: cold plan queries as a user runs them).
  * {@code --cold-select DIR PROBLEM} and {@code --cold-plan DIR PROBLEM} are the fresh processes it starts.
  */
 public final class RepositoryBenchmark {
@@ -54,6 +55,7 @@ public final class RepositoryBenchmark {
     for (String g : option(args, "--growth", "10,100," + domains).split(",")) {
       growth.add(Integer.parseInt(g.trim()));
     }
+    Path launcher = launcher(args);
     Path work = Files.createTempDirectory("pddls-repo-bench-");
     System.out.printf(Locale.ROOT, "repository benchmark: %d domains x %d skills, warm %d runs, cold %d processes, in %s%n",
         domains, skills, warm, cold, work);
@@ -122,6 +124,9 @@ public final class RepositoryBenchmark {
           fmt("cold %.2f s process, %.0f ms in it (%s); %d selected; on disk %.1f MB (files' length), %.1f MB"
               + " allocated (du)", coldRuns[0], coldRuns[1], coldRuns[2], (long) sel[2], size / 1e6,
               allocated(repoDir) / 1e6)));
+      if (launcher != null) {
+        rows.add(launcherRow("resolve", g * skills, launcher, repoDir, problemFile, cold, work));
+      }
     }
 
     // 3. the whole plan query: selection + resolve + plan.
@@ -141,6 +146,9 @@ public final class RepositoryBenchmark {
           fmt("warm p50 %.0f ms", percentile(times, 50)),
           fmt("cold %.2f s process, %.0f ms in it (%s); plan of %d steps", coldRuns[0], coldRuns[1], coldRuns[2],
               length)));
+    }
+    if (launcher != null) {
+      rows.add(launcherRow("plan", domains * skills, launcher, embedded, problemFile, cold, work));
     }
     print(rows);
   }
@@ -186,6 +194,59 @@ public final class RepositoryBenchmark {
       }
     }
     return new Object[] {percentile(wall, 50), percentile(inside, 50), stages};
+  }
+
+  /**
+   * The launcher given by {@code --launcher SCRIPT}, else {@code pddls-cli/TARGET/pddls} under {@code
+   * -Dpddls.root} ({@code -Dpddls.target}, the build's folder: {@code target}) when the jar beside it is
+   * there, else none (the launcher rows are left out).
+   */
+  private static Path launcher(String[] args) {
+    String given = option(args, "--launcher", null);
+    if (given != null) {
+      return Path.of(given);
+    }
+    Path script = Path.of(System.getProperty("pddls.root", "."), "pddls-cli",
+        System.getProperty("pddls.target", "target"), "pddls");
+    return Files.isRegularFile(script.resolveSibling("pddls-cli.jar")) ? script : null;
+  }
+
+  /**
+   * A plan query as a user runs it, cold: {@code pddls resolve --repo R --problem P --out DIR} (selection and
+   * resolution) or {@code pddls plan --repo R --problem P} through the launcher, with the class cache it makes
+   * on its first run (one untimed run first); the median wall time of the processes.
+   */
+  private static String[] launcherRow(String command, int skillCount, Path launcher, Path original, Path problem,
+      int runs, Path work) throws Exception {
+    Path repo = original.resolveSibling(original.getFileName() + "-launcher-" + command);
+    copyTree(original, repo);
+    List<String> argv = new ArrayList<>(List.of("sh", launcher.toString(), command, "--repo", repo.toString(),
+        "--problem", problem.toString(), "--quiet"));
+    if (command.equals("resolve")) {
+      argv.addAll(List.of("--out", work.resolve("launcher-out").toString()));
+    }
+    List<Double> wall = new ArrayList<>();
+    String selected = "";
+    for (int i = 0; i <= runs; i++) {
+      long t = System.nanoTime();
+      Process p = new ProcessBuilder(argv).redirectErrorStream(true).start();
+      String out = new String(p.getInputStream().readAllBytes());
+      p.waitFor(10, TimeUnit.MINUTES);
+      if (p.exitValue() != 0) {
+        throw new IllegalStateException("pddls " + command + " --repo failed (exit " + p.exitValue() + "):\n" + out);
+      }
+      if (i > 0) {
+        wall.add(seconds(t));
+      }
+    }
+    if (command.equals("resolve")) {
+      String json = Files.readString(work.resolve("launcher-out").resolve("resolution.jsonld"));
+      selected = "; " + (json.split("\"pddls:SelectedSkill\"", -1).length - 1) + " skills selected";
+    }
+    return row("`pddls " + command + " --repo`, cold through the launcher, " + skillCount + " skills",
+        fmt("%.2f s", percentile(wall, 50)),
+        fmt("median of %d fresh processes (%s), what a user runs%s", runs, System.getenv().getOrDefault(
+            "PDDLS_JAVA", "the launcher's Java"), selected));
   }
 
   /** The bytes the folder's files occupy on disk ({@code du -sk}): TDB2's files are sparse. */

@@ -25,6 +25,9 @@ import org.pddls.core.diag.Deadline;
  *     the property is enumerated even below {@code maxPairQuestions} (the whole ABox is asked for anyway)
  * @param deadline the run's overall deadline: each task gets {@code timeout} or what is left, the smaller
  *     ({@link #taskTimeout()}); {@link Deadline#NONE} by default
+ * @param structural answer by the structural closure, without the OWL API and HermiT, when the knowledge lies
+ *     in the fragment where that closure is what HermiT entails (see {@link OwlReasoner}); false always runs
+ *     HermiT. True by default
  */
 public record ReasonerSettings(
     Duration timeout,
@@ -36,7 +39,8 @@ public record ReasonerSettings(
     boolean propertyAssertions,
     long maxPairQuestions,
     double enumerationShare,
-    Deadline deadline) {
+    Deadline deadline,
+    boolean structural) {
 
   public static final ReasonerSettings DEFAULT = builder().build();
 
@@ -71,7 +75,7 @@ public record ReasonerSettings(
     return new Builder().timeout(timeout).explanationTimeout(explanationTimeout).checkProfile(checkProfile)
         .maxProfileWarnings(maxProfileWarnings).classHierarchy(classHierarchy).propertyHierarchy(propertyHierarchy)
         .propertyAssertions(propertyAssertions).maxPairQuestions(maxPairQuestions).enumerationShare(enumerationShare)
-        .deadline(deadline);
+        .deadline(deadline).structural(structural);
   }
 
   /** Builds {@link ReasonerSettings}; not thread-safe. */
@@ -86,6 +90,7 @@ public record ReasonerSettings(
     private long maxPairQuestions = 10_000;
     private double enumerationShare = 0.9;
     private Deadline deadline = Deadline.NONE;
+    private boolean structural = true;
 
     private Builder() {}
 
@@ -140,10 +145,16 @@ public record ReasonerSettings(
       return this;
     }
 
+    /** False forces HermiT even for knowledge the structural closure answers exactly. */
+    public Builder structural(boolean value) {
+      this.structural = value;
+      return this;
+    }
+
     public ReasonerSettings build() {
       return new ReasonerSettings(
           timeout, explanationTimeout, checkProfile, maxProfileWarnings, classHierarchy,
-          propertyHierarchy, propertyAssertions, maxPairQuestions, enumerationShare, deadline);
+          propertyHierarchy, propertyAssertions, maxPairQuestions, enumerationShare, deadline, structural);
     }
   }
 }

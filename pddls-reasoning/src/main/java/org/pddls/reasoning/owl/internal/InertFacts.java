@@ -7,7 +7,6 @@ import java.util.Map;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.Triple;
@@ -17,8 +16,6 @@ import org.apache.jena.vocabulary.RDF;
 import org.apache.jena.vocabulary.RDFS;
 import org.apache.jena.vocabulary.XSD;
 import org.pddls.reasoning.kb.internal.Graphs;
-import org.semanticweb.owlapi.model.OWLAxiom;
-import org.semanticweb.owlapi.model.OWLEntity;
 
 /**
  * Drops, before the OWL bridge, the extra facts that cannot change what HermiT infers: {@code a p b} between
@@ -32,7 +29,7 @@ import org.semanticweb.owlapi.model.OWLEntity;
  *
  * <p>Not for entailment questions: there the fact asked about may be one of the extra facts.
  */
-final class InertFacts {
+public final class InertFacts {
 
   /** Types that only declare (a characteristic such as {@code owl:TransitiveProperty} is a logical axiom). */
   private static final Set<Node> DECLARATIONS = Set.of(OWL2.ObjectProperty.asNode(), OWL2.DatatypeProperty.asNode(),
@@ -45,18 +42,20 @@ final class InertFacts {
   /** IRIs of the base's named individuals (those facts between them need not declare anything new). */
   private final Set<String> individuals;
 
-  InertFacts(Set<OWLAxiom> baseAxioms) {
-    this.mentioned = baseAxioms.stream().filter(OWLAxiom::isLogicalAxiom)
-        .flatMap(OWLAxiom::signature).map(e -> e.getIRI().toString()).collect(Collectors.toSet());
-    this.individuals = baseAxioms.stream().flatMap(OWLAxiom::individualsInSignature)
-        .map(OWLEntity::getIRI).map(Object::toString).collect(Collectors.toSet());
+  /**
+   * @param mentioned the IRIs of the entities some logical axiom of the knowledge base mentions
+   * @param individuals the IRIs of the knowledge base's named individuals
+   */
+  public InertFacts(Set<String> mentioned, Set<String> individuals) {
+    this.mentioned = Set.copyOf(mentioned);
+    this.individuals = Set.copyOf(individuals);
   }
 
   /**
    * The triples of {@code data} that {@code asserted} (the knowledge base) lacks, without the inert ones: what
    * HermiT needs to see of {@code data}.
    */
-  Graph extraOf(Graph data, Graph asserted) {
+  public Graph extraOf(Graph data, Graph asserted) {
     Graph out = Graphs.newGraph();
     List<Triple> candidates = new ArrayList<>();
     // The nodes the other triples use: a predicate one of them mentions is not inert, and an individual
@@ -99,7 +98,7 @@ final class InertFacts {
    * known individuals. Asks the graphs' indexes per property and per node, never scans {@code data} (at the scaled
    * pegs and holes, N = 1000, 177,665 facts in a graph of 187,693 triples).
    */
-  boolean allInert(Graph data, Collection<Triple> facts, Graph asserted) {
+  public boolean allInert(Graph data, Collection<Triple> facts, Graph asserted) {
     Map<Node, Boolean> properties = new HashMap<>();
     Map<Node, Boolean> knownNodes = new HashMap<>();
     for (Triple t : facts) {

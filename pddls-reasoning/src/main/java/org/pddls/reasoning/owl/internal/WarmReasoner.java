@@ -65,7 +65,11 @@ public final class WarmReasoner implements OwlInferences {
     this.manager = manager;
     this.ontology = ontology;
     this.baseAxioms = ontology.axioms().collect(Collectors.toUnmodifiableSet());
-    this.inert = new InertFacts(baseAxioms);
+    this.inert = new InertFacts(
+        baseAxioms.stream().filter(OWLAxiom::isLogicalAxiom).flatMap(OWLAxiom::signature)
+            .map(e -> e.getIRI().toString()).collect(Collectors.toSet()),
+        baseAxioms.stream().flatMap(OWLAxiom::individualsInSignature)
+            .map(e -> e.getIRI().toString()).collect(Collectors.toSet()));
     this.abox = new AboxAxioms(ontology, manager.getOWLDataFactory());
     this.reasoner = reasoner;
     this.timings = Collections.unmodifiableMap(timings);

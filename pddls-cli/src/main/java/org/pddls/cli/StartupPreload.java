@@ -3,14 +3,16 @@ package org.pddls.cli;
 import java.util.Set;
 import java.util.concurrent.CountDownLatch;
 import org.apache.jena.sys.JenaSystem;
-import org.semanticweb.owlapi.apibinding.OWLManager;
 
 /**
- * For the commands that read knowledge, initializes Jena, then the OWL API and HermiT, on a daemon thread
- * while the main thread sets up picocli and parses the options: on a cold start that initialization is a large
- * part of the run, and the second core is otherwise mostly idle then. Only classes are prepared, nothing of the
- * command's own, and class initialization is thread-safe (a thread that needs a class another is initializing
- * waits for it).
+ * For the commands that read knowledge, initializes Jena on a daemon thread while the main thread sets up
+ * picocli and parses the options: on a cold start that initialization is a large part of the run, and the
+ * second core is otherwise mostly idle then. Only classes are prepared, nothing of the command's own, and class
+ * initialization is thread-safe (a thread that needs a class another is initializing waits for it).
+ *
+ * <p>The OWL API and HermiT are not preloaded: knowledge in the structural fragment (IBM's demo2 and the
+ * like) is answered without them, and starting them anyway took CPU time the main thread needed on a 2-core
+ * machine; knowledge that needs HermiT loads them where it is prepared.
  *
  * <p>Jena needs more: {@code JenaSystem.init()} marks itself done when it starts, so a thread calling it while
  * another is still in it would go on with Jena half set up. Hence {@link #awaitJena()}, which every command
@@ -64,13 +66,6 @@ final class StartupPreload {
       // The command meets the same problem where it can report it.
     } finally {
       jena.countDown();
-    }
-    try {
-      OWLManager.createOWLOntologyManager().createOntology();
-      Class.forName("org.semanticweb.HermiT.Reasoner", true, StartupPreload.class.getClassLoader());
-    } catch (RuntimeException | LinkageError | ClassNotFoundException
-        | org.semanticweb.owlapi.model.OWLOntologyCreationException e) {
-      // The command meets the same problem where it can report it.
     }
   }
 }

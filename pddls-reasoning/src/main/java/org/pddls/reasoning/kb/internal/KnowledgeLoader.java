@@ -34,7 +34,8 @@ public final class KnowledgeLoader {
 
   private final KnowledgeSettings settings;
   private final RdfReader rdf;
-  private final OwlApiReader owl;
+  /** Made on the first document in an OWL syntax: loading its class loads the OWL API's (RDF needs none). */
+  private OwlApiReader owl;
 
   private final Deadline deadline;
 
@@ -42,7 +43,13 @@ public final class KnowledgeLoader {
     this.settings = settings;
     this.deadline = deadline;
     this.rdf = new RdfReader(settings, deadline);
-    this.owl = new OwlApiReader(settings, deadline);
+  }
+
+  private OwlApiReader owl() {
+    if (owl == null) {
+      owl = new OwlApiReader(settings, deadline);
+    }
+    return owl;
   }
 
   public List<Loaded> load(List<DocumentInput> inputs, DiagnosticCollector collector) {
@@ -103,7 +110,7 @@ public final class KnowledgeLoader {
     KnowledgeFormat f = format;
     // The OWL API recurses on nested class expressions (parsing, indexing, writing RDF): a deep stack.
     Graph g = format.readByOwlApi()
-        ? DeepStack.call("reading " + format, in.name(), () -> owl.read(in, f, collector))
+        ? DeepStack.call("reading " + format, in.name(), () -> owl().read(in, f, collector))
         : rdf.read(in, format, collector);
     if (g == null) {
       return Optional.empty();

@@ -1,5 +1,5 @@
 /**
- * OWL 2 reasoning with HermiT 1.4.5.519 through the OWL API 5.5.1.
+ * OWL 2 reasoning with HermiT 1.4.5.519 through the OWL API 5.5.1, and without them where the knowledge allows.
  *
  * <pre>{@code
  * OwlInferences owl = OwlReasoner.create(ReasonerSettings.DEFAULT).prepare(kb, handler);
@@ -7,6 +7,20 @@
  * Graph forProblem = owl.infer(problemFacts, List.of(bookIri, boxIri));  // plus a problem's facts
  * Function<Graph, Graph> step = owl::materialize;                // for the OWL -> CP -> OWL pipeline
  * }</pre>
+ *
+ * <p><b>Two paths.</b> Knowledge in the structural fragment — declarations, class assertions, {@code
+ * rdfs:subClassOf} between named classes (cycles allowed, {@code owl:Thing} as a superclass), object and data
+ * property assertions of declared properties, annotations (any undeclared predicate, which the OWL API's lax
+ * mapping reads as an annotation property, so IBM's demo2 with its section shapes, sizes, rules and SHACL
+ * shape), RDF lists of blank nodes, literals of {@code xsd:string}, language-tagged strings, {@code
+ * xsd:integer}, {@code xsd:decimal}, {@code xsd:double} and {@code xsd:boolean} in their lexical spaces — is
+ * answered by a closure over its triples that equals what HermiT entails (types: the reflexive-transitive
+ * closure of the subclass edges; nothing else), without loading the OWL API or HermiT. Anything else
+ * (restrictions, disjointness, property axioms, {@code owl:sameAs}, other datatypes, ill-typed literals, a
+ * class that is also a property) goes to HermiT, and so does a call whose extra facts leave the fragment
+ * (HermiT is then prepared on that call). {@link org.pddls.reasoning.owl.ReasonerSettings#structural()} false
+ * always runs HermiT; {@link org.pddls.reasoning.owl.OwlInferences#timings()} has the key {@code structural}
+ * on the structural path, HermiT's steps otherwise, and the debug log says which path ran and why.
  *
  * <p>The knowledge base is bridged to the OWL API once (its triples as N-Triples through the OWL API's RDF
  * mapping), HermiT classifies and realizes it once, and the reasoner stays warm: {@link

@@ -73,6 +73,33 @@ class GeneratedEquivalenceTest {
     assertFalse(c.structural(), "outside the fragment: " + extraTtl);
   }
 
+  /** HermiT refuses the malformed value (its own exception, not an inconsistency); the default path does too. */
+  @org.junit.jupiter.api.Test
+  void anIllTypedDataValueFailsInHermitOnBothPaths() {
+    KnowledgeBase kb = kb(PREFIXES + "ex:val a owl:DatatypeProperty . ex:a ex:val \"abc\"^^xsd:integer .");
+    for (org.pddls.reasoning.owl.ReasonerSettings s : java.util.List.of(
+        org.pddls.reasoning.owl.ReasonerSettings.DEFAULT, BothPaths.HERMIT)) {
+      RuntimeException e = org.junit.jupiter.api.Assertions.assertThrows(RuntimeException.class,
+          () -> org.pddls.reasoning.owl.OwlReasoner.create(s).prepare(kb));
+      assertTrue(e.getClass().getName().startsWith("org.semanticweb.HermiT.")
+          || e instanceof org.pddls.reasoning.owl.InconsistentKnowledgeException, e::toString);
+    }
+  }
+
+  @org.junit.jupiter.api.Test
+  void extraFactsOutsideTheFragmentPrepareHermitOnThatCall() {
+    org.pddls.reasoning.owl.OwlInferences owl = org.pddls.reasoning.owl.OwlReasoner.create().prepare(kb(PREFIXES));
+    assertFalse(owl.timings().containsKey("load"), "HermiT not prepared yet: " + owl.timings());
+    Graph extra = Graphs.newGraph();
+    extra.add(org.apache.jena.graph.Triple.create(org.apache.jena.graph.NodeFactory.createURI("http://e.org/a"),
+        org.apache.jena.vocabulary.OWL2.sameAs.asNode(), org.apache.jena.graph.NodeFactory.createURI("http://e.org/b")));
+    Graph inferred = owl.infer(extra, java.util.List.of("http://e.org/a", "http://e.org/b"));
+    assertTrue(inferred.contains(org.apache.jena.graph.NodeFactory.createURI("http://e.org/b"),
+        org.apache.jena.vocabulary.RDF.type.asNode(), org.apache.jena.graph.NodeFactory.createURI("http://e.org/A")),
+        "b is the same as a, an A: " + BothPaths.text(inferred));
+    assertTrue(owl.timings().containsKey("structural") && owl.timings().containsKey("load"), owl.timings()::toString);
+  }
+
   static Stream<String> extraOutside() {
     return Stream.of(
         "ex:a owl:sameAs ex:b .",

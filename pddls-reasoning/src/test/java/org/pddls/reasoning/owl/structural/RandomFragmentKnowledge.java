@@ -12,7 +12,7 @@ import java.util.Random;
 final class RandomFragmentKnowledge {
 
   private static final String[] LITERALS = {"\"abc\"", "\"chat\"@fr", "42", "-7", "3.5", "2.0", "true",
-      "\"1.5E3\"^^xsd:double", "\"0\"^^xsd:boolean", "\"+12\"^^xsd:integer"};
+      "\"1.5E3\"^^xsd:double", "\"0\"^^xsd:boolean", "\"+12\"^^xsd:integer", "\"uri:cril/shapes#\"^^xsd:anyURI"};
 
   private RandomFragmentKnowledge() {}
 
@@ -28,7 +28,8 @@ final class RandomFragmentKnowledge {
         @prefix ex: <http://e.org/> .
         """);
     if (r.nextBoolean()) {
-      t.append("<http://e.org/onto> a owl:Ontology ; rdfs:label \"random ").append(seed).append("\" .\n");
+      t.append("<http://e.org/onto> a owl:Ontology ; rdfs:label \"random ").append(seed).append("\" ;\n")
+          .append("  ex:declare [ ex:prefix \"s\" ; ex:namespace \"uri:cril/shapes#\"^^xsd:anyURI ] .\n");
     }
     for (int c = 0; c < classes; c++) {
       if (r.nextInt(3) == 0) {

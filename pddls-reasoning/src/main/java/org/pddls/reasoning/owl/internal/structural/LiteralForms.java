@@ -7,8 +7,8 @@ import org.apache.jena.vocabulary.RDF;
 import org.apache.jena.vocabulary.XSD;
 
 /**
- * The literals the structural fragment admits: strings, language-tagged strings and the common numeric and
- * boolean types, each in its lexical space by a pattern stricter than XML Schema's (no surrounding
+ * The literals the structural fragment admits: strings, language-tagged strings, the common numeric and
+ * boolean types and {@code xsd:anyURI}, each in its lexical space by a pattern stricter than XML Schema's (no surrounding
  * white space, no special values). An ill-typed data value makes the knowledge inconsistent for HermiT, and an
  * unknown datatype is an OWL 2 DL violation, so any other literal leaves the fragment and goes to HermiT.
  */
@@ -19,6 +19,8 @@ final class LiteralForms {
   private static final Pattern DECIMAL = Pattern.compile("[+-]?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)");
   private static final Pattern DOUBLE = Pattern.compile("[+-]?([0-9]+(\\.[0-9]*)?|\\.[0-9]+)([eE][+-]?[0-9]{1,2})?");
   private static final Pattern BOOLEAN = Pattern.compile("true|false|1|0");
+  /** An absolute IRI without spaces or the characters RFC 3987 excludes. */
+  private static final Pattern ANY_URI = Pattern.compile("[A-Za-z][A-Za-z0-9+.-]*:[^\\s<>\"{}|\\\\^`]*");
 
   private static final Map<String, Pattern> FORMS = Map.of(
       XSD.xstring.getURI(), ANY,
@@ -26,7 +28,8 @@ final class LiteralForms {
       XSD.integer.getURI(), INTEGER,
       XSD.decimal.getURI(), DECIMAL,
       XSD.xdouble.getURI(), DOUBLE,
-      XSD.xboolean.getURI(), BOOLEAN);
+      XSD.xboolean.getURI(), BOOLEAN,
+      XSD.anyURI.getURI(), ANY_URI);
 
   private LiteralForms() {}
 

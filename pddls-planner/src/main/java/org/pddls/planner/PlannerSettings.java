@@ -79,9 +79,11 @@ public final class PlannerSettings {
   }
 
   /**
-   * Whether the embedded planner keeps searching after its first plan until the timeout, as LAMA does:
-   * weighted A* restarted with the weights 5, 3, 2, 1, each pruning the states that cost at least the best
-   * plan so far; the best plan is the answer. False by default.
+   * Whether the embedded planner keeps searching after its first plan until the timeout, as LAMA 2011 does:
+   * lazy weighted A* with h_FF and landmark counts restarted with the weights 5, 3, 2, 1 (on a task with
+   * action costs after one more greedy search with cost-sensitive heuristics), each pruning the states that
+   * cost at least the best plan so far, and each plan found shortened by removing its redundant steps; the
+   * best plan is the answer. False by default.
    */
   public boolean anytime() {
     return anytime;

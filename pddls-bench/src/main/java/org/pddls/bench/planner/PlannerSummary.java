@@ -12,13 +12,14 @@ import org.pddls.bench.Samples;
  * @param medianTimeRatio median of ours/FD time over the problems both solved
  * @param geomeanTimeRatio geometric mean of the same ratios (less swayed by which problem is the middle one)
  * @param medianLengthRatio median of ours/FD plan length over the problems both solved with non-empty plans
+ * @param meanLengthRatio the arithmetic mean of the same ratios
  * @param unchecked problems with a plan VAL gave no verdict on (neither coverage nor invalid)
  * @param slowFdSolved the problems both solved where Fast Downward needed at least {@link #SLOW_FD_NANOS}
  * @param medianTimeRatioSlowFd median of ours/FD time over those
  */
 record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble coverageRatio,
     int bothSolved, OptionalDouble medianTimeRatio, OptionalDouble geomeanTimeRatio,
-    OptionalDouble medianLengthRatio, int oursInvalid, int fdInvalid, List<String> onlyOurs,
+    OptionalDouble medianLengthRatio, OptionalDouble meanLengthRatio, int oursInvalid, int fdInvalid, List<String> onlyOurs,
     List<String> onlyFd, List<String> unchecked, int slowFdSolved, OptionalDouble medianTimeRatioSlowFd) {
 
   /** Where Fast Downward needs a second or more, its start-up no longer dominates the time ratio. */
@@ -45,7 +46,7 @@ record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble
         .toArray();
     return new PlannerSummary(rows.size(), ours, fd,
         fd == 0 ? OptionalDouble.empty() : OptionalDouble.of((double) ours / fd), both.size(),
-        median(time), geomean(time), median(length),
+        median(time), geomean(time), median(length), mean(length),
         (int) rows.stream().filter(r -> r.ours().status() == Attempt.Status.INVALID).count(),
         (int) rows.stream().filter(r -> r.fd().status() == Attempt.Status.INVALID).count(),
         rows.stream().filter(r -> r.ours().solved() && !r.fd().solved()).map(PlannerRow::name).toList(),
@@ -70,6 +71,10 @@ record PlannerSummary(int problems, int oursSolved, int fdSolved, OptionalDouble
   /** Non-zero when any plan, ours or Fast Downward's, is invalid: the one target that fails the run. */
   int exitCode() {
     return invalidPlans() == 0 ? 0 : 1;
+  }
+
+  static OptionalDouble mean(double[] values) {
+    return values.length == 0 ? OptionalDouble.empty() : java.util.Arrays.stream(values).average();
   }
 
   static OptionalDouble median(double[] values) {

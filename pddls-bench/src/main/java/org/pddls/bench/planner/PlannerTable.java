@@ -46,7 +46,8 @@ final class PlannerTable {
         s.timeMet() ? "met" : "NOT MET");
     out.printf(Locale.ROOT, "  time ours/FD        median %s over the %d where FD needed >= %.0f s%n",
         ratio(s.medianTimeRatioSlowFd()), s.slowFdSolved(), PlannerSummary.SLOW_FD_NANOS / 1e9);
-    out.printf(Locale.ROOT, "  plan length ours/FD median %s%n", ratio(s.medianLengthRatio()));
+    out.printf(Locale.ROOT, "  plan length ours/FD median %s, mean %s%n", ratio(s.medianLengthRatio()),
+        ratio(s.meanLengthRatio()));
     out.printf(Locale.ROOT, "  invalid plans       ours %d, FD %d   target 0  %s%n", s.oursInvalid(),
         s.fdInvalid(), s.invalidPlans() == 0 ? "met" : "NOT MET");
     out.println("  only ours solved    " + names(s.onlyOurs()));

@@ -38,6 +38,7 @@ class PlannerSummaryTest {
     assertEquals(1.0, s.medianTimeRatio().getAsDouble(), 1e-12);
     assertEquals(1.0, s.geomeanTimeRatio().getAsDouble(), 1e-12); // (1 * 4 * 0.25)^(1/3)
     assertEquals(1.0, s.medianLengthRatio().getAsDouble(), 1e-12);
+    assertEquals(1.0, s.meanLengthRatio().getAsDouble(), 1e-12); // (1 + 1.5 + 0.5) / 3
     assertEquals(List.of("e"), s.onlyOurs());
     assertEquals(List.of("d"), s.onlyFd());
     assertTrue(s.coverageMet());

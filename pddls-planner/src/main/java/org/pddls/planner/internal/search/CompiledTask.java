@@ -166,6 +166,12 @@ final class CompiledTask {
     return c == c ? c : dynamicCost[action].evaluate(values);
   }
 
+  /** Whether the action's precondition holds in the state. */
+  boolean applicable(int a, long[] state, double[] values) {
+    return allHold(state, prePositive[a]) && noneHolds(state, preNegative[a])
+        && (preNumeric[a].length == 0 || allHold(values, preNumeric[a]));
+  }
+
   boolean isGoal(long[] state, double[] values) {
     return allHold(state, goalPositive) && noneHolds(state, goalNegative) && allHold(values, goalNumeric);
   }

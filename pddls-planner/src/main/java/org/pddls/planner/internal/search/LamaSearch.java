@@ -9,6 +9,11 @@ package org.pddls.planner.internal.search;
  * two values and evaluated when taken out. Each time either heuristic reaches a new minimum the two
  * preferred lists get {@value #BOOST} turns ahead (boosting).
  *
+ * <p>With a finite weight w it is LAMA 2011's {@code lazy_wastar} of the anytime iterations instead: an
+ * entry is keyed by g + w·h, g the successor's path cost and h the parent's value, and a state reached
+ * again more cheaply is taken again (reopened). Either kind prunes the successors whose g reaches the
+ * bound, the cost of the best plan known.
+ *
  * <p>The steps and their invariants are {@link LazyGreedySearch}'s, with two values per state; in
  * addition {@code reachedLandmarks[id]} holds the landmarks reached on the path to every evaluated
  * state {@code id}, which the landmark count of its successors starts from.
@@ -26,6 +31,10 @@ final class LamaSearch {
   private final LandmarkCountHeuristic landmarks;
   private final CompiledTask task;
   private final StateRegistry registry;
+  /** The weight of h in the keys; infinite for greedy search (keys h). */
+  private final double weight;
+  /** Successors whose path cost reaches it are not queued. */
+  private final double bound;
   private final BucketOpenList[] lists = {
       new BucketOpenList(), new BucketOpenList(), new BucketOpenList(), new BucketOpenList()};
   private final int[] priority = new int[4];
@@ -40,6 +49,12 @@ final class LamaSearch {
   private SearchResult result;
 
   LamaSearch(SearchSpace space, FfHeuristic ff, LandmarkCountHeuristic landmarks) {
+    this(space, ff, landmarks, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY);
+  }
+
+  LamaSearch(SearchSpace space, FfHeuristic ff, LandmarkCountHeuristic landmarks, double weight, double bound) {
+    this.weight = weight;
+    this.bound = bound;
     this.space = space;
     this.ff = ff;
     this.landmarks = landmarks;
@@ -60,7 +75,7 @@ final class LamaSearch {
   }
 
   private boolean start() {
-    states = new LazySuccessors(space);
+    states = new LazySuccessors(space, weight != Double.POSITIVE_INFINITY);
     current = states.initial();
     if (task.isGoal(states.state, states.values)) {
       result = space.found(current);
@@ -83,16 +98,24 @@ final class LamaSearch {
     space.expanded++;
     space.generator.applicable(states.state, states.values, applicable);
     long parentBits = (long) current << 32;
+    boolean greedy = weight == Double.POSITIVE_INFINITY;
+    double g = registry.g(current);
     for (int i = 0; i < applicable.size(); i++) {
       int a = applicable.get(i);
-      long entry = parentBits | a;
-      lists[FF_ALL].push(currentFf, entry);
-      lists[LM_ALL].push(currentLm, entry);
-      if (ff.isPreferred(a) || landmarks.isPreferred(a)) {
-        lists[FF_PREFERRED].push(currentFf, entry);
-        lists[LM_PREFERRED].push(currentLm, entry);
-      }
       space.generated++;
+      double successorG = g + task.cost(a, states.values);
+      if (successorG >= bound) {
+        continue;
+      }
+      long entry = parentBits | a;
+      double ffKey = greedy ? currentFf : successorG + weight * currentFf;
+      double lmKey = greedy ? currentLm : successorG + weight * currentLm;
+      lists[FF_ALL].push(ffKey, entry);
+      lists[LM_ALL].push(lmKey, entry);
+      if (ff.isPreferred(a) || landmarks.isPreferred(a)) {
+        lists[FF_PREFERRED].push(ffKey, entry);
+        lists[LM_PREFERRED].push(lmKey, entry);
+      }
     }
   }
 

@@ -10,6 +10,10 @@ package org.pddls.planner.internal.search;
  * lama-first counts actions. Its preferred operators are the
  * actions whose relaxed operator is applicable in the state and adds a landmark still to be achieved
  * (not reached, or required again).
+ *
+ * <p>Under a cost type other than {@code ONE} a landmark counts the cost of its cheapest achiever (LAMA
+ * 2011's cost-sensitive landmark count, {@code adapt_costs(plusone)} in its anytime iterations), so that
+ * the count is in the same unit as the path cost it is weighed against.
  */
 final class LandmarkCountHeuristic {
 
@@ -25,8 +29,14 @@ final class LandmarkCountHeuristic {
   private final int[][] operatorsOf;
   private final int[][] landmarksAddedBy;
   private final boolean[] holds;
+  /** Per landmark, what it counts: 1, or its cheapest achiever's cost under the cost type. */
+  private final double[] weight;
 
   LandmarkCountHeuristic(RelaxedTask relaxed, LandmarkGraph graph) {
+    this(relaxed, graph, CostType.ONE);
+  }
+
+  LandmarkCountHeuristic(RelaxedTask relaxed, LandmarkGraph graph, CostType costType) {
     this.relaxed = relaxed;
     this.graph = graph;
     this.words = Math.max(1, (graph.size() + 63) >>> 6);
@@ -36,6 +46,28 @@ final class LandmarkCountHeuristic {
     operatorsOf = rows(relaxed.task.actionCount, relaxed.operatorCount,
         o -> relaxed.action[o] == RelaxedTask.AXIOM ? new int[0] : new int[] {relaxed.action[o]});
     landmarksAddedBy = rows(relaxed.operatorCount, graph.size(), i -> graph.achievers[i]);
+    weight = new double[graph.size()];
+    for (int i = 0; i < weight.length; i++) {
+      weight[i] = cheapestAchiever(graph.achievers[i], costType);
+    }
+  }
+
+  /**
+   * The least cost of the relaxed operators under the cost type; an axiom, an action whose cost depends on
+   * the state, and a landmark without achievers count as a free action would.
+   */
+  private double cheapestAchiever(int[] achievers, CostType costType) {
+    double free = costType.of(0.0);
+    if (costType == CostType.ONE || achievers.length == 0) {
+      return free;
+    }
+    double least = Double.POSITIVE_INFINITY;
+    for (int o : achievers) {
+      int a = relaxed.action[o];
+      double c = a == RelaxedTask.AXIOM ? Double.NaN : relaxed.task.constantCost[a];
+      least = Math.min(least, c == c ? costType.of(c) : free);
+    }
+    return least;
   }
 
   /** Row k of the result lists the j in [0, n) whose {@code keys.apply(j)} contain k. */
@@ -83,7 +115,7 @@ final class LandmarkCountHeuristic {
       }
     }
     reached = now;
-    int h = 0;
+    double h = 0;
     for (int i = 0; i < n; i++) {
       boolean future;
       if (!isSet(now, i)) {
@@ -94,7 +126,7 @@ final class LandmarkCountHeuristic {
         future = graph.goal[i] || neededBeforeUnreached(now, i);
       }
       if (future) {
-        h++;
+        h += weight[i];
         this.future[i >>> 6] |= 1L << i;
       }
     }

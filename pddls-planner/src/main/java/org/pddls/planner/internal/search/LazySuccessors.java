@@ -13,18 +13,26 @@ final class LazySuccessors {
   private final SearchSpace space;
   private final CompiledTask task;
   private final StateRegistry registry;
+  /** Whether a state reached again on a cheaper path is taken again (weighted A*'s reopening). */
+  private final boolean reopen;
   /** The current state; after {@link #successor} the successor's. */
   long[] state;
   double[] values;
   private long[] next;
   private double[] nextValues;
+  private int initialId = -1;
   /** The parent of the state {@link #take} last returned. */
   private int lastParent;
   /** Why the search ended, once {@link #take} returned -1. */
   private SearchResult ended;
 
   LazySuccessors(SearchSpace space) {
+    this(space, false);
+  }
+
+  LazySuccessors(SearchSpace space, boolean reopen) {
     this.space = space;
+    this.reopen = reopen;
     this.task = space.task;
     this.registry = space.registry;
     state = space.newState();
@@ -37,7 +45,8 @@ final class LazySuccessors {
   int initial() {
     System.arraycopy(task.initialWords, 0, state, 0, state.length);
     System.arraycopy(task.initialValues, 0, values, 0, values.length);
-    return registry.insert(state, values);
+    initialId = registry.insert(state, values);
+    return initialId;
   }
 
   /** The parent state an entry names. */
@@ -48,7 +57,8 @@ final class LazySuccessors {
   /**
    * Applies the entry's action to its parent's state: the new state's id, now in {@link #state}, with its
    * parent and g recorded; -1 when the action does not apply there or the state was registered before
-   * ({@link #state} then holds the parent's).
+   * ({@link #state} then holds the parent's) — unless reopening, and this path to it is cheaper: then it
+   * gets the new parent and g, and its id is returned as a new state's.
    */
   int successor(long entry) {
     int parent = parent(entry);
@@ -58,10 +68,15 @@ final class LazySuccessors {
       return -1;
     }
     int id = registry.insert(next, nextValues);
+    double g = registry.g(parent) + task.cost(action, values);
     if (id < 0) {
-      return -1;
+      id = -id - 1;
+      // The initial state has no parent to replace; no path costs less than nothing.
+      if (!reopen || id == initialId || !(g < registry.g(id))) {
+        return -1;
+      }
     }
-    registry.setParent(id, parent, action, registry.g(parent) + task.cost(action, values));
+    registry.setParent(id, parent, action, g);
     long[] swap = state;
     state = next;
     next = swap;

@@ -1,6 +1,7 @@
 package org.pddls.planner.internal.search;
 
 import java.util.function.Consumer;
+import java.util.function.Supplier;
 import org.pddls.planner.PlannerSettings;
 import org.pddls.planner.PlanningResult.NoPlanReason;
 import org.pddls.planner.internal.Deadline;
@@ -12,12 +13,9 @@ import org.pddls.planner.internal.task.GroundTask;
  * landmark counts, {@code WEIGHTED_ASTAR} eager weighted A* with h_FF,
  * {@code ASTAR} eager A* with the admissible h_max (optimal cost). Every search is complete: when it
  * runs out of states it has proved that no plan exists. With {@link PlannerSettings#anytime()}, the
- * first plan is improved as LAMA does ({@link #ANYTIME_WEIGHTS}).
+ * first plan is improved as LAMA 2011 does ({@link AnytimeSearch}).
  */
 public final class Search {
-
-  /** The weights of the anytime restarts of weighted A*, as LAMA's; the last repeats while it improves. */
-  static final double[] ANYTIME_WEIGHTS = {5, 3, 2, 1};
 
   private Search() {}
 
@@ -39,51 +37,39 @@ public final class Search {
       Consumer<SearchResult.Found> better) {
     CompiledTask compiled = new CompiledTask(task);
     RelaxedTask relaxed = new RelaxedTask(compiled);
-    SearchResult first = once(compiled, relaxed, settings, deadline, settings.search(), Double.POSITIVE_INFINITY, 0);
+    LandmarkGraph[] graph = new LandmarkGraph[1];
+    Supplier<LandmarkGraph> landmarks = () -> {
+      if (graph[0] == null) {
+        graph[0] = LandmarkGraph.build(relaxed, compiled.initialWords, deadline);
+      }
+      return graph[0];
+    };
+    SearchResult first = once(compiled, relaxed, landmarks, settings, deadline, settings.search());
     if (!settings.anytime() || !(first instanceof SearchResult.Found found)) {
       return first;
     }
-    better.accept(found);
-    SearchResult.Found best = found;
-    long expanded = found.expanded();
-    long evaluated = found.evaluated();
-    long generated = found.generated();
-    for (int i = 0; i < ANYTIME_WEIGHTS.length && !deadline.passed(); i++) {
-      SearchResult next = once(compiled, relaxed, settings, deadline, null, best.cost(), ANYTIME_WEIGHTS[i]);
-      expanded += next.expanded();
-      evaluated += next.evaluated();
-      generated += next.generated();
-      if (!(next instanceof SearchResult.Found improved)) {
-        // A limit, or the proof that no plan costs less than the best: either way nothing better comes.
-        break;
-      }
-      best = improved;
-      better.accept(improved);
-      if (i == ANYTIME_WEIGHTS.length - 1) {
-        i--; // weight 1 again, under the new bound
-      }
-    }
-    return new SearchResult.Found(best.actions(), best.cost(), expanded, evaluated, generated);
+    return new AnytimeSearch(compiled, relaxed, landmarks, settings, deadline).improve(found, better);
   }
 
-  /** One search: {@code algorithm}, or (null) weighted A* with {@code weight} pruning g ≥ {@code bound}. */
-  private static SearchResult once(CompiledTask compiled, RelaxedTask relaxed, PlannerSettings settings,
-      Deadline deadline, org.pddls.planner.SearchAlgorithm algorithm, double bound, double weight) {
+  private static SearchResult once(CompiledTask compiled, RelaxedTask relaxed, Supplier<LandmarkGraph> landmarks,
+      PlannerSettings settings, Deadline deadline, org.pddls.planner.SearchAlgorithm algorithm) {
     SearchSpace space = new SearchSpace(compiled, deadline, settings.maxStates(), settings.maxMemory());
-    try {
-      if (algorithm == null) {
-        return new EagerSearch(space, new FfHeuristic(relaxed, CostType.NORMAL), weight, bound).run();
-      }
-      return switch (algorithm) {
+    return guarded(space, () -> switch (algorithm) {
         // Greedy search counts actions, not their costs, as lama-first does: cost-sensitive h_FF
         // (cost + 1) lost barman-1 (timeout after 60 s, solved in 2 s counting actions), the well-known
         // LAMA 2011 finding. Plans still report their real cost; weighted A* and A* use the costs.
         case GREEDY -> new LazyGreedySearch(space, new FfHeuristic(relaxed, CostType.ONE)).run();
-        case LAMA -> new LamaSearch(space, new FfHeuristic(relaxed, CostType.ONE), new LandmarkCountHeuristic(
-            relaxed, LandmarkGraph.build(relaxed, compiled.initialWords, deadline))).run();
+        case LAMA -> new LamaSearch(space, new FfHeuristic(relaxed, CostType.ONE),
+            new LandmarkCountHeuristic(relaxed, landmarks.get())).run();
         case WEIGHTED_ASTAR -> new EagerSearch(space, new FfHeuristic(relaxed, CostType.NORMAL), settings.weight()).run();
         case ASTAR -> new EagerSearch(space, new MaxHeuristic(relaxed, CostType.NORMAL), 1.0).run();
-      };
+      });
+  }
+
+  /** Runs the search over {@code space}; a JVM out of memory is its memory limit. */
+  static SearchResult guarded(SearchSpace space, Supplier<SearchResult> search) {
+    try {
+      return search.get();
     } catch (OutOfMemoryError e) {
       // The arenas grow by doubling; when the JVM cannot give the next block, the memory limit is
       // reached in fact even if maxStates is not. The arenas are garbage once we return.

@@ -76,8 +76,6 @@ final class SuccessorGenerator {
   }
 
   private boolean preconditionHolds(int a, long[] state, double[] values) {
-    return CompiledTask.allHold(state, task.prePositive[a])
-        && CompiledTask.noneHolds(state, task.preNegative[a])
-        && (task.preNumeric[a].length == 0 || CompiledTask.allHold(values, task.preNumeric[a]));
+    return task.applicable(a, state, values);
   }
 }

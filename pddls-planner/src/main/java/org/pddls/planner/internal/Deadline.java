@@ -44,6 +44,12 @@ public final class Deadline {
     return after(Duration.ofNanos(Long.MAX_VALUE));
   }
 
+  /** The earlier of this deadline and {@code slice} from now, with this one's cancellation: a stage's share. */
+  public Deadline within(Duration slice) {
+    Deadline share = after(slice, cancellation);
+    return share.at - at < 0 ? share : new Deadline(at, cancellation);
+  }
+
   /** Whether the deadline has passed or the call was cancelled, reading the clock now. */
   public boolean passed() {
     return System.nanoTime() - at > 0 || cancellation.getAsBoolean();

@@ -20,11 +20,20 @@ import org.pddls.planner.internal.Deadline;
  * <p>The iterations end at the deadline, at a memory limit, or when a weighted A* search runs out of
  * states under the bound: with reopening it is complete, so that proves no plan is cheaper than the best.
  * The greedy iteration does not reopen, so its running out proves nothing and the weighted ones follow.
+ *
+ * <p>Unlike LAMA, an iteration with a weight above 1 (and the greedy one) may use only the time left
+ * divided by {@link #SLICE} when it starts; when it finds nothing by then the next weight follows. A high weight
+ * under a tight bound can search for a long time where a lower one finds a cheaper plan at once: the
+ * shortened first plan of depots 3 (32 steps) keeps w=5 busy for the whole limit, while w=2 and w=1 find
+ * 31 and 29 in under a second.
  */
 final class AnytimeSearch {
 
   /** The weights of the weighted A* iterations, as LAMA's; the last repeats while it improves. */
   static final double[] WEIGHTS = {5, 3, 2, 1};
+
+  /** An iteration with a weight above 1 may use the time left divided by this. */
+  static final int SLICE = 4;
 
   private final CompiledTask task;
   private final PlannerSettings settings;
@@ -62,13 +71,18 @@ final class AnytimeSearch {
     boolean greedyDone = unitCost;
     while (!deadline.passed()) {
       double weight = greedyDone ? WEIGHTS[Math.min(weighted, WEIGHTS.length - 1)] : Double.POSITIVE_INFINITY;
-      SearchResult next = once(weight, best.cost());
+      boolean sliced = weight > 1;
+      Deadline until = sliced ? deadline.within(deadline.remaining().dividedBy(SLICE)) : deadline;
+      SearchResult next = once(weight, best.cost(), until);
       count(next);
       if (next instanceof SearchResult.Found improved) {
         best = shortened(improved);
         better.accept(best);
-      } else if (!(next instanceof SearchResult.Failed failed) || failed.reason() != NoPlanReason.UNSOLVABLE
-          || greedyDone) {
+      } else if (!(next instanceof SearchResult.Failed failed)) {
+        break;
+      } else if (failed.reason() == NoPlanReason.TIME_LIMIT && sliced && !deadline.passed()) {
+        // its share is spent: the next weight
+      } else if (failed.reason() != NoPlanReason.UNSOLVABLE || greedyDone) {
         break; // a limit, or weighted A* proved that nothing is cheaper than the best
       }
       if (greedyDone) {
@@ -79,8 +93,8 @@ final class AnytimeSearch {
     return new SearchResult.Found(best.actions(), best.cost(), expanded, evaluated, generated);
   }
 
-  private SearchResult once(double weight, double bound) {
-    SearchSpace space = new SearchSpace(task, deadline, settings.maxStates(), settings.maxMemory());
+  private SearchResult once(double weight, double bound, Deadline until) {
+    SearchSpace space = new SearchSpace(task, until, settings.maxStates(), settings.maxMemory());
     return Search.guarded(space, () -> new LamaSearch(space, ff, landmarks, weight, bound).run());
   }
 

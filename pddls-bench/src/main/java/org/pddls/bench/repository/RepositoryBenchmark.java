@@ -35,6 +35,7 @@ import org.pddls.repository.SkillSelection;
  *
  * Options: {@code --domains N} (1000), {@code --skills N} per domain (10), {@code --growth 10,100,1000}
  * (domain counts of the growth rows), {@code --warm N} (20 runs), {@code --cold N} (3 processes).
+ * {@code --add-only} runs the two add rows alone (quick iterations on the write path).
  * {@code --cold-select DIR PROBLEM} and {@code --cold-plan DIR PROBLEM} are the fresh processes it starts.
  */
 public final class RepositoryBenchmark {
@@ -50,6 +51,7 @@ public final class RepositoryBenchmark {
     int skills = intOption(args, "--skills", 10);
     int warm = intOption(args, "--warm", 20);
     int cold = intOption(args, "--cold", 3);
+    boolean addOnly = Arrays.asList(args).contains("--add-only");
     List<Integer> growth = new ArrayList<>();
     for (String g : option(args, "--growth", "10,100," + domains).split(",")) {
       growth.add(Integer.parseInt(g.trim()));
@@ -91,6 +93,10 @@ public final class RepositoryBenchmark {
       rows.add(row("repo add, Fuseki over loopback (same files)", fmt("%.1f s", s),
           fmt("%,.0f triples/s; %.1f s CPU of the process (client and server), %,.0f triples per CPU second",
               added.triples() / s, cpu, added.triples() / cpu)));
+      if (addOnly) {
+        print(rows);
+        return;
+      }
       try (SkillRepository repo = SkillRepository.connect(endpoint)) {
         Problem problem = parse(problemFile);
         double[] sel = warmSelect(repo, problem, warm);

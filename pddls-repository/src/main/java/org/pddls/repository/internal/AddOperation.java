@@ -35,14 +35,17 @@ import org.pddls.repository.KnowledgeEntry;
 /**
  * {@code repo add}: every file read and checked first (domains parsed, checked and their contexts resolved;
  * knowledge parsed, and the repository's knowledge with it proved consistent by HermiT); one bad file and
- * nothing is written. Then one update request: new domain versions, replaced ones (same name and publisher,
- * other content: version + 1), knowledge graphs; identical content is left as it is.
+ * nothing is written. All of it is one change ({@link ChangeWriter}): new domain versions, replaced ones (same
+ * name and publisher, other content: version + 1), knowledge graphs; identical content is left as it is.
  */
 public final class AddOperation {
 
   private record DomainInput(Path file, String text, Domain domain, LinkedNames names, String sha) {}
 
   private record KnowledgeInput(Path file, String sha, Graph graph) {}
+
+  /** What the duplicate check needs of a domain read, kept instead of the domain itself. */
+  private record DomainKey(Path file, String name, String publisher) {}
 
   private final Store store;
   private final ContextResolver contexts;
@@ -65,38 +68,56 @@ public final class AddOperation {
         errors.add(d);
       }
     };
-    List<DomainInput> domains = new ArrayList<>();
-    List<KnowledgeInput> knowledge = new ArrayList<>();
-    for (Path file : files) {
-      try {
-        byte[] bytes = Files.readAllBytes(file);
-        String text = Documents.utf8(bytes, file.toString());
-        if (Documents.isPddlDocument(file.getFileName().toString(), text)) {
-          DomainInput d = readDomain(file, text, Iris.sha256(bytes), collecting);
-          if (d != null) {
-            domains.add(d);
-          }
-        } else {
-          KnowledgeInput k = readKnowledge(file, Iris.sha256(bytes), collecting);
-          if (k != null) {
-            knowledge.add(k);
-          }
-        }
-      } catch (IOException e) {
-        collecting.report(error(file, "cannot-read", "cannot read the file: " + e.getMessage(), "check the path"));
-      } catch (InputException e) {
-        e.diagnostics().forEach(collecting::report);
-      }
-    }
-    checkDuplicates(domains, publisherOverride, collecting);
-    if (!errors.isEmpty()) {
-      throw new InputException(errors);
-    }
     List<KnowledgeEntry> knowledgeThere = CatalogQueries.knowledge(store);
-    if (!knowledge.isEmpty()) {
-      checkConsistent(knowledgeThere, knowledge, handler);
+    Written written = new Written(CatalogQueries.domains(store, false));
+    List<DomainKey> domains = new ArrayList<>();
+    List<KnowledgeInput> knowledge = new ArrayList<>();
+    Map<String, Path> seen = new HashMap<>();
+    // Each domain goes to the store as soon as it is read and checked, while the next one is read (TDB2: on the
+    // writer thread, in the one write transaction); the first error stops the writing, the reading goes on so
+    // that every bad file is reported, and the change is abandoned: nothing of it stays.
+    try (ChangeWriter change = store.beginChange()) {
+      for (Path file : files) {
+        try {
+          byte[] bytes = Files.readAllBytes(file);
+          String text = Documents.utf8(bytes, file.toString());
+          if (Documents.isPddlDocument(file.getFileName().toString(), text)) {
+            DomainInput d = readDomain(file, text, Iris.sha256(bytes), collecting);
+            if (d != null) {
+              String publisher = publisher(d, publisherOverride);
+              domains.add(new DomainKey(file, d.domain().name(), publisher));
+              boolean first = seen.putIfAbsent(key(d.domain().name(), publisher), file) == null;
+              if (first && errors.isEmpty()) {
+                written.domain(d, publisher, change);
+              }
+            }
+          } else {
+            KnowledgeInput k = readKnowledge(file, Iris.sha256(bytes), collecting);
+            if (k != null) {
+              knowledge.add(k);
+            }
+          }
+        } catch (IOException e) {
+          collecting.report(error(file, "cannot-read", "cannot read the file: " + e.getMessage(), "check the path"));
+        } catch (InputException e) {
+          e.diagnostics().forEach(collecting::report);
+        }
+      }
+      checkDuplicates(domains, collecting);
+      if (!errors.isEmpty()) {
+        throw new InputException(errors);
+      }
+      if (!knowledge.isEmpty()) {
+        checkConsistent(knowledgeThere, knowledge, handler);
+      }
+      written.knowledge(knowledgeThere, knowledge, publisherOverride, change);
+      change.commit();
     }
-    return write(CatalogQueries.domains(store, false), knowledgeThere, domains, knowledge, publisherOverride);
+    return written.result();
+  }
+
+  private static String key(String domainName, String publisher) {
+    return domainName.toLowerCase(Locale.ROOT) + " " + publisher;
   }
 
   private DomainInput readDomain(Path file, String text, String sha, ErrorHandler handler) {
@@ -124,14 +145,13 @@ public final class AddOperation {
     return new KnowledgeInput(file, sha, kb.graphOf(own));
   }
 
-  private void checkDuplicates(List<DomainInput> domains, String publisherOverride, ErrorHandler handler) {
+  private void checkDuplicates(List<DomainKey> domains, ErrorHandler handler) {
     Map<String, Path> seen = new HashMap<>();
-    for (DomainInput d : domains) {
-      String key = d.domain().name().toLowerCase(Locale.ROOT) + " " + publisher(d, publisherOverride);
-      Path before = seen.putIfAbsent(key, d.file());
+    for (DomainKey d : domains) {
+      Path before = seen.putIfAbsent(key(d.name(), d.publisher()), d.file());
       if (before != null) {
         handler.report(error(d.file(), "repo-duplicate-domain",
-            "domain " + d.domain().name() + " of the same publisher is also given as " + before,
+            "domain " + d.name() + " of the same publisher is also given as " + before,
             "give one version of a domain per add"));
       }
     }
@@ -151,22 +171,30 @@ public final class AddOperation {
     OwlReasoner.create(reasonerSettings).prepare(kb, handler);
   }
 
-  private AddResult write(List<DomainEntry> domainsThere, List<KnowledgeEntry> knowledgeThere,
-      List<DomainInput> domains, List<KnowledgeInput> knowledge,
-      String publisherOverride) {
-    Map<String, DomainEntry> existing = new LinkedHashMap<>();
-    domainsThere.forEach(d -> existing.put(d.name().toLowerCase(Locale.ROOT) + " " + d.publisher(), d));
-    ContentWrites writes = new ContentWrites();
-    List<DomainEntry> added = new ArrayList<>();
-    List<DomainEntry> replaced = new ArrayList<>();
-    List<String> unchanged = new ArrayList<>();
-    for (DomainInput d : domains) {
-      String publisher = publisher(d, publisherOverride);
-      DomainEntry before = existing.get(d.domain().name().toLowerCase(Locale.ROOT) + " " + publisher);
+  /**
+   * What the add writes, a piece per domain, and what it reports. A domain's piece deletes only the version it
+   * replaces, which no earlier piece of the same add can have written (that one would have the same name and
+   * publisher: a duplicate, refused), so writing piece by piece gives what deleting everything first would.
+   */
+  private static final class Written {
+    private final Map<String, DomainEntry> existing = new LinkedHashMap<>();
+    private final List<DomainEntry> added = new ArrayList<>();
+    private final List<DomainEntry> replaced = new ArrayList<>();
+    private final List<String> unchanged = new ArrayList<>();
+    private final List<KnowledgeEntry> knowledgeWritten = new ArrayList<>();
+    private long triples;
+
+    Written(List<DomainEntry> domainsThere) {
+      domainsThere.forEach(d -> existing.put(key(d.name(), d.publisher()), d));
+    }
+
+    void domain(DomainInput d, String publisher, ChangeWriter change) {
+      DomainEntry before = existing.get(key(d.domain().name(), publisher));
       if (before != null && before.sha256().equals(d.sha())) {
         unchanged.add(d.file().toString());
-        continue;
+        return;
       }
+      ContentWrites writes = new ContentWrites();
       int version = 1;
       if (before != null) {
         writes.dropDomain(RepoVocabulary.uri(before.graph()));
@@ -175,34 +203,45 @@ public final class AddOperation {
       DomainEntry entry = DomainContent.write(writes, d.domain(), d.names(), d.text(), d.sha(),
           d.file().getFileName().toString(), publisher, version);
       (before == null ? added : replaced).add(entry);
+      triples += writes.triples();
+      change.write(writes);
     }
-    List<KnowledgeEntry> knowledgeWritten = new ArrayList<>();
-    Map<String, KnowledgeEntry> existingKnowledge = new HashMap<>();
-    knowledgeThere.forEach(k -> existingKnowledge.put(k.fileName() + " " + k.publisher(), k));
-    for (KnowledgeInput k : knowledge) {
-      String publisher = publisherOverride != null ? publisherOverride : RepoVocabulary.UNKNOWN_PUBLISHER;
-      String fileName = k.file().getFileName().toString();
-      KnowledgeEntry before = existingKnowledge.get(fileName + " " + publisher);
-      if (before != null && before.sha256().equals(k.sha())) {
-        unchanged.add(k.file().toString());
-        continue;
+
+    /** The knowledge files as one piece: every replaced graph deleted before any is inserted. */
+    void knowledge(List<KnowledgeEntry> knowledgeThere, List<KnowledgeInput> knowledge, String publisherOverride,
+        ChangeWriter change) {
+      ContentWrites writes = new ContentWrites();
+      Map<String, KnowledgeEntry> existingKnowledge = new HashMap<>();
+      knowledgeThere.forEach(k -> existingKnowledge.put(k.fileName() + " " + k.publisher(), k));
+      for (KnowledgeInput k : knowledge) {
+        String publisher = publisherOverride != null ? publisherOverride : RepoVocabulary.UNKNOWN_PUBLISHER;
+        String fileName = k.file().getFileName().toString();
+        KnowledgeEntry before = existingKnowledge.get(fileName + " " + publisher);
+        if (before != null && before.sha256().equals(k.sha())) {
+          unchanged.add(k.file().toString());
+          continue;
+        }
+        if (before != null) {
+          writes.dropKnowledge(RepoVocabulary.uri(before.graph()));
+        }
+        Node g = RepoVocabulary.knowledgeGraph(k.sha());
+        writes.insertGraph(g, k.graph());
+        writes.catalog(g, ContentWrites.type(), RepoVocabulary.KNOWLEDGE_GRAPH);
+        writes.catalog(g, RepoVocabulary.FILE_NAME, ContentWrites.literal(fileName));
+        writes.catalog(g, RepoVocabulary.PUBLISHER, RepoVocabulary.uri(publisher));
+        writes.catalog(g, RepoVocabulary.SHA256, ContentWrites.literal(k.sha()));
+        writes.catalog(g, RepoVocabulary.TRIPLE_COUNT, ContentWrites.integer(k.graph().size()));
+        knowledgeWritten.add(new KnowledgeEntry(g.getURI(), fileName, publisher, k.sha(), k.graph().size()));
       }
-      if (before != null) {
-        writes.dropKnowledge(RepoVocabulary.uri(before.graph()));
+      if (!writes.isEmpty()) {
+        triples += writes.triples();
+        change.write(writes);
       }
-      Node g = RepoVocabulary.knowledgeGraph(k.sha());
-      writes.insertGraph(g, k.graph());
-      writes.catalog(g, ContentWrites.type(), RepoVocabulary.KNOWLEDGE_GRAPH);
-      writes.catalog(g, RepoVocabulary.FILE_NAME, ContentWrites.literal(fileName));
-      writes.catalog(g, RepoVocabulary.PUBLISHER, RepoVocabulary.uri(publisher));
-      writes.catalog(g, RepoVocabulary.SHA256, ContentWrites.literal(k.sha()));
-      writes.catalog(g, RepoVocabulary.TRIPLE_COUNT, ContentWrites.integer(k.graph().size()));
-      knowledgeWritten.add(new KnowledgeEntry(g.getURI(), fileName, publisher, k.sha(), k.graph().size()));
     }
-    if (!writes.isEmpty()) {
-      store.apply(writes);
+
+    AddResult result() {
+      return new AddResult(added, replaced, unchanged, knowledgeWritten, triples);
     }
-    return new AddResult(added, replaced, unchanged, knowledgeWritten, writes.triples());
   }
 
   private static String publisher(DomainInput d, String publisherOverride) {

@@ -65,6 +65,25 @@ public final class ContentWrites {
     return out;
   }
 
+  /** The deletions without the change stamp's: one piece of a change {@link ChangeWriter} writes. */
+  public UpdateRequest ownDeletes() {
+    UpdateRequest out = new UpdateRequest();
+    deletes.getOperations().forEach(out::add);
+    return out;
+  }
+
+  /** The insertions without a change stamp: one piece of a change {@link ChangeWriter} writes. */
+  public List<Quad> ownInserts() {
+    return List.copyOf(inserts);
+  }
+
+  /** Takes {@code piece}'s deletions and insertions into this change (its deletions run before all inserts). */
+  public void absorb(ContentWrites piece) {
+    piece.deletes.getOperations().forEach(deletes::add);
+    inserts.addAll(piece.inserts);
+    triples += piece.triples;
+  }
+
   /** The triples the change writes (the change stamp not counted). */
   public long triples() {
     return triples;

@@ -229,6 +229,15 @@ public final class Store implements AutoCloseable {
     }, true);
   }
 
+  /**
+   * One change written piece by piece, all or nothing: in TDB2 one write transaction on a writer thread that
+   * inserts while the caller prepares the next piece ({@link TdbPipelinedChange}); in a remote store the pieces
+   * sent as one SPARQL Update request on commit.
+   */
+  public ChangeWriter beginChange() {
+    return local != null ? new TdbPipelinedChange(location, local) : new OneRequestChange(this);
+  }
+
   /** A copy of a named graph (Graph Store Protocol GET on an endpoint). */
   public Graph graph(Node name) {
     try {

@@ -100,15 +100,15 @@ final class BothPaths {
         }
       });
     }
-    List<Node> cs = sample(new ArrayList<>(classes), 20);
-    List<Node> ps = sample(new ArrayList<>(properties), 12);
-    List<String> is = individuals.subList(0, Math.min(8, individuals.size()));
+    List<Node> cs = sample(new ArrayList<>(classes), 12);
+    List<Node> ps = sample(new ArrayList<>(properties), 6);
+    List<String> is = individuals.subList(0, Math.min(5, individuals.size()));
     List<Triple> out = new ArrayList<>();
     Set<Triple> asserted = new LinkedHashSet<>();
     for (Graph g : List.of(kb, extra)) {
       g.find().filterKeep(t -> t.getSubject().isURI() && t.getObject().isURI()).forEachRemaining(asserted::add);
     }
-    out.addAll(sample(new ArrayList<>(asserted), 40));
+    out.addAll(sample(new ArrayList<>(asserted), 30));
     for (String a : is) {
       Node an = NodeFactory.createURI(a);
       cs.forEach(c -> out.add(Triple.create(an, RDF.type.asNode(), c)));

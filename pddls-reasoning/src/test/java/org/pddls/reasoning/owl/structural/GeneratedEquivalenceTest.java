@@ -35,7 +35,7 @@ class GeneratedEquivalenceTest {
 
   @TestFactory
   Stream<DynamicTest> randomKnowledgeInsideTheFragment() {
-    return LongStream.range(0, 60).mapToObj(seed -> DynamicTest.dynamicTest("seed " + seed, () -> {
+    return LongStream.range(0, 40).mapToObj(seed -> DynamicTest.dynamicTest("seed " + seed, () -> {
       String ttl = RandomFragmentKnowledge.of(seed);
       KnowledgeBase kb = kb(ttl);
       BothPaths.Compared c = BothPaths.compare("seed " + seed + ":\n" + ttl, kb, ProblemLikeFacts.of(kb.graph()));

@@ -8,8 +8,8 @@ import org.apache.jena.vocabulary.XSD;
 
 /**
  * The literals the structural fragment admits: strings, language-tagged strings, the common numeric and
- * boolean types and {@code xsd:anyURI}, each in its lexical space by a pattern stricter than XML Schema's (no surrounding
- * white space, no special values). An ill-typed data value makes the knowledge inconsistent for HermiT, and an
+ * boolean types and {@code xsd:anyURI}, each in its lexical space by a pattern stricter than XML Schema's (no
+ * surrounding white space, no special values). An ill-typed data value makes the knowledge inconsistent for HermiT, and an
  * unknown datatype is an OWL 2 DL violation, so any other literal leaves the fragment and goes to HermiT.
  */
 final class LiteralForms {

@@ -10,9 +10,10 @@ import org.apache.jena.sys.JenaSystem;
  * second core is otherwise mostly idle then. Only classes are prepared, nothing of the command's own, and class
  * initialization is thread-safe (a thread that needs a class another is initializing waits for it).
  *
- * <p>The OWL API and HermiT are not preloaded: knowledge in the structural fragment (IBM's demo2 and the
- * like) is answered without them, and starting them anyway took CPU time the main thread needed on a 2-core
- * machine; knowledge that needs HermiT loads them where it is prepared.
+ * <p>The OWL API and HermiT are preloaded after Jena only when the {@code --kb} files look like they need
+ * them ({@link OwlNeedHint}): knowledge in the structural fragment (IBM's demo2 and the like) is answered
+ * without them, and starting them anyway took CPU time the main thread needed on a 2-core machine, while for
+ * knowledge that needs HermiT the preload overlaps their start with the command's own.
  *
  * <p>Jena needs more: {@code JenaSystem.init()} marks itself done when it starts, so a thread calling it while
  * another is still in it would go on with Jena half set up. Hence {@link #awaitJena()}, which every command
@@ -34,7 +35,7 @@ final class StartupPreload {
       return;
     }
     jena = new CountDownLatch(1);
-    Thread t = new Thread(StartupPreload::prepare, "pddls-preload");
+    Thread t = new Thread(() -> prepare(args), "pddls-preload");
     t.setDaemon(true);
     t.start();
   }
@@ -59,13 +60,16 @@ final class StartupPreload {
     }
   }
 
-  private static void prepare() {
+  private static void prepare(String[] args) {
     try {
       JenaSystem.init();
     } catch (RuntimeException | LinkageError e) {
       // The command meets the same problem where it can report it.
     } finally {
       jena.countDown();
+    }
+    if (OwlNeedHint.needsOwl(args)) {
+      OwlPreload.run();
     }
   }
 }

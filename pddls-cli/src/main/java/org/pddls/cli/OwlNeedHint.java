@@ -1,0 +1,76 @@
+package org.pddls.cli;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.regex.Pattern;
+
+/**
+ * Guesses from the command line whether the knowledge will need HermiT, so that {@link StartupPreload} starts
+ * the OWL API and HermiT only then: a {@code --kb} file in an OWL syntax, or whose first megabyte names an OWL
+ * construct outside the structural fragment (restrictions, property axioms, disjointness, equivalences,
+ * {@code owl:sameAs}). A hint only: the reasoner itself decides which path runs, a wrong guess costs a
+ * preload that was not needed or one that was missed, never an answer.
+ */
+final class OwlNeedHint {
+
+  private static final int PREFIX = 1 << 20;
+  private static final Pattern CONSTRUCTS = Pattern.compile("[:#](Restriction|onProperty|someValuesFrom|"
+      + "allValuesFrom|hasValue|hasSelf|\\w*[cC]ardinality|unionOf|intersectionOf|complementOf|oneOf|"
+      + "disjointWith|AllDisjoint\\w*|disjointUnionOf|propertyDisjointWith|equivalentClass|equivalentProperty|"
+      + "inverseOf|subPropertyOf|domain|range|propertyChainAxiom|hasKey|sameAs|differentFrom|AllDifferent|"
+      + "\\w+Property\\b(?<!ObjectProperty|DatatypeProperty|AnnotationProperty)|NegativePropertyAssertion|"
+      + "topObjectProperty|bottomObjectProperty|Nothing)\\b");
+
+  private OwlNeedHint() {}
+
+  /** Whether the {@code --kb} files of {@code args} look like they need HermiT (true when unsure). */
+  static boolean needsOwl(String[] args) {
+    List<Path> files = knowledgeFiles(args);
+    for (Path f : files) {
+      if (needsOwl(f)) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  static List<Path> knowledgeFiles(String[] args) {
+    List<Path> out = new ArrayList<>();
+    for (int i = 0; i < args.length; i++) {
+      String value = null;
+      if (args[i].equals("--kb") && i + 1 < args.length) {
+        value = args[++i];
+      } else if (args[i].startsWith("--kb=")) {
+        value = args[i].substring("--kb=".length());
+      }
+      if (value != null) {
+        for (String v : value.split(",")) {
+          if (!v.isBlank()) {
+            out.add(Path.of(v.strip()));
+          }
+        }
+      }
+    }
+    return out;
+  }
+
+  private static boolean needsOwl(Path file) {
+    String name = file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
+    if (!(name.endsWith(".ttl") || name.endsWith(".nt") || name.endsWith(".n3") || name.endsWith(".jsonld")
+        || name.endsWith(".json") || name.endsWith(".trig") || name.endsWith(".nq"))) {
+      return true;
+    }
+    try (InputStream in = Files.newInputStream(file)) {
+      String text = new String(in.readNBytes(PREFIX), StandardCharsets.UTF_8);
+      return CONSTRUCTS.matcher(text).find();
+    } catch (IOException | RuntimeException e) {
+      return true;
+    }
+  }
+}

@@ -28,10 +28,14 @@ public final class ModuleBoundaries {
         .because("other modules are used through their API packages; 'internal' packages may change freely");
   }
 
-  /** The production classes of the module under {@code org.pddls.<root>} (tests excluded). */
+  /**
+   * The production classes of the module under {@code org.pddls.<root>} (tests excluded: ArchUnit's own
+   * option knows Maven's {@code target/test-classes}, not a build folder moved by {@code -Dpddls.target}).
+   */
   public static JavaClasses productionClasses(String root) {
     return new ClassFileImporter()
         .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+        .withImportOption(location -> !location.contains("/test-classes/"))
         .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_JARS)
         .importPackages("org.pddls." + root);
   }

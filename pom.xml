@@ -46,6 +46,8 @@
     <owlexplanation.version>5.0.0</owlexplanation.version>
     <topbraid-shacl.version>1.4.4</topbraid-shacl.version>
     <archunit.version>1.5.1</archunit.version>
+    <!-- pddls-cli's build: picocli's Java 5 class files rewritten as Java 8 ones, which the AOT cache can hold. -->
+    <asm.version>9.7.1</asm.version>
     <json-schema-validator.version>3.0.9</json-schema-validator.version>
     <!-- pddls-maven-plugin: the Maven API it is built against (the oldest Maven it supports) and its tools. -->
     <maven-plugin-api.version>3.8.7</maven-plugin-api.version>
@@ -300,6 +302,11 @@
         <groupId>com.github.pellierd</groupId>
         <artifactId>pddl4j</artifactId>
         <version>${pddl4j.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.ow2.asm</groupId>
+        <artifactId>asm</artifactId>
+        <version>${asm.version}</version>
       </dependency>
       <dependency>
         <!-- Module boundaries: no module imports another module's internal packages (tests only). -->

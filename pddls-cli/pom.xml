@@ -12,6 +12,11 @@
   <name>PDDLS command line</name>
   <description>The pddls command (picocli); the only module that picks a logging backend.</description>
 
+  <properties>
+    <!-- Read by the class file upgrade's execution below; -Dmaven.test.skip=true (no test classes) skips it. -->
+    <maven.test.skip>false</maven.test.skip>
+  </properties>
+
   <dependencies>
     <dependency>
       <groupId>org.pddls</groupId>
@@ -64,6 +69,12 @@
       <groupId>org.pddls</groupId>
       <artifactId>pddls-core</artifactId>
       <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- The build step that rewrites picocli's class files in the fat jar (ClassFileUpgrade, test sources). -->
+      <groupId>org.ow2.asm</groupId>
+      <artifactId>asm</artifactId>
       <scope>test</scope>
     </dependency>
     <dependency>
@@ -219,6 +230,27 @@
                   </excludes>
                 </filter>
               </filters>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <!-- After the shade (same phase, declared after it): picocli's class files are Java 5 ones, which
+             JDK 25's AOT cache cannot hold, so every command loaded and verified them from the jar (about
+             0.05 s of a 0.35 s resolve). They are rewritten as Java 8 class files with stack map frames,
+             the same code. A build without test classes (-Dmaven.test.skip) leaves them as they are. -->
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>upgrade-class-files</id>
+            <phase>package</phase>
+            <goals><goal>exec</goal></goals>
+            <configuration>
+              <skip>${maven.test.skip}</skip>
+              <executable>java</executable>
+              <classpathScope>test</classpathScope>
+              <commandlineArgs>-cp %classpath org.pddls.cli.build.ClassFileUpgrade ${project.build.directory}/pddls-cli.jar picocli/</commandlineArgs>
             </configuration>
           </execution>
         </executions>

@@ -118,6 +118,20 @@ class AskCommandTest {
     assertTrue(!r.err().contains("\tat "), r::toString);
   }
 
+  /** A literal outside its datatype's lexical space is a contradiction in OWL: exit 2, not an internal error. */
+  @Test
+  void anIllTypedLiteralIsInconsistentKnowledge() throws IOException {
+    Path kb = write("ill-typed.ttl", ANIMALS + "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+        + "<urn:ex:age> a <http://www.w3.org/2002/07/owl#DatatypeProperty> .\n"
+        + "<urn:ex:tom> <urn:ex:age> \"three\"^^xsd:integer .\n");
+    Path domain = write("animals.pddls", ANIMALS_DOMAIN);
+    CliRun r = CliRun.run("ask", "--kb", kb.toString(), "--domain", domain.toString(), "(cat tom)");
+    assertEquals(2, r.exitCode(), r::toString);
+    assertTrue(r.err().contains("[ill-typed-literal]") && r.err().contains("\"three\""), r::toString);
+    assertTrue(r.err().contains(kb + ":9:"), () -> "the reader's warning says where\n" + r);
+    assertTrue(!r.err().contains("internal error") && !r.err().contains("\tat "), r::toString);
+  }
+
   @ParameterizedTest(name = "{0}")
   @CsvSource(
       delimiterString = "|",

@@ -22,6 +22,7 @@ import org.pddls.reasoning.owl.OwlInferences;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.semanticweb.HermiT.Configuration;
 import org.semanticweb.HermiT.Reasoner;
+import org.semanticweb.HermiT.datatypes.MalformedLiteralException;
 import org.semanticweb.owlapi.model.IRI;
 import org.semanticweb.owlapi.model.OWLAxiom;
 import org.semanticweb.owlapi.model.OWLNamedIndividual;
@@ -98,8 +99,13 @@ public final class WarmReasoner implements OwlInferences {
         holder[0].interrupt();
       }
     };
-    Reasoner reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings, interrupt,
-        () -> new Reasoner(c, ontology)));
+    Reasoner reasoner;
+    try {
+      reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings, interrupt,
+          () -> new Reasoner(c, ontology)));
+    } catch (MalformedLiteralException e) {
+      throw Watchdog.illTyped(e, ProfileCheck.label(kb));
+    }
     holder[0] = reasoner;
     boolean consistent = timed(timings, "consistency",
         () -> Watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent));

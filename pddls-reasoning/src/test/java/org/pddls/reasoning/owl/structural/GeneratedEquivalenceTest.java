@@ -73,16 +73,20 @@ class GeneratedEquivalenceTest {
     assertFalse(c.structural(), "outside the fragment: " + extraTtl);
   }
 
-  /** HermiT refuses the malformed value (its own exception, not an inconsistency); the default path does too. */
+  /**
+   * HermiT refuses the malformed value while loading; in OWL the literal denotes nothing, so on both paths
+   * the knowledge has no model: bad input with its own code, not an internal error.
+   */
   @org.junit.jupiter.api.Test
-  void anIllTypedDataValueFailsInHermitOnBothPaths() {
+  void anIllTypedDataValueIsInconsistentKnowledgeOnBothPaths() {
     KnowledgeBase kb = kb(PREFIXES + "ex:val a owl:DatatypeProperty . ex:a ex:val \"abc\"^^xsd:integer .");
     for (org.pddls.reasoning.owl.ReasonerSettings s : java.util.List.of(
         org.pddls.reasoning.owl.ReasonerSettings.DEFAULT, BothPaths.HERMIT)) {
-      RuntimeException e = org.junit.jupiter.api.Assertions.assertThrows(RuntimeException.class,
+      org.pddls.reasoning.owl.InconsistentKnowledgeException e = org.junit.jupiter.api.Assertions.assertThrows(
+          org.pddls.reasoning.owl.InconsistentKnowledgeException.class,
           () -> org.pddls.reasoning.owl.OwlReasoner.create(s).prepare(kb));
-      assertTrue(e.getClass().getName().startsWith("org.semanticweb.HermiT.")
-          || e instanceof org.pddls.reasoning.owl.InconsistentKnowledgeException, e::toString);
+      assertTrue(e.diagnostics().get(0).code().equals("ill-typed-literal")
+          && e.getMessage().contains("\"abc\""), e::getMessage);
     }
   }
 

@@ -159,8 +159,9 @@ public final class Resolver {
       Equivalences tbox = new Equivalences()
           .addAll(knowledge.graph())
           .addAll(owl.infer(GraphMemFactory.createGraphMem2Basic(), List.of(), List.of()));
-      LOG.debug("resolver: HermiT prepared in {} ms, hierarchies for the merge in {} ms",
-          (prepared - start) / 1_000_000, (System.nanoTime() - prepared) / 1_000_000);
+      LOG.debug("resolver: OWL reasoning prepared in {} ms ({}), hierarchies for the merge in {} ms",
+          (prepared - start) / 1_000_000, owl.timings().containsKey("structural") ? "structural closure" : "HermiT",
+          (System.nanoTime() - prepared) / 1_000_000);
       return new Resolver(new ResolutionRun.PreparedKnowledge(reasoner, tbox, settings, ContextResolver.create(settings.contexts())));
     }
   }

@@ -6,6 +6,7 @@ import java.util.Collections;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.Callable;
@@ -13,11 +14,14 @@ import java.util.stream.Collectors;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Triple;
 import org.apache.jena.sparql.graph.GraphReadOnly;
+import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.kb.internal.OfflineOwlApi;
 import org.pddls.reasoning.owl.Entailment;
+import org.pddls.reasoning.owl.InconsistentKnowledgeException;
 import org.pddls.reasoning.owl.OwlInferences;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.semanticweb.HermiT.Configuration;
@@ -104,7 +108,7 @@ public final class WarmReasoner implements OwlInferences {
       reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings, interrupt,
           () -> new Reasoner(c, ontology)));
     } catch (MalformedLiteralException e) {
-      throw Watchdog.illTyped(e, ProfileCheck.label(kb));
+      throw illTyped(e, ProfileCheck.label(kb));
     }
     holder[0] = reasoner;
     boolean consistent = timed(timings, "consistency",
@@ -293,6 +297,21 @@ public final class WarmReasoner implements OwlInferences {
     var df = manager.getOWLDataFactory();
     return iris.stream().map(i -> df.getOWLNamedIndividual(IRI.create(i)))
         .collect(Collectors.toCollection(LinkedHashSet::new));
+  }
+
+  /**
+   * HermiT refuses a literal outside its datatype's lexical space (e.g. {@code "abc"^^xsd:integer}) while
+   * loading (its exception passes through {@link Watchdog} as it is): in OWL such a literal denotes nothing,
+   * so the knowledge has no model. Bad input, not a failure of ours; the reader's warning before it names
+   * the file, line and column.
+   */
+  private static InconsistentKnowledgeException illTyped(MalformedLiteralException e, String where) {
+    String message = e.getMessage();
+    return new InconsistentKnowledgeException(List.of(Diagnostic.error(new SourceSpan(where, 0, 0, 0, 0),
+        "ill-typed-literal",
+        "the knowledge has no model: " + message + " (a literal outside its datatype's lexical space is a"
+            + " contradiction in OWL)",
+        "fix the literal's lexical form or its datatype (the warning above says where it is)")), List.of());
   }
 
   private static <T> T timed(Map<String, Duration> timings, String step, Callable<T> work) {

@@ -1,7 +1,6 @@
 package org.pddls.reasoning.owl.internal;
 
 import java.time.Duration;
-import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.FutureTask;
@@ -10,10 +9,8 @@ import java.util.concurrent.TimeoutException;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.internal.DeepStack;
-import org.pddls.reasoning.owl.InconsistentKnowledgeException;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
-import org.semanticweb.HermiT.datatypes.MalformedLiteralException;
 import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
 import org.semanticweb.owlapi.reasoner.TimeOutException;
 
@@ -63,10 +60,6 @@ final class Watchdog {
       if (cause instanceof TimeOutException || cause instanceof ReasonerInterruptedException) {
         throw timedOut(task, timeout);
       }
-      if (cause instanceof MalformedLiteralException malformed) {
-        // The caller knows which documents: WarmReasoner names them (ProfileCheck.label).
-        throw malformed;
-      }
       if (cause instanceof StackOverflowError) {
         throw DeepStack.tooDeep("OWL reasoning (" + task + ")", "knowledge");
       }
@@ -83,20 +76,6 @@ final class Watchdog {
       Thread.currentThread().interrupt();
       throw timedOut(task, timeout);
     }
-  }
-
-  /**
-   * HermiT refuses a literal outside its datatype's lexical space (e.g. {@code "abc"^^xsd:integer}) while
-   * loading: in OWL such a literal denotes nothing, so the knowledge has no model. Bad input, not a failure
-   * of ours; the reader's warning before it names the file, line and column.
-   */
-  static InconsistentKnowledgeException illTyped(MalformedLiteralException e, String where) {
-    String message = e.getMessage();
-    return new InconsistentKnowledgeException(List.of(Diagnostic.error(new SourceSpan(where, 0, 0, 0, 0),
-        "ill-typed-literal",
-        "the knowledge has no model: " + message + " (a literal outside its datatype's lexical space is a"
-            + " contradiction in OWL)",
-        "fix the literal's lexical form or its datatype (the warning above says where it is)")), List.of());
   }
 
   static ReasoningTimeoutException timedOut(String task, Duration timeout) {

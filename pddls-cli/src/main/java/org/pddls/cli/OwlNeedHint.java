@@ -7,8 +7,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.regex.Pattern;
+import org.pddls.reasoning.kb.KnowledgeFormat;
 
 /**
  * Guesses from the command line whether the knowledge will need HermiT, so that {@link StartupPreload} starts
@@ -61,9 +61,10 @@ final class OwlNeedHint {
   }
 
   private static boolean needsOwl(Path file) {
-    String name = file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
-    if (!(name.endsWith(".ttl") || name.endsWith(".nt") || name.endsWith(".n3") || name.endsWith(".jsonld")
-        || name.endsWith(".json") || name.endsWith(".trig") || name.endsWith(".nq"))) {
+    // Jena reads the RDF syntaxes and the structural path may take them; the OWL API reads the others,
+    // and an extension naming no syntax (.owl) is decided by content, so both are HermiT's likely.
+    String name = file.getFileName() == null ? "" : file.getFileName().toString();
+    if (KnowledgeFormat.byExtension(name).map(KnowledgeFormat::readByOwlApi).orElse(true)) {
       return true;
     }
     try (InputStream in = Files.newInputStream(file)) {

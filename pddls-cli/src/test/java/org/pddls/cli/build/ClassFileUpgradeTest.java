@@ -8,8 +8,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.io.IOException;
 import java.io.InputStream;
 import java.lang.reflect.Method;
-import java.util.HashMap;
-import java.util.Map;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -68,8 +66,6 @@ class ClassFileUpgradeTest {
 
   /** Defines every picocli class from its rewritten bytes; everything else comes from the parent. */
   private static final class UpgradingLoader extends ClassLoader {
-    private final Map<String, Class<?>> defined = new HashMap<>();
-
     UpgradingLoader() {
       super(ClassFileUpgradeTest.class.getClassLoader());
     }
@@ -79,7 +75,7 @@ class ClassFileUpgradeTest {
       if (!name.startsWith("picocli.")) {
         return super.loadClass(name, resolve);
       }
-      Class<?> c = defined.get(name);
+      Class<?> c = findLoadedClass(name);
       if (c == null) {
         String resource = name.replace('.', '/') + ".class";
         try (InputStream in = getParent().getResourceAsStream(resource)) {
@@ -90,7 +86,6 @@ class ClassFileUpgradeTest {
           byte[] upgraded = ClassFileUpgrade.upgrade(original);
           byte[] bytes = upgraded != null ? upgraded : original;
           c = defineClass(name, bytes, 0, bytes.length);
-          defined.put(name, c);
         } catch (IOException e) {
           throw new ClassNotFoundException(name, e);
         }

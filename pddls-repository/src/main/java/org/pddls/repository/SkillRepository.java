@@ -62,7 +62,7 @@ import org.pddls.repository.internal.Store;
 public final class SkillRepository implements AutoCloseable {
 
   private static final Query DOMAIN_TEXT = QueryFactory.create(
-      "PREFIX pddls: <uri:pddls#>\nSELECT ?text WHERE { GRAPH ?g { ?g pddls:sourceText ?text } }");
+      RepoVocabulary.SPARQL_PREFIXES + "SELECT ?text WHERE { GRAPH ?g { ?g pddls:sourceText ?text } }");
 
   private final Store store;
   private final ContextResolver contexts;

@@ -17,9 +17,8 @@ import org.pddls.repository.KnowledgeEntry;
  */
 public final class CatalogQueries {
 
-  private static final String PREFIXES =
-      "PREFIX pddls: <uri:pddls#>\nPREFIX dcterms: <http://purl.org/dc/terms/>\n";
-  private static final String CATALOG = "<" + RepoVocabulary.CATALOG.getURI() + ">";
+  private static final String PREFIXES = RepoVocabulary.SPARQL_PREFIXES;
+  private static final String CATALOG = RepoVocabulary.CATALOG_TERM;
 
   private static final Query DOMAINS = QueryFactory.create(PREFIXES
       + "SELECT ?g ?name ?iri ?pub ?ver ?file ?sha WHERE { GRAPH " + CATALOG + " {"

@@ -34,23 +34,24 @@ import org.pddls.repository.KnowledgeEntry;
  */
 public final class CatalogSnapshot {
 
-  private static final String PREFIXES = "PREFIX pddls: <uri:pddls#>\n";
-  private static final String CATALOG = "<" + RepoVocabulary.CATALOG.getURI() + ">";
+  private static final String PREFIXES = RepoVocabulary.SPARQL_PREFIXES;
+  private static final String CATALOG = RepoVocabulary.CATALOG_TERM;
 
   private static final Query STAMP = QueryFactory.create(PREFIXES
       + "SELECT ?stamp WHERE { GRAPH " + CATALOG + " { " + CATALOG + " pddls:changeStamp ?stamp } }");
+
+  /** A skill {@code ?e}'s requirements and parameter types, one row each: {@code ?kind} says which {@code ?x} is. */
+  private static final String DETAIL_ROWS = "{ ?e pddls:requiresPredicate ?x BIND(\"requires\" AS ?kind) }"
+      + " UNION { ?e pddls:parameter ?b . ?b pddls:parameterType ?x BIND(\"type\" AS ?kind) }";
 
   /** The skills adding the predicates, each with its requirements and parameter types: one query a round. */
   private static final Query ADDERS = QueryFactory.create(PREFIXES
       + "SELECT ?e ?iri ?name ?g ?p ?kind ?x WHERE { GRAPH " + CATALOG + " {"
       + " ?e pddls:addsPredicate ?p ; pddls:skillIri ?iri ; pddls:skillName ?name ; pddls:inDomain ?g"
-      + " OPTIONAL { { ?e pddls:requiresPredicate ?x BIND(\"requires\" AS ?kind) }"
-      + " UNION { ?e pddls:parameter ?b . ?b pddls:parameterType ?x BIND(\"type\" AS ?kind) } } } }");
+      + " OPTIONAL { " + DETAIL_ROWS + " } } }");
 
   private static final Query DETAILS = QueryFactory.create(PREFIXES
-      + "SELECT ?e ?kind ?x WHERE { GRAPH " + CATALOG + " {"
-      + " { ?e pddls:requiresPredicate ?x BIND(\"requires\" AS ?kind) }"
-      + " UNION { ?e pddls:parameter ?b . ?b pddls:parameterType ?x BIND(\"type\" AS ?kind) } } }");
+      + "SELECT ?e ?kind ?x WHERE { GRAPH " + CATALOG + " { " + DETAIL_ROWS + " } }");
 
   private static final Query SKILLS_OF = QueryFactory.create(PREFIXES
       + "SELECT ?e ?iri ?name WHERE { GRAPH " + CATALOG + " {"

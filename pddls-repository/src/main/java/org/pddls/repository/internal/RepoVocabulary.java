@@ -13,6 +13,11 @@ public final class RepoVocabulary {
 
   public static final Node CATALOG = uri(BASE + "catalog");
 
+  /** The prefixes the catalog's SPARQL queries use: {@code pddls:} and {@code dcterms:}. */
+  public static final String SPARQL_PREFIXES = "PREFIX pddls: <" + PDDLS + ">\nPREFIX dcterms: <" + DCTERMS + ">\n";
+  /** The catalog graph's name as a SPARQL term. */
+  public static final String CATALOG_TERM = "<" + CATALOG.getURI() + ">";
+
   public static final Node DOMAIN_VERSION = uri(PDDLS + "DomainVersion");
   public static final Node SKILL = uri(PDDLS + "Skill");
   public static final Node KNOWLEDGE_GRAPH = uri(PDDLS + "KnowledgeGraph");

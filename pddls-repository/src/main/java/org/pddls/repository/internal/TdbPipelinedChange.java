@@ -116,7 +116,9 @@ final class TdbPipelinedChange implements ChangeWriter {
           break;
         }
         if (message == COMMIT) {
-          apply(new ContentWrites().deletes(), new ContentWrites().inserts());
+          // An empty change writes just what every change ends with: the old stamp out, a new one in.
+          ContentWrites stampOnly = new ContentWrites();
+          apply(stampOnly.deletes(), stampOnly.inserts());
           dataset.commit();
           committed = true;
           break;

@@ -13,19 +13,19 @@ import org.pddls.reasoning.kb.KnowledgeFormat;
 /**
  * Guesses from the command line whether the knowledge will need HermiT, so that {@link StartupPreload} starts
  * the OWL API and HermiT only then: a {@code --kb} file in an OWL syntax, or whose first megabyte names an OWL
- * construct outside the structural fragment (restrictions, property axioms, disjointness, equivalences,
- * {@code owl:sameAs}). A hint only: the reasoner itself decides which path runs, a wrong guess costs a
+ * construct outside the structural fragment (class expressions other than {@code owl:hasValue} and {@code
+ * owl:hasSelf} restrictions, characteristics other than functional, transitive and symmetric, keys, {@code
+ * owl:sameAs}, negative assertions). A hint only: the reasoner itself decides which path runs, a wrong guess costs a
  * preload that was not needed or one that was missed, never an answer.
  */
 final class OwlNeedHint {
 
   private static final int PREFIX = 1 << 20;
-  private static final Pattern CONSTRUCTS = Pattern.compile("[:#](Restriction|onProperty|someValuesFrom|"
-      + "allValuesFrom|hasValue|hasSelf|\\w*[cC]ardinality|unionOf|intersectionOf|complementOf|oneOf|"
-      + "disjointWith|AllDisjoint\\w*|disjointUnionOf|propertyDisjointWith|equivalentClass|equivalentProperty|"
-      + "inverseOf|subPropertyOf|domain|range|propertyChainAxiom|hasKey|sameAs|differentFrom|AllDifferent|"
-      + "\\w+Property\\b(?<!ObjectProperty|DatatypeProperty|AnnotationProperty)|NegativePropertyAssertion|"
-      + "topObjectProperty|bottomObjectProperty|Nothing)\\b");
+  private static final Pattern CONSTRUCTS = Pattern.compile("[:#](someValuesFrom|allValuesFrom|"
+      + "\\w*[cC]ardinality|unionOf|intersectionOf|complementOf|oneOf|onClass|onDataRange|withRestrictions|"
+      + "AllDisjoint\\w*|disjointUnionOf|propertyDisjointWith|hasKey|sameAs|differentFrom|AllDifferent|"
+      + "(?:Reflexive|Irreflexive|Asymmetric|InverseFunctional)Property|NegativePropertyAssertion|"
+      + "bottomObjectProperty|topDataProperty|bottomDataProperty|Nothing)\\b");
 
   private OwlNeedHint() {}
 

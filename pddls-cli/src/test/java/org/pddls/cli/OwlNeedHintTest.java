@@ -25,11 +25,13 @@ class OwlNeedHintTest {
   void rdfsLikeTurtleNeedsNoHermitButRestrictionsAndOwlSyntaxesDo() throws Exception {
     Path plain = Files.writeString(dir.resolve("plain.ttl"), """
         @prefix owl: <http://www.w3.org/2002/07/owl#> . @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
-        <uri:p> a owl:ObjectProperty . <uri:A> a owl:Class ; rdfs:subClassOf owl:Thing ; rdfs:label "range" .
+        <uri:p> a owl:ObjectProperty , owl:FunctionalProperty ; rdfs:domain <uri:A> ; owl:inverseOf <uri:q> .
+        <uri:A> a owl:Class ; rdfs:subClassOf owl:Thing , [ owl:onProperty <uri:p> ; owl:hasValue <uri:v> ] ;
+          owl:disjointWith <uri:B> ; rdfs:label "range" .
         """);
     Path rich = Files.writeString(dir.resolve("rich.ttl"), """
         @prefix owl: <http://www.w3.org/2002/07/owl#> .
-        <uri:A> owl:disjointWith <uri:B> .
+        <uri:A> owl:equivalentClass [ owl:someValuesFrom <uri:B> ] .
         """);
     Path owl = Files.writeString(dir.resolve("k.owl"), "<rdf:RDF/>");
     assertFalse(OwlNeedHint.needsOwl(new String[] {"resolve", "--kb", plain.toString()}));

@@ -16,7 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
  * A {@code pddls resolve} whose knowledge lies in the structural fragment (shaped like IBM's demo2: classes
  * with section shapes as annotations, sizes, a SPARQL rule) loads no class of the OWL API and none of HermiT:
  * the cold start's saving depends on it. A JVM of its own with {@code -Xlog:class+load}; the same resolve with
- * knowledge that needs HermiT (the paper's stacking example) is the control.
+ * knowledge with an {@code owl:someValuesFrom} restriction, which needs HermiT, is the control.
  */
 class StructuralPathClassLoadTest {
 
@@ -77,10 +77,24 @@ class StructuralPathClassLoadTest {
   }
 
   @Test
+  void thePapersExamplesLoadNeitherTheOwlApiNorHermit() throws Exception {
+    for (String example : List.of("pegs-and-holes", "stacking")) {
+      String loaded = resolve(Fixtures.example(example), dir.resolve(example));
+      assertFalse(loaded.contains("org.semanticweb."), () -> example + ": an OWL API or HermiT class was loaded:\n"
+          + firstOf(loaded, "org.semanticweb."));
+    }
+  }
+
+  @Test
   void knowledgeThatNeedsHermitLoadsIt() throws Exception {
-    List<String> args = new java.util.ArrayList<>(Fixtures.example("stacking"));
-    String loaded = resolve(args, dir.resolve("stacking"));
-    assertTrue(loaded.contains("org.semanticweb.HermiT.Reasoner"), "HermiT answers the stacking example");
+    Path domain = Files.writeString(dir.resolve("domain.pddls"), DOMAIN);
+    Path problem = Files.writeString(dir.resolve("problem.pddls"), PROBLEM);
+    Path kb = Files.writeString(dir.resolve("knowledge.ttl"), KNOWLEDGE
+        + "s:Pillar owl:equivalentClass [ a owl:Restriction ; owl:onProperty s:shapeOf ;"
+        + " owl:someValuesFrom s:Pillar ] .\n");
+    String loaded = resolve(List.of("--domain", domain.toString(), "--problem", problem.toString(),
+        "--kb", kb.toString()), dir.resolve("hermit"));
+    assertTrue(loaded.contains("org.semanticweb.HermiT.Reasoner"), "HermiT answers an owl:someValuesFrom");
   }
 
   /** The first line naming {@code prefix} and the classes loaded just before it (what led to it). */

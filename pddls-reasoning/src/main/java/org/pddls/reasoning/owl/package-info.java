@@ -8,19 +8,25 @@
  * Function<Graph, Graph> step = owl::materialize;                // for the OWL -> CP -> OWL pipeline
  * }</pre>
  *
- * <p><b>Two paths.</b> Knowledge in the structural fragment — declarations, class assertions, {@code
- * rdfs:subClassOf} between named classes (cycles allowed, {@code owl:Thing} as a superclass), object and data
- * property assertions of declared properties, annotations (any undeclared predicate, which the OWL API's lax
- * mapping reads as an annotation property, so IBM's demo2 with its section shapes, sizes, rules and SHACL
- * shape), RDF lists of blank nodes, literals of {@code xsd:string}, language-tagged strings, {@code
- * xsd:integer}, {@code xsd:decimal}, {@code xsd:double} and {@code xsd:boolean} in their lexical spaces — is
- * answered by a closure over its triples that equals what HermiT entails (types: the reflexive-transitive
- * closure of the subclass edges; nothing else), without loading the OWL API or HermiT. Anything else
- * (restrictions, disjointness, property axioms, {@code owl:sameAs}, other datatypes, ill-typed literals, a
- * class that is also a property) goes to HermiT, and so does a call whose extra facts leave the fragment
- * (HermiT is then prepared on that call). {@link org.pddls.reasoning.owl.ReasonerSettings#structural()} false
- * always runs HermiT; {@link org.pddls.reasoning.owl.OwlInferences#timings()} has the key {@code structural}
- * on the structural path, HermiT's steps otherwise, and the debug log says which path ran and why.
+ * <p><b>Two paths.</b> Knowledge in the structural fragment is answered by a closure that equals what HermiT
+ * entails, without loading the OWL API or HermiT. The fragment: declarations; class and property assertions of
+ * declared properties; annotations (any undeclared predicate, which the OWL API's lax mapping reads as an
+ * annotation property, so IBM's demo2 with its section shapes, sizes, rules and SHACL shape) and RDF lists of
+ * blank nodes; {@code rdfs:subClassOf}, {@code owl:equivalentClass} and {@code owl:disjointWith} between named
+ * classes, and a named class below or equivalent to an {@code owl:hasValue} or {@code owl:hasSelf}
+ * restriction; sub-, equivalent and inverse properties, domains, ranges (classes and common datatypes),
+ * functional, symmetric and transitive properties, property chains (through {@code owl:topObjectProperty}
+ * too), within OWL 2 DL's restrictions; literals of {@code xsd:string}, language-tagged strings, {@code
+ * xsd:integer}, {@code xsd:decimal}, {@code xsd:double}, {@code xsd:boolean} and {@code xsd:anyURI} in their
+ * lexical spaces. These axioms are Horn rules over the named individuals; their least model, computed once
+ * for the knowledge and as a layer over it for each call's facts, is what HermiT entails as long as it breaks
+ * no constraint and equates no two individuals. Anything else — other class expressions, {@code owl:sameAs},
+ * other datatypes, ill-typed literals, a class that is also a property, knowledge or a call whose closure
+ * meets an inconsistency or an equality — goes to HermiT (prepared on the call that needs it). The paper's
+ * pegs and holes and stacking knowledge and IBM's demo2 are in the fragment. {@link
+ * org.pddls.reasoning.owl.ReasonerSettings#structural()} false always runs HermiT; {@link
+ * org.pddls.reasoning.owl.OwlInferences#timings()} has the key {@code structural} on the structural path,
+ * HermiT's steps otherwise, and the debug log says which path ran and why.
  *
  * <p>The knowledge base is bridged to the OWL API once (its triples as N-Triples through the OWL API's RDF
  * mapping), HermiT classifies and realizes it once, and the reasoner stays warm: {@link

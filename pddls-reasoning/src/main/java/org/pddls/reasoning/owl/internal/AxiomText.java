@@ -2,7 +2,6 @@ package org.pddls.reasoning.owl.internal;
 
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
-import java.util.LinkedHashSet;
 import java.util.Set;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.riot.Lang;
@@ -49,7 +48,9 @@ final class AxiomText {
   /** "a.ttl, b.owl", "the added facts", or "" when unknown. */
   String sourceOf(OWLAxiom axiom) {
     Graph triples = triplesOf(axiom);
-    Set<String> names = new LinkedHashSet<>();
+    // The knowledge's documents first, the added facts last, whatever order the triples come in.
+    Set<String> names = new java.util.TreeSet<>();
+    boolean[] added = {false};
     triples.find().forEachRemaining(t -> {
       if (t.getSubject().isBlank() || t.getObject().isBlank()) {
         return;
@@ -57,11 +58,13 @@ final class AxiomText {
       for (KnowledgeSource s : kb.sourcesOf(t)) {
         names.add(s.name());
       }
-      if (extra != null && extra.contains(t)) {
-        names.add("the added facts");
-      }
+      added[0] |= extra != null && extra.contains(t);
     });
-    return String.join(", ", names);
+    java.util.List<String> all = new java.util.ArrayList<>(names);
+    if (added[0]) {
+      all.add("the added facts");
+    }
+    return String.join(", ", all);
   }
 
   private static Graph triplesOf(OWLAxiom axiom) {

@@ -43,6 +43,68 @@ class GeneratedEquivalenceTest {
     }));
   }
 
+  /**
+   * Random knowledge with the fragment's axioms together: the same answers on both paths, and most of it
+   * (the knowledge bases that are consistent, equate nothing and keep OWL 2 DL's restrictions) answered
+   * structurally. Knowledge that goes to HermiT whole is not compared: both paths are HermiT then, and where
+   * individuals are equated HermiT's own {@code owl:sameAs} answers vary from one reasoner to the next.
+   */
+  @org.junit.jupiter.api.Test
+  void randomKnowledgeWithAxiomsGivesHermitsAnswers() {
+    int structural = 0;
+    int seeds = 50;
+    for (long seed = 0; seed < seeds; seed++) {
+      String ttl = RandomHornKnowledge.of(seed);
+      KnowledgeBase kb = kb(ttl);
+      if (!structurally(kb)) {
+        continue;
+      }
+      assertTrue(BothPaths.compare("axioms, seed " + seed + ":\n" + ttl, kb, ProblemLikeFacts.of(kb.graph()))
+          .structural());
+      structural++;
+    }
+    assertTrue(structural >= seeds / 3, "answered structurally: " + structural + " of " + seeds);
+  }
+
+  private static boolean structurally(KnowledgeBase kb) {
+    try {
+      return org.pddls.reasoning.owl.OwlReasoner.create().prepare(kb)
+          instanceof org.pddls.reasoning.owl.internal.structural.StructuralInferences;
+    } catch (RuntimeException inconsistentOrOtherwiseRefused) {
+      return false;
+    }
+  }
+
+  static Stream<String> insideWithAxioms() {
+    return Stream.of(
+        "ex:rel a owl:ObjectProperty ; rdfs:domain ex:D ; rdfs:range ex:E . ex:a ex:rel ex:b .",
+        "ex:A owl:equivalentClass ex:D . ex:D rdfs:subClassOf ex:E .",
+        "ex:rel a owl:ObjectProperty, owl:TransitiveProperty . ex:a ex:rel ex:b . ex:b ex:rel ex:a .",
+        "ex:rel a owl:ObjectProperty, owl:SymmetricProperty . ex:a ex:rel ex:b .",
+        "ex:rel a owl:ObjectProperty . ex:inv a owl:ObjectProperty ; owl:inverseOf ex:rel . ex:a ex:rel ex:b .",
+        "ex:rel a owl:ObjectProperty ; rdfs:subPropertyOf ex:up . ex:up a owl:ObjectProperty . ex:a ex:rel ex:b .",
+        "ex:rel a owl:ObjectProperty ; owl:equivalentProperty ex:eq . ex:eq a owl:ObjectProperty . ex:a ex:eq ex:b .",
+        "ex:shape a owl:ObjectProperty , owl:FunctionalProperty . "
+            + "ex:A rdfs:subClassOf [ a owl:Restriction ; owl:onProperty ex:shape ; owl:hasValue ex:Circle ] .",
+        "ex:shape a owl:ObjectProperty . ex:Round a owl:Class ; "
+            + "owl:equivalentClass [ a owl:Restriction ; owl:onProperty ex:shape ; owl:hasValue ex:Circle ] . "
+            + "ex:b ex:shape ex:Circle .",
+        "ex:is a owl:ObjectProperty . ex:B owl:equivalentClass [ a owl:Restriction ; owl:onProperty ex:is ; "
+            + "owl:hasSelf true ] . ex:on a owl:ObjectProperty ; owl:propertyChainAxiom ( ex:is owl:topObjectProperty ex:is ) .",
+        "ex:p a owl:ObjectProperty . ex:q a owl:ObjectProperty . ex:pq a owl:ObjectProperty ; "
+            + "owl:propertyChainAxiom ( ex:p ex:q ) . ex:a ex:p ex:b . ex:b ex:q ex:a .",
+        "ex:A owl:disjointWith ex:D . ex:d a ex:D .",
+        "ex:val a owl:DatatypeProperty , owl:FunctionalProperty ; rdfs:range xsd:decimal ; rdfs:domain ex:D .");
+  }
+
+  @ParameterizedTest
+  @MethodSource("insideWithAxioms")
+  void knowledgeWithTheFragmentsAxiomsIsAnsweredStructurally(String extraTtl) {
+    KnowledgeBase kb = kb(PREFIXES + extraTtl);
+    BothPaths.Compared c = BothPaths.compare(extraTtl, kb, ProblemLikeFacts.of(kb.graph()));
+    assertTrue(c.structural(), "inside the fragment: " + extraTtl);
+  }
+
   static Stream<String> justOutside() {
     return Stream.of(
         "ex:A owl:disjointWith ex:C .",
@@ -53,14 +115,24 @@ class GeneratedEquivalenceTest {
         "ex:a ex:size \"x\"^^ex:myType .",
         "ex:rel a owl:ObjectProperty . ex:inv owl:inverseOf ex:rel . ex:a ex:rel ex:b .",
         "ex:rel a owl:ObjectProperty ; rdfs:subPropertyOf ex:up . ex:a ex:rel ex:b .",
-        "ex:rel a owl:ObjectProperty ; rdfs:domain ex:D . ex:a ex:rel ex:b .",
         "ex:a owl:sameAs ex:b .",
-        "ex:A owl:equivalentClass ex:D .",
         "ex:A rdfs:subClassOf owl:Nothing .",
         "owl:Thing rdfs:subClassOf ex:A .",
         "ex:p a owl:ObjectProperty, owl:DatatypeProperty .",
         "ex:A a owl:ObjectProperty .",
-        "ex:rel a owl:ObjectProperty, owl:TransitiveProperty . ex:a ex:rel ex:b . ex:b ex:rel ex:a .",
+        "ex:f a owl:ObjectProperty, owl:FunctionalProperty . ex:a ex:f ex:b . ex:a ex:f ex:c .",
+        "ex:f a owl:ObjectProperty, owl:FunctionalProperty, owl:TransitiveProperty . ex:a ex:f ex:b .",
+        "ex:val a owl:DatatypeProperty ; rdfs:range xsd:integer . ex:a ex:val 2.0 .",
+        "ex:val a owl:DatatypeProperty ; rdfs:range xsd:dateTime .",
+        "ex:val a owl:DatatypeProperty . ex:A rdfs:subClassOf [ a owl:Restriction ; owl:onProperty ex:val ; "
+            + "owl:hasValue 2 ] .",
+        "ex:rel a owl:ObjectProperty . ex:A rdfs:subClassOf _:r . ex:D rdfs:subClassOf _:r . "
+            + "_:r a owl:Restriction ; owl:onProperty ex:rel ; owl:hasValue ex:b .",
+        "ex:rel a owl:ObjectProperty ; owl:propertyChainAxiom ( ex:rel ex:rel ) .",
+        "ex:p a owl:ObjectProperty . ex:rel a owl:ObjectProperty ; owl:propertyChainAxiom ( owl:topObjectProperty ex:p ) .",
+        "ex:p a owl:ObjectProperty . ex:rel a owl:ObjectProperty ; owl:propertyChainAxiom ( ex:p ex:p ) . "
+            + "ex:A rdfs:subClassOf [ a owl:Restriction ; owl:onProperty ex:rel ; owl:hasSelf true ] .",
+        "ex:rel a owl:ObjectProperty ; rdfs:range ex:R . ex:R owl:disjointWith ex:A . ex:b ex:rel ex:a .",
         "[] a ex:A .",
         "ex:p a rdf:Property . ex:a ex:p ex:b .");
   }

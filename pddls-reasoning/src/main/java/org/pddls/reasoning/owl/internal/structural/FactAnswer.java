@@ -7,17 +7,21 @@ import org.pddls.reasoning.owl.Entailment;
 
 /**
  * One entailment question answered in the fragment as HermiT answers it (see {@code owl.internal.FactAxioms}):
- * {@code a rdf:type C} is entailed iff C is owl:Thing or reachable from an asserted class of a, contradicted
- * iff C is owl:Nothing; {@code a p b} is entailed iff p is an object property and the triple is asserted, and
- * never contradicted (nothing is inconsistent, and no negative assertion is in the fragment); for an
- * annotation or data property, or an unknown one, neither. Null for what the fragment does not decide
- * (built-in classes and predicates): HermiT answers those.
+ * {@code a rdf:type C} and {@code a p b} (p an object property) are entailed iff they are in the closure, and
+ * contradicted iff the closure with them added meets an inconsistency (the knowledge entails their negation);
+ * C = owl:Thing is entailed, owl:Nothing contradicted. For an annotation or data property, or an unknown one,
+ * neither. Null for what the fragment does not decide (built-in classes and predicates, a hypothesis that
+ * equates two individuals): HermiT answers those.
  */
 final class FactAnswer {
 
   private FactAnswer() {}
 
-  static Entailment of(Signature sig, ClassClosure closure, Triple fact, Graph asserted, Graph extra) {
+  /**
+   * @param asserted the knowledge's triples, {@code extra} the call's (may be null): a fact of a property no
+   *     rule reads is entailed iff asserted, the closure does not hold it
+   */
+  static Entailment of(Signature sig, Facts facts, Triple fact, Graph asserted, Graph extra, long timeoutMillis) {
     Node a = fact.getSubject();
     Node p = fact.getPredicate();
     Node o = fact.getObject();
@@ -31,12 +35,12 @@ final class FactAnswer {
       if (Vocabulary.builtIn(o)) {
         return null;
       }
-      for (Node c : sig.types.getOrDefault(a, java.util.Set.of())) {
-        if (closure.reachable(c).contains(o)) {
-          return Entailment.ENTAILED;
-        }
+      if (facts.hasType(a, o)) {
+        return Entailment.ENTAILED;
       }
-      return Entailment.NOT_ENTAILED;
+      Closure hypothesis = new Closure(sig.rules, new Facts(facts), timeoutMillis);
+      hypothesis.type(a, o);
+      return test(hypothesis);
     }
     if (Vocabulary.builtIn(p) || Vocabulary.builtIn(a) || Vocabulary.builtIn(o)) {
       return null;
@@ -44,7 +48,20 @@ final class FactAnswer {
     if (!sig.is(p, Kind.OBJECT_PROPERTY)) {
       return Entailment.NOT_ENTAILED;
     }
-    return asserted.contains(fact) || (extra != null && extra.contains(fact))
-        ? Entailment.ENTAILED : Entailment.NOT_ENTAILED;
+    if (facts.hasEdge(p, a, o) || asserted.contains(fact) || (extra != null && extra.contains(fact))) {
+      return Entailment.ENTAILED;
+    }
+    Closure hypothesis = new Closure(sig.rules, new Facts(facts), timeoutMillis);
+    hypothesis.edge(p, a, o);
+    return test(hypothesis);
+  }
+
+  private static Entailment test(Closure hypothesis) {
+    try {
+      hypothesis.run();
+      return Entailment.NOT_ENTAILED;
+    } catch (Beyond b) {
+      return b.inconsistent ? Entailment.CONTRADICTED : null;
+    }
   }
 }

@@ -6,7 +6,22 @@ import static org.pddls.reasoning.owl.internal.structural.Vocabulary.IMPORTS;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.NAMED_INDIVIDUAL;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.NIL;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.REST;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.DISJOINT_WITH;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.DOMAIN;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.EQUIVALENT_CLASS;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.EQUIVALENT_PROPERTY;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.FUNCTIONAL;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.HAS_SELF;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.HAS_VALUE;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.INVERSE_OF;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.ON_PROPERTY;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.PROPERTY_CHAIN;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.RANGE;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.RESTRICTION;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.SUB_CLASS_OF;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.SUB_PROPERTY_OF;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.SYMMETRIC;
+import static org.pddls.reasoning.owl.internal.structural.Vocabulary.TRANSITIVE;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.THING;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.TYPE;
 import static org.pddls.reasoning.owl.internal.structural.Vocabulary.own;
@@ -29,7 +44,16 @@ import org.apache.jena.util.iterator.ExtendedIterator;
  *   <li>declarations {@code x rdf:type owl:Class | rdfs:Class | owl:ObjectProperty | owl:DatatypeProperty |
  *       owl:AnnotationProperty | owl:NamedIndividual} of own IRIs, one {@code owl:Ontology} header;
  *   <li>class assertions {@code a rdf:type C}, a own, C own or {@code owl:Thing};
- *   <li>{@code C rdfs:subClassOf D}, C own, D own or {@code owl:Thing} (cycles allowed);
+ *   <li>{@code C rdfs:subClassOf D} and {@code C owl:equivalentClass D} between own classes ({@code
+ *       owl:Thing} as a superclass), or with D a restriction {@code [ owl:onProperty p ; owl:hasValue v ]} or
+ *       {@code [ owl:onProperty p ; owl:hasSelf true ]} of a declared object property ({@link
+ *       BlankStructures}); {@code C owl:disjointWith D};
+ *   <li>between declared properties of one kind (object or data): {@code rdfs:subPropertyOf}, {@code
+ *       owl:equivalentProperty}; between object properties {@code owl:inverseOf}; {@code rdfs:domain} a class,
+ *       {@code rdfs:range} a class or one of the {@link DataRanges}; {@code owl:FunctionalProperty}, and for
+ *       object properties {@code owl:TransitiveProperty}, {@code owl:SymmetricProperty}, {@code
+ *       owl:propertyChainAxiom} (links may be {@code owl:topObjectProperty}, but not the first or the last),
+ *       within OWL 2 DL's restrictions on simple properties and regular chains, kept strictly;
  *   <li>{@code a p b} (both own) for a declared object property, {@code a p "v"} for a declared data
  *       property;
  *   <li>annotations: {@code rdfs:label}, {@code rdfs:comment}, {@code rdfs:seeAlso}, {@code rdfs:isDefinedBy},
@@ -41,10 +65,11 @@ import org.apache.jena.util.iterator.ExtendedIterator;
  *   <li>{@code owl:imports} (dropped, as the bridge to the OWL API drops it).
  * </ul>
  * Every literal must be one {@link LiteralForms} admits; an IRI may be a class and an individual, or a
- * property and an individual (punning), but not a class and a property, nor two kinds of property. In such a
- * knowledge base nothing is unsatisfiable, nothing is inconsistent, no property has an axiom but its
- * assertions and no individual is the same as another, so what HermiT entails is the reflexive-transitive
- * closure of the subclass edges over the class assertions, and nothing else ({@link ClassClosure}).
+ * property and an individual (punning), but not a class and a property, nor two kinds of property. These
+ * axioms are Horn rules over the named individuals ({@link Rules}) whose least model is what HermiT entails,
+ * as long as it violates no constraint and equates no two individuals; {@link Closure} computes it and hands
+ * back to HermiT when either happens. Extra facts may only add assertions (and hierarchy triples that are
+ * already entailed: {@link Signature#hierarchyClaims}).
  */
 final class FragmentScan {
 
@@ -53,6 +78,14 @@ final class FragmentScan {
       Vocabulary.OBJECT_PROPERTY, Kind.OBJECT_PROPERTY, Vocabulary.DATATYPE_PROPERTY, Kind.DATA_PROPERTY,
       Vocabulary.ANNOTATION_PROPERTY, Kind.ANNOTATION_PROPERTY, NAMED_INDIVIDUAL, Kind.INDIVIDUAL,
       Vocabulary.ONTOLOGY, Kind.ONTOLOGY);
+
+  private static final Set<Node> HIERARCHY = Set.of(SUB_CLASS_OF, EQUIVALENT_CLASS, SUB_PROPERTY_OF,
+      EQUIVALENT_PROPERTY);
+  private static final Set<Node> AXIOMS = Set.of(SUB_CLASS_OF, EQUIVALENT_CLASS, DISJOINT_WITH, SUB_PROPERTY_OF,
+      EQUIVALENT_PROPERTY, INVERSE_OF, DOMAIN, RANGE, PROPERTY_CHAIN, ON_PROPERTY, HAS_VALUE, HAS_SELF);
+  private static final Set<Node> SYMMETRIC_AXIOMS = Set.of(EQUIVALENT_CLASS, EQUIVALENT_PROPERTY, INVERSE_OF,
+      DISJOINT_WITH);
+  private static final Set<Node> CHARACTERISTICS = Set.of(FUNCTIONAL, TRANSITIVE, SYMMETRIC);
 
   /** The scan's result: the signature when inside, else why not. */
   record Outcome(Signature signature, String outside) {
@@ -65,10 +98,12 @@ final class FragmentScan {
   /** Extra facts on top of a base: they may declare individuals, nothing else new. */
   private final Signature base;
   private final Set<Node> ontologies = new HashSet<>();
+  private final BlankStructures blanks;
 
   private FragmentScan(Signature sig, Signature base) {
     this.sig = sig;
     this.base = base;
+    this.blanks = new BlankStructures(sig);
     sig.kinds.forEach((n, k) -> {
       if (k.contains(Kind.ONTOLOGY)) {
         ontologies.add(n);
@@ -90,6 +125,9 @@ final class FragmentScan {
     String why = declarations(graph, asserted);
     if (why == null) {
       why = statements(graph, asserted);
+    }
+    if (why == null && base == null) {
+      why = blanks.finish(graph);
     }
     if (why == null) {
       why = kinds();
@@ -161,17 +199,18 @@ final class FragmentScan {
     if (ontologies.contains(s) && !annotation(p)) {
       return outside("the ontology's IRI as the subject of a logical axiom", t);
     }
-    if (p.equals(SUB_CLASS_OF)) {
-      if (!own(s) || !(own(o) || o.equals(THING))) {
-        return outside("rdfs:subClassOf other than between named classes", t);
+    if (HIERARCHY.contains(p) && base != null) {
+      return claim(t);
+    }
+    if (AXIOMS.contains(p)) {
+      if (base != null) {
+        return outside("the extra facts state an axiom", t);
       }
-      sig.kind(s, Kind.CLASS);
-      sig.mention(s, o);
-      if (own(o)) {
-        sig.kind(o, Kind.CLASS);
-        sig.supers.computeIfAbsent(s, n -> new LinkedHashSet<>()).add(o);
+      if (s.equals(o) && SYMMETRIC_AXIOMS.contains(p)) {
+        // The OWL API reads it as an axiom of one term, which OWL 2 DL's profile check reports.
+        return outside("an equivalence, inverse or disjointness of a term with itself", t);
       }
-      return null;
+      return axiom(t);
     }
     if (p.equals(FIRST)) {
       return s.isBlank() ? null : outside("rdf:first of an IRI", t);
@@ -195,6 +234,7 @@ final class FragmentScan {
         sig.kind(s, Kind.INDIVIDUAL);
         sig.kind(o, Kind.INDIVIDUAL);
         sig.mention(s, p, o);
+        sig.edges.add(t);
       }
       case DATA_PROPERTY -> {
         if (!own(s) || !o.isLiteral()) {
@@ -202,6 +242,7 @@ final class FragmentScan {
         }
         sig.kind(s, Kind.INDIVIDUAL);
         sig.mention(s, p);
+        sig.values.add(t);
       }
       default -> {
         if (!own(s) && !s.isBlank()) {
@@ -217,6 +258,9 @@ final class FragmentScan {
     Node o = t.getObject();
     if (DECLARATIONS.containsKey(o)) {
       return null;
+    }
+    if (o.equals(RESTRICTION) || CHARACTERISTICS.contains(o)) {
+      return base != null ? outside("the extra facts state an axiom", t) : characteristic(t);
     }
     if (!own(s) || ontologies.contains(s)) {
       return outside("a class assertion on a blank node, a built-in term or the ontology", t);
@@ -234,6 +278,126 @@ final class FragmentScan {
     sig.kind(o, Kind.CLASS);
     sig.types.computeIfAbsent(s, n -> new LinkedHashSet<>()).add(o);
     sig.mention(s, o);
+    return null;
+  }
+
+  /** An axiom between classes or properties, or a part of a restriction or a chain. */
+  private String axiom(Triple t) {
+    Node s = t.getSubject();
+    Node p = t.getPredicate();
+    Node o = t.getObject();
+    if (p.equals(ON_PROPERTY) || p.equals(HAS_VALUE) || p.equals(HAS_SELF)) {
+      return s.isBlank() && blanks.part(s, p, o) ? null : outside("a restriction outside the fragment", t);
+    }
+    if (p.equals(SUB_CLASS_OF) || p.equals(EQUIVALENT_CLASS)) {
+      boolean equivalent = p.equals(EQUIVALENT_CLASS);
+      if (!own(s)) {
+        return outside(p.getLocalName() + " of an anonymous or built-in class", t);
+      }
+      sig.kind(s, Kind.CLASS);
+      sig.mention(s, o);
+      if (o.isBlank()) {
+        return blanks.use(o, s, equivalent) ? null : outside("a class expression outside the fragment", t);
+      }
+      if (o.equals(THING) && !equivalent) {
+        return null;
+      }
+      if (!own(o)) {
+        return outside(p.getLocalName() + " other than between named classes", t);
+      }
+      sig.kind(o, Kind.CLASS);
+      sig.rules.subClass(s, o);
+      if (equivalent) {
+        sig.rules.subClass(o, s);
+      }
+      return null;
+    }
+    if (p.equals(DISJOINT_WITH)) {
+      if (!own(s) || !own(o)) {
+        return outside("owl:disjointWith other than between named classes", t);
+      }
+      sig.kind(s, Kind.CLASS);
+      sig.kind(o, Kind.CLASS);
+      sig.mention(s, o);
+      sig.rules.disjoint(s, o);
+      return null;
+    }
+    return propertyAxiom(t);
+  }
+
+  private String propertyAxiom(Triple t) {
+    Node s = t.getSubject();
+    Node p = t.getPredicate();
+    Node o = t.getObject();
+    Kind k = own(s) ? sig.propertyKind(s) : Kind.ANNOTATION_PROPERTY;
+    if (k == Kind.ANNOTATION_PROPERTY) {
+      return outside("an axiom about an annotation property, an undeclared or a built-in one", t);
+    }
+    sig.mention(s, o);
+    if (p.equals(SUB_PROPERTY_OF) || p.equals(EQUIVALENT_PROPERTY) || p.equals(INVERSE_OF)) {
+      if (!own(o) || sig.propertyKind(o) != k || (p.equals(INVERSE_OF) && k != Kind.OBJECT_PROPERTY)) {
+        return outside("a property axiom between properties of different or undeclared kinds", t);
+      }
+      if (p.equals(INVERSE_OF)) {
+        sig.rules.inverse(s, o);
+      } else {
+        sig.rules.subProperty(s, o);
+        if (p.equals(EQUIVALENT_PROPERTY)) {
+          sig.rules.subProperty(o, s);
+        }
+      }
+      return null;
+    }
+    if (p.equals(DOMAIN) || (p.equals(RANGE) && k == Kind.OBJECT_PROPERTY)) {
+      if (o.equals(THING)) {
+        return null;
+      }
+      if (!own(o)) {
+        return outside("a domain or range other than a named class", t);
+      }
+      sig.kind(o, Kind.CLASS);
+      if (p.equals(DOMAIN)) {
+        sig.rules.domain(s, o);
+      } else {
+        sig.rules.range(s, o);
+      }
+      return null;
+    }
+    if (p.equals(RANGE)) {
+      if (!DataRanges.admitted(o)) {
+        return outside("a data range other than rdfs:Literal or a common datatype", t);
+      }
+      sig.rules.dataRange(s, o);
+      return null;
+    }
+    // owl:propertyChainAxiom
+    return k == Kind.OBJECT_PROPERTY && o.isBlank() && blanks.chain(s, o) ? null
+        : outside("a property chain outside the fragment", t);
+  }
+
+  /** {@code owl:Restriction}, or a characteristic of a declared property. */
+  private String characteristic(Triple t) {
+    Node s = t.getSubject();
+    Node o = t.getObject();
+    if (o.equals(RESTRICTION)) {
+      return s.isBlank() && blanks.typed(s) ? null : outside("owl:Restriction of an IRI", t);
+    }
+    Kind k = own(s) ? sig.propertyKind(s) : Kind.ANNOTATION_PROPERTY;
+    if (k == Kind.ANNOTATION_PROPERTY || (!o.equals(FUNCTIONAL) && k != Kind.OBJECT_PROPERTY)) {
+      return outside("a characteristic of an undeclared property or of the wrong kind", t);
+    }
+    sig.mention(s);
+    (o.equals(FUNCTIONAL) ? sig.rules.functional : o.equals(TRANSITIVE) ? sig.rules.transitive
+        : sig.rules.symmetric).add(s);
+    return null;
+  }
+
+  /** A hierarchy triple among the extra facts: kept for the check that it is entailed already. */
+  private String claim(Triple t) {
+    if (!own(t.getSubject()) || !own(t.getObject())) {
+      return outside("the extra facts state an axiom", t);
+    }
+    sig.hierarchyClaims.add(t);
     return null;
   }
 

@@ -1,49 +1,55 @@
 package org.pddls.reasoning.owl.internal.structural;
 
+import java.util.ArrayList;
 import java.util.EnumSet;
-import java.util.HashMap;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.apache.jena.graph.Node;
+import org.apache.jena.graph.Triple;
 
 /**
- * What a knowledge base inside the fragment says in OWL terms: the kind of each IRI, the asserted class
- * assertions, the asserted subclass edges, and the IRIs its logical axioms mention (class and property
- * assertions, subclass axioms; not declarations, not annotations). Mutable while {@link FragmentScan} fills
- * it; {@link #copy()} gives the base to which a call's extra facts are added.
+ * What a knowledge base inside the fragment says in OWL terms: the kind of each IRI, its axioms as {@link
+ * Rules}, the assertions one scan read (class, object property and data property assertions), and the IRIs its
+ * logical axioms mention (not declarations, not annotations). Mutable while {@link FragmentScan} fills it;
+ * {@link #copy()} gives the base to which a call's extra facts are added: the same kinds, mentions and rules,
+ * no assertions (the extra facts' own are read into it).
  */
 final class Signature {
 
   final Map<Node, EnumSet<Kind>> kinds;
-  /** Individual → its asserted named classes (owl:Thing left out). */
-  final Map<Node, Set<Node>> types;
-  /** Class → its asserted superclasses (owl:Thing left out). */
-  final Map<Node, Set<Node>> supers;
+  final Rules rules;
   final Set<String> mentioned;
+  /** Individual → its asserted named classes (owl:Thing left out). */
+  final Map<Node, Set<Node>> types = new LinkedHashMap<>();
+  /** Object property assertions. */
+  final List<Triple> edges = new ArrayList<>();
+  /** Data property assertions. */
+  final List<Triple> values = new ArrayList<>();
+  /**
+   * Extra facts only: the hierarchy triples among them ({@code rdfs:subClassOf}, {@code owl:equivalentClass},
+   * {@code rdfs:subPropertyOf}, {@code owl:equivalentProperty} between named terms), which must already be
+   * entailed (an earlier round's inferences) to keep the call in the fragment.
+   */
+  final List<Triple> hierarchyClaims = new ArrayList<>();
 
   Signature() {
-    this(new LinkedHashMap<>(), new LinkedHashMap<>(), new HashMap<>(), new HashSet<>());
+    this(new LinkedHashMap<>(), new Rules(), new HashSet<>());
   }
 
-  private Signature(Map<Node, EnumSet<Kind>> kinds, Map<Node, Set<Node>> types, Map<Node, Set<Node>> supers,
-      Set<String> mentioned) {
+  private Signature(Map<Node, EnumSet<Kind>> kinds, Rules rules, Set<String> mentioned) {
     this.kinds = kinds;
-    this.types = types;
-    this.supers = supers;
+    this.rules = rules;
     this.mentioned = mentioned;
   }
 
   Signature copy() {
     Map<Node, EnumSet<Kind>> k = new LinkedHashMap<>();
     kinds.forEach((n, v) -> k.put(n, EnumSet.copyOf(v)));
-    Map<Node, Set<Node>> t = new LinkedHashMap<>();
-    types.forEach((n, v) -> t.put(n, new LinkedHashSet<>(v)));
-    Map<Node, Set<Node>> s = new HashMap<>();
-    supers.forEach((n, v) -> s.put(n, new LinkedHashSet<>(v)));
-    return new Signature(k, t, s, new HashSet<>(mentioned));
+    return new Signature(k, rules, new HashSet<>(mentioned));
   }
 
   void kind(Node iri, Kind kind) {
@@ -76,13 +82,20 @@ final class Signature {
     }
   }
 
-  Set<String> individualIris() {
-    Set<String> out = new HashSet<>();
+  /** The IRIs of one kind. */
+  Set<Node> all(Kind kind) {
+    Set<Node> out = new LinkedHashSet<>();
     kinds.forEach((n, k) -> {
-      if (k.contains(Kind.INDIVIDUAL)) {
-        out.add(n.getURI());
+      if (k.contains(kind)) {
+        out.add(n);
       }
     });
+    return out;
+  }
+
+  Set<String> individualIris() {
+    Set<String> out = new HashSet<>();
+    all(Kind.INDIVIDUAL).forEach(n -> out.add(n.getURI()));
     return out;
   }
 }

@@ -5,6 +5,7 @@ import java.util.Collection;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import java.util.function.BiFunction;
 import java.util.function.Supplier;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
@@ -20,9 +21,11 @@ import org.slf4j.LoggerFactory;
 
 /**
  * {@link OwlInferences} of a knowledge base inside the structural fragment ({@link FragmentScan}), computed
- * as a closure over its triples: no OWL API, no HermiT. A call whose extra facts leave the fragment, and an
- * entailment question about built-in vocabulary, goes to HermiT, prepared on first such need (the supplier);
- * every other answer equals HermiT's (the equivalence suite {@code StructuralEquivalenceTest} compares them).
+ * as the closure of its rules over its facts: no OWL API, no HermiT. The knowledge's closure is computed once;
+ * a call's extra facts are a layer over it. A call whose extra facts leave the fragment or meet what the
+ * closure does not decide ({@link Beyond}: an inconsistency, an equality), and an entailment question about
+ * built-in vocabulary, goes to HermiT, prepared on first such need (the supplier); every other answer equals
+ * HermiT's (the equivalence suite {@code StructuralEquivalenceTest} compares them).
  */
 public final class StructuralInferences implements OwlInferences {
 
@@ -31,46 +34,63 @@ public final class StructuralInferences implements OwlInferences {
   private final KnowledgeBase kb;
   private final ReasonerSettings settings;
   private final Signature sig;
-  private final ClassClosure closure;
+  private final Facts facts;
   private final InertFacts inert;
   private final Supplier<OwlInferences> hermitFactory;
   private final Map<String, Duration> timings = new LinkedHashMap<>();
   private OwlInferences hermit;
+  private Hierarchies hierarchies;
   private Graph baseInferred;
 
-  private StructuralInferences(KnowledgeBase kb, ReasonerSettings settings, Signature sig,
+  private StructuralInferences(KnowledgeBase kb, ReasonerSettings settings, Signature sig, Facts facts,
       Supplier<OwlInferences> hermitFactory, Duration scan) {
     this.kb = kb;
     this.settings = settings;
     this.sig = sig;
-    this.closure = new ClassClosure(sig.supers);
+    this.facts = facts;
     this.inert = new InertFacts(sig.mentioned, sig.individualIris());
     this.hermitFactory = hermitFactory;
     timings.put("structural", scan);
   }
 
   /**
-   * The structural inferences of {@code kb}, or null when it lies outside the fragment (then HermiT must
-   * reason about it). {@code hermit} prepares HermiT over the same knowledge, for the calls that need it.
+   * The structural inferences of {@code kb}, or null when it lies outside the fragment or its closure meets
+   * what the fragment does not decide (then HermiT must reason about it). {@code hermit} prepares HermiT over
+   * the same knowledge, for the calls that need it.
    */
   public static StructuralInferences prepare(KnowledgeBase kb, ReasonerSettings settings,
       Supplier<OwlInferences> hermit) {
     long start = System.nanoTime();
     FragmentScan.Outcome scan = FragmentScan.of(kb.graph());
-    Duration took = Duration.ofNanos(System.nanoTime() - start);
     if (!scan.inside()) {
       LOG.debug("OWL reasoning by HermiT: the knowledge is outside the structural fragment ({})", scan.outside());
       return null;
     }
-    LOG.debug("OWL reasoning by the structural closure (no HermiT): {} triples, {} terms, scanned in {} ms",
-        kb.graph().size(), scan.signature().kinds.size(), took.toMillis());
-    return new StructuralInferences(kb, settings, scan.signature(), hermit, took);
+    Signature sig = scan.signature();
+    Facts facts;
+    try {
+      facts = closure(sig, null, settings).facts();
+    } catch (Beyond b) {
+      LOG.debug("OWL reasoning by HermiT: the knowledge's closure meets {}", b.getMessage());
+      return null;
+    }
+    Duration took = Duration.ofNanos(System.nanoTime() - start);
+    LOG.debug("OWL reasoning by the structural closure (no HermiT): {} triples, {} terms, {} rules, closed in {} ms",
+        kb.graph().size(), sig.kinds.size(), sig.rules.size(), took.toMillis());
+    return new StructuralInferences(kb, settings, sig, facts, hermit, took);
   }
 
   @Override
   public synchronized Graph inferred() {
     if (baseInferred == null) {
-      baseInferred = new GraphReadOnly(ClosureGraph.of(sig, closure, settings, null, kb.graph(), null));
+      Graph g;
+      try {
+        g = ClosureGraph.of(sig, facts, hierarchies(sig, facts), settings, null, null, kb.graph(), null);
+      } catch (Beyond b) {
+        LOG.debug("inferred(): the hierarchies meet {}; HermiT answers", b.getMessage());
+        g = hermit().inferred();
+      }
+      baseInferred = new GraphReadOnly(g);
     }
     return baseInferred;
   }
@@ -78,11 +98,9 @@ public final class StructuralInferences implements OwlInferences {
   @Override
   public synchronized Graph infer(Graph extraAssertions, Collection<String> individualIris,
       Collection<String> propertyIris) {
-    Signature s = withExtra(extraAssertions, "infer");
-    if (s == null) {
-      return hermit().infer(extraAssertions, individualIris, propertyIris);
-    }
-    return ClosureGraph.of(s, closureOf(s), settings, individualIris, kb.graph(), extraAssertions);
+    Graph out = answer(extraAssertions, "infer", (s, f) -> ClosureGraph.of(s, f, hierarchies(s, f), settings,
+        individualIris, propertyIris, kb.graph(), extraAssertions));
+    return out != null ? out : hermit().infer(extraAssertions, individualIris, propertyIris);
   }
 
   @Override
@@ -94,11 +112,11 @@ public final class StructuralInferences implements OwlInferences {
   public synchronized Graph materialize(Graph data, Collection<String> individualIris,
       Collection<String> propertyIris) {
     long start = System.nanoTime();
-    Signature s = withExtra(data, "materialize");
-    if (s == null) {
+    Graph out = answer(data, "materialize", (s, f) -> ClosureGraph.of(s, f, hierarchies(s, f), settings,
+        individualIris, propertyIris, kb.graph(), data));
+    if (out == null) {
       return hermit().materialize(data, individualIris, propertyIris);
     }
-    Graph out = ClosureGraph.of(s, closureOf(s), settings, individualIris, kb.graph(), data);
     LOG.debug("structural materialization: {} triples in, {} inferred, in {} ms", data.size(), out.size(),
         (System.nanoTime() - start) / 1_000_000);
     return out;
@@ -116,8 +134,8 @@ public final class StructuralInferences implements OwlInferences {
         throw new IllegalArgumentException("not an IRI: " + n);
       }
     }
-    Signature s = withExtra(extraAssertions, "entailment");
-    Entailment answer = s == null ? null : FactAnswer.of(s, closureOf(s), fact, kb.graph(), extraAssertions);
+    Entailment answer = answer(extraAssertions, "entailment",
+        (s, f) -> FactAnswer.of(s, f, fact, kb.graph(), extraAssertions, timeoutMillis(settings)));
     if (answer == null) {
       LOG.debug("entailment of {} goes to HermiT", fact);
       return hermit().entailment(extraAssertions, fact);
@@ -134,21 +152,73 @@ public final class StructuralInferences implements OwlInferences {
     return Collections.unmodifiableMap(out);
   }
 
-  /** The signature with {@code extra}, or null when the extra facts leave the fragment. */
-  private Signature withExtra(Graph extra, String call) {
-    if (extra == null || extra.isEmpty()) {
-      return sig;
-    }
-    FragmentScan.Outcome o = FragmentScan.extend(sig, extra, kb.graph());
-    if (!o.inside()) {
-      LOG.debug("{}: the extra facts leave the structural fragment ({}); HermiT answers", call, o.outside());
+  /**
+   * One call's answer over the knowledge's closure with {@code extra} laid over it, or null when the extra
+   * facts leave the fragment or the closure meets what it does not decide (HermiT answers then).
+   */
+  private <T> T answer(Graph extra, String call, BiFunction<Signature, Facts, T> work) {
+    try {
+      if (extra == null || extra.isEmpty()) {
+        return work.apply(sig, facts);
+      }
+      FragmentScan.Outcome o = FragmentScan.extend(sig, extra, kb.graph());
+      if (!o.inside()) {
+        LOG.debug("{}: the extra facts leave the structural fragment ({}); HermiT answers", call, o.outside());
+        return null;
+      }
+      Signature s = o.signature();
+      for (Triple claim : s.hierarchyClaims) {
+        if (!hierarchies(sig, facts).entails(claim.getSubject(), claim.getPredicate(), claim.getObject())) {
+          LOG.debug("{}: the extra facts state a hierarchy the knowledge does not entail ({}); HermiT answers",
+              call, claim);
+          return null;
+        }
+      }
+      return work.apply(s, closure(s, facts, settings).facts());
+    } catch (Beyond b) {
+      LOG.debug("{}: the closure meets {}; HermiT answers", call, b.getMessage());
       return null;
     }
-    return o.signature();
   }
 
-  private ClassClosure closureOf(Signature s) {
-    return s == sig ? closure : new ClassClosure(s.supers);
+  /**
+   * The hierarchies over {@code f}: the knowledge's own, computed once, unless the facts can move a class or a
+   * property in them (a chain or transitive property reads the facts, a disjointness or functional property
+   * can make a class unsatisfiable through them) and {@code f} holds extra facts.
+   */
+  private Hierarchies hierarchies(Signature s, Facts f) {
+    boolean wanted = settings.classHierarchy() || settings.propertyHierarchy();
+    if (f != facts && wanted && s.rules.hierarchyDependsOnFacts()) {
+      return Hierarchies.of(s, f, settings.classHierarchy(), settings.propertyHierarchy(), timeoutMillis(settings));
+    }
+    if (hierarchies == null) {
+      hierarchies = Hierarchies.of(sig, facts, true, true, timeoutMillis(settings));
+    }
+    return hierarchies;
+  }
+
+  /**
+   * The closure of the signature's assertions over {@code parent} (null: the knowledge's own facts). Facts of
+   * properties no rule reads stay out ({@link Rules#reads}): the answers find them among the asserted triples.
+   */
+  private static Closure closure(Signature s, Facts parent, ReasonerSettings settings) {
+    Closure c = new Closure(s.rules, new Facts(parent), timeoutMillis(settings));
+    s.types.forEach((a, cs) -> cs.forEach(k -> c.type(a, k)));
+    for (Triple t : s.edges) {
+      if (s.rules.reads(t.getPredicate())) {
+        c.edge(t.getPredicate(), t.getSubject(), t.getObject());
+      }
+    }
+    for (Triple t : s.values) {
+      if (s.rules.reads(t.getPredicate())) {
+        c.value(t.getPredicate(), t.getSubject(), t.getObject());
+      }
+    }
+    return c.run();
+  }
+
+  private static long timeoutMillis(ReasonerSettings settings) {
+    return settings.taskTimeout().toMillis();
   }
 
   private OwlInferences hermit() {

@@ -27,6 +27,23 @@ final class Vocabulary {
   static final Node NAMED_INDIVIDUAL = OWL2.NamedIndividual.asNode();
   static final Node ONTOLOGY = OWL2.Ontology.asNode();
   static final Node SAME_AS = OWL2.sameAs.asNode();
+  static final Node EQUIVALENT_CLASS = OWL2.equivalentClass.asNode();
+  static final Node DISJOINT_WITH = OWL2.disjointWith.asNode();
+  static final Node SUB_PROPERTY_OF = RDFS.subPropertyOf.asNode();
+  static final Node EQUIVALENT_PROPERTY = OWL2.equivalentProperty.asNode();
+  static final Node INVERSE_OF = OWL2.inverseOf.asNode();
+  static final Node DOMAIN = RDFS.domain.asNode();
+  static final Node RANGE = RDFS.range.asNode();
+  static final Node PROPERTY_CHAIN = OWL2.propertyChainAxiom.asNode();
+  static final Node TOP_OBJECT_PROPERTY = OWL2.topObjectProperty.asNode();
+  static final Node RESTRICTION = OWL2.Restriction.asNode();
+  static final Node ON_PROPERTY = OWL2.onProperty.asNode();
+  static final Node HAS_VALUE = OWL2.hasValue.asNode();
+  static final Node HAS_SELF = OWL2.hasSelf.asNode();
+  static final Node FUNCTIONAL = OWL2.FunctionalProperty.asNode();
+  static final Node TRANSITIVE = OWL2.TransitiveProperty.asNode();
+  static final Node SYMMETRIC = OWL2.SymmetricProperty.asNode();
+  static final Node LITERAL = RDFS.Literal.asNode();
 
   /** The OWL API's built-in annotation properties that the fragment admits (OWL 2 RDF mapping, table 5). */
   static final Set<Node> ANNOTATIONS = Set.of(RDFS.label.asNode(), RDFS.comment.asNode(), RDFS.seeAlso.asNode(),

@@ -33,6 +33,15 @@ final class BothPaths {
 
   static final ReasonerSettings HERMIT = ReasonerSettings.builder().structural(false).build();
 
+  /** The prefixes of the generated knowledge (the test namespace is {@code ex:}). */
+  static final String TURTLE_PREFIXES = """
+      @prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .
+      @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
+      @prefix owl: <http://www.w3.org/2002/07/owl#> .
+      @prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+      @prefix ex: <http://e.org/> .
+      """;
+
   private BothPaths() {}
 
   /** The outcome of one comparison: whether the structural path answered (else both were HermiT). */

@@ -23,12 +23,7 @@ import org.apache.jena.riot.RDFParser;
  */
 class GeneratedEquivalenceTest {
 
-  private static final String PREFIXES = """
-      @prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .
-      @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
-      @prefix owl: <http://www.w3.org/2002/07/owl#> .
-      @prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
-      @prefix ex: <http://e.org/> .
+  private static final String PREFIXES = BothPaths.TURTLE_PREFIXES + """
       ex:A rdfs:subClassOf ex:B . ex:B rdfs:subClassOf ex:C . ex:a a ex:A . ex:b a ex:C .
       ex:A ex:shape ex:Circle . ex:a ex:size 2.0 .
       """;
@@ -100,9 +95,7 @@ class GeneratedEquivalenceTest {
   @ParameterizedTest
   @MethodSource("insideWithAxioms")
   void knowledgeWithTheFragmentsAxiomsIsAnsweredStructurally(String extraTtl) {
-    KnowledgeBase kb = kb(PREFIXES + extraTtl);
-    BothPaths.Compared c = BothPaths.compare(extraTtl, kb, ProblemLikeFacts.of(kb.graph()));
-    assertTrue(c.structural(), "inside the fragment: " + extraTtl);
+    assertTrue(comparedStructurally(extraTtl), "inside the fragment: " + extraTtl);
   }
 
   static Stream<String> justOutside() {
@@ -140,9 +133,13 @@ class GeneratedEquivalenceTest {
   @ParameterizedTest
   @MethodSource("justOutside")
   void knowledgeJustOutsideTheFragmentGoesToHermit(String extraTtl) {
+    assertFalse(comparedStructurally(extraTtl), "outside the fragment: " + extraTtl);
+  }
+
+  /** The base knowledge plus {@code extraTtl} through both paths: whether the structural one answered. */
+  private static boolean comparedStructurally(String extraTtl) {
     KnowledgeBase kb = kb(PREFIXES + extraTtl);
-    BothPaths.Compared c = BothPaths.compare(extraTtl, kb, ProblemLikeFacts.of(kb.graph()));
-    assertFalse(c.structural(), "outside the fragment: " + extraTtl);
+    return BothPaths.compare(extraTtl, kb, ProblemLikeFacts.of(kb.graph())).structural();
   }
 
   /**
@@ -190,8 +187,7 @@ class GeneratedEquivalenceTest {
   void extraFactsOutsideTheFragmentAreAnsweredByHermit(String extraTtl) {
     KnowledgeBase kb = kb(PREFIXES);
     Graph extra = Graphs.newGraph();
-    RDFParser.fromString(PREFIXES.lines().filter(l -> l.startsWith("@prefix")).reduce("", (a, b) -> a + b + "\n")
-        + extraTtl, Lang.TURTLE).parse(extra);
+    RDFParser.fromString(BothPaths.TURTLE_PREFIXES + extraTtl, Lang.TURTLE).parse(extra);
     BothPaths.Compared c = BothPaths.compare("extra " + extraTtl, kb, extra);
     assertTrue(c.structural(), "the knowledge itself is inside");
   }

@@ -20,13 +20,7 @@ final class RandomFragmentKnowledge {
     Random r = new Random(seed);
     int classes = 2 + r.nextInt(7);
     int individuals = 1 + r.nextInt(8);
-    StringBuilder t = new StringBuilder("""
-        @prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .
-        @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
-        @prefix owl: <http://www.w3.org/2002/07/owl#> .
-        @prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
-        @prefix ex: <http://e.org/> .
-        """);
+    StringBuilder t = new StringBuilder(BothPaths.TURTLE_PREFIXES);
     if (r.nextBoolean()) {
       t.append("<http://e.org/onto> a owl:Ontology ; rdfs:label \"random ").append(seed).append("\" ;\n")
           .append("  ex:declare [ ex:prefix \"s\" ; ex:namespace \"uri:cril/shapes#\"^^xsd:anyURI ] .\n");

@@ -22,12 +22,7 @@ final class RandomHornKnowledge {
     int classes = 3 + r.nextInt(5);
     int properties = 2 + r.nextInt(3);
     int individuals = 2 + r.nextInt(6);
-    StringBuilder t = new StringBuilder("""
-        @prefix rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#> .
-        @prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .
-        @prefix owl: <http://www.w3.org/2002/07/owl#> .
-        @prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
-        @prefix ex: <http://e.org/> .
+    StringBuilder t = new StringBuilder(BothPaths.TURTLE_PREFIXES + """
         ex:val a owl:DatatypeProperty .
         """);
     for (int p = 0; p < properties; p++) {

@@ -88,7 +88,7 @@ final class CachedRelaunch {
     if (!options.stream().allMatch(CachedRelaunch::passedOn)) {
       return Optional.empty();
     }
-    ClassCache cache = ClassCache.locate(environment, jar.get(), javaBinary, javaFeature);
+    ClassCache cache = ClassCache.locate(environment, jar.get(), javaBinary, javaFeature, args);
     if (!cache.usableFor(jar.get(), javaBinary)) {
       return Optional.empty();
     }

@@ -11,9 +11,10 @@ import java.util.Map;
  * Where the launcher ({@code src/main/dist/pddls}) keeps its class cache for a jar and a java binary, and how
  * a JVM is started with it: the same rules as the script, so that {@code java -jar} finds the file the
  * launcher made. Java 25 and newer: an AOT cache ({@code .aot}, {@code -XX:AOTCache}); 17-24: a class-data
- * archive ({@code .jsa}, {@code -XX:SharedArchiveFile}). The file is {@code PDDLS_CDS_ARCHIVE}, else {@code
- * pddls-cli-TAG.KIND} beside the jar when that folder is writable, else in {@code
- * ${XDG_CACHE_HOME:-$HOME/.cache}/pddls}; TAG is the POSIX {@code cksum} of the java binary's real path.
+ * archive ({@code .jsa}, {@code -XX:SharedArchiveFile}). The file is {@code PDDLS_CDS_ARCHIVE} (one for every
+ * command), else {@code pddls-cli-TAG-FAMILY.KIND} beside the jar when that folder is writable, else in {@code
+ * ${XDG_CACHE_HOME:-$HOME/.cache}/pddls}; TAG is the POSIX {@code cksum} of the java binary's real path, FAMILY
+ * the command's {@link #family}.
  */
 record ClassCache(Path file, int javaFeature) {
 
@@ -21,14 +22,37 @@ record ClassCache(Path file, int javaFeature) {
   static final List<String> SHORT_COMMAND_OPTIONS =
       List.of("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-XX:CICompilerCount=1", "-XX:-UsePerfData");
 
-  /** The cache for {@code jar} and {@code javaBinary} (its real path), as the launcher names it. */
-  static ClassCache locate(Map<String, String> environment, Path jar, Path javaBinary, int javaFeature) {
+  /**
+   * The family of commands whose cache a command line uses: {@code plan}; {@code repo} for the repository's
+   * commands and the service; for every other (check, convert, resolve, ask, validate, help) {@code owl} when
+   * its knowledge looks like it needs the OWL API and HermiT ({@link OwlNeedHint}), else {@code core}. A JVM
+   * loads every class of its cache at start, so each family's cache holds only what its commands load.
+   */
+  static String family(List<String> args) {
+    String first = args.isEmpty() ? null : args.get(0);
+    if ("plan".equals(first)) {
+      return "plan";
+    }
+    if ("repo".equals(first) || "serve".equals(first)) {
+      return "repo";
+    }
+    return OwlNeedHint.knowledgeFiles(args.toArray(String[]::new)).stream()
+        .anyMatch(f -> Files.isRegularFile(f) && OwlNeedHint.needsOwl(f)) ? "owl" : "core";
+  }
+
+  /**
+   * The cache for {@code jar}, {@code javaBinary} (its real path) and the command line {@code args}, as the
+   * launcher names it.
+   */
+  static ClassCache locate(Map<String, String> environment, Path jar, Path javaBinary, int javaFeature,
+      List<String> args) {
     String kind = javaFeature >= 25 ? "aot" : "jsa";
     String given = environment.get("PDDLS_CDS_ARCHIVE");
     if (given != null && !given.isEmpty()) {
       return new ClassCache(Path.of(given), javaFeature);
     }
-    String name = "pddls-cli-" + cksum(javaBinary.toString().getBytes(StandardCharsets.UTF_8)) + "." + kind;
+    String name = "pddls-cli-" + cksum(javaBinary.toString().getBytes(StandardCharsets.UTF_8)) + "-"
+        + family(args) + "." + kind;
     Path folder = jar.toAbsolutePath().getParent();
     if (folder != null && Files.isWritable(folder)) {
       return new ClassCache(folder.resolve(name), javaFeature);

@@ -12,7 +12,8 @@ import org.pddls.reasoning.kb.KnowledgeFormat;
 
 /**
  * Guesses from the command line whether the knowledge will need HermiT, so that {@link StartupPreload} starts
- * the OWL API and HermiT only then: a {@code --kb} file in an OWL syntax, or whose first megabyte names an OWL
+ * the OWL API and HermiT only then, and the launcher starts with the class cache that holds them ({@link
+ * ClassCache#family}): a {@code --kb} file in an OWL syntax, or whose first megabyte names an OWL
  * construct outside the structural fragment (class expressions other than {@code owl:hasValue} and {@code
  * owl:hasSelf} restrictions, characteristics other than functional, transitive and symmetric, keys, {@code
  * owl:sameAs}, negative assertions). A hint only: the reasoner itself decides which path runs, a wrong guess costs a
@@ -21,11 +22,17 @@ import org.pddls.reasoning.kb.KnowledgeFormat;
 final class OwlNeedHint {
 
   private static final int PREFIX = 1 << 20;
-  private static final Pattern CONSTRUCTS = Pattern.compile("[:#](someValuesFrom|allValuesFrom|"
-      + "\\w*[cC]ardinality|unionOf|intersectionOf|complementOf|oneOf|onClass|onDataRange|withRestrictions|"
-      + "AllDisjoint\\w*|disjointUnionOf|propertyDisjointWith|hasKey|sameAs|differentFrom|AllDifferent|"
-      + "(?:Reflexive|Irreflexive|Asymmetric|InverseFunctional)Property|NegativePropertyAssertion|"
-      + "bottomObjectProperty|topDataProperty|bottomDataProperty|Nothing)\\b");
+  /**
+   * The constructs, as a POSIX extended regular expression that Java reads alike: the launcher ({@code
+   * src/main/dist/pddls}) greps the same text to pick its class cache ({@code OwlNeedHintTest} holds them equal).
+   */
+  static final String CONSTRUCTS_ERE = "[:#](someValuesFrom|allValuesFrom|[A-Za-z]*[cC]ardinality|unionOf|"
+      + "intersectionOf|complementOf|oneOf|onClass|onDataRange|withRestrictions|AllDisjoint[A-Za-z]*|"
+      + "disjointUnionOf|propertyDisjointWith|hasKey|sameAs|differentFrom|AllDifferent|ReflexiveProperty|"
+      + "IrreflexiveProperty|AsymmetricProperty|InverseFunctionalProperty|NegativePropertyAssertion|"
+      + "bottomObjectProperty|topDataProperty|bottomDataProperty|Nothing)([^A-Za-z0-9_]|$)";
+
+  private static final Pattern CONSTRUCTS = Pattern.compile(CONSTRUCTS_ERE, Pattern.MULTILINE);
 
   private OwlNeedHint() {}
 
@@ -60,7 +67,7 @@ final class OwlNeedHint {
     return out;
   }
 
-  private static boolean needsOwl(Path file) {
+  static boolean needsOwl(Path file) {
     // Jena reads the RDF syntaxes and the structural path may take them; the OWL API reads the others,
     // and an extension naming no syntax (.owl) is decided by content, so both are HermiT's likely.
     String name = file.getFileName() == null ? "" : file.getFileName().toString();

@@ -48,17 +48,26 @@ class CachedRelaunchTest {
   }
 
   @Test
-  void theCacheIsWhereTheLauncherPutsIt() {
+  void theCacheIsWhereTheLauncherPutsIt() throws IOException {
     long tag = ClassCache.cksum(java.toString().getBytes(StandardCharsets.UTF_8));
-    assertEquals(dir.resolve("pddls-cli-" + tag + ".jsa"), ClassCache.locate(Map.of(), jar, java, 17).file());
-    assertEquals(dir.resolve("pddls-cli-" + tag + ".aot"), ClassCache.locate(Map.of(), jar, java, 25).file());
+    assertEquals(dir.resolve("pddls-cli-" + tag + "-core.jsa"),
+        ClassCache.locate(Map.of(), jar, java, 17, List.of("resolve")).file());
+    assertEquals(dir.resolve("pddls-cli-" + tag + "-core.aot"), ClassCache.locate(Map.of(), jar, java, 25, List.of()).file());
+    assertEquals(dir.resolve("pddls-cli-" + tag + "-plan.aot"), ClassCache.locate(Map.of(), jar, java, 25, List.of("plan")).file());
+    assertEquals(dir.resolve("pddls-cli-" + tag + "-repo.aot"), ClassCache.locate(Map.of(), jar, java, 25, List.of("serve")).file());
+    Path owx = Files.writeString(dir.resolve("ontology.owx"), "<Ontology/>");
+    Path ttl = Files.writeString(dir.resolve("plain.ttl"), "<uri:a> a <uri:C> .");
+    assertEquals(dir.resolve("pddls-cli-" + tag + "-owl.aot"),
+        ClassCache.locate(Map.of(), jar, java, 25, List.of("resolve", "--kb", ttl + "," + owx)).file());
+    assertEquals(dir.resolve("pddls-cli-" + tag + "-core.aot"),
+        ClassCache.locate(Map.of(), jar, java, 25, List.of("ask", "--kb=" + ttl)).file());
     assertEquals(Path.of("/x/y.cache"),
-        ClassCache.locate(Map.of("PDDLS_CDS_ARCHIVE", "/x/y.cache"), jar, java, 17).file());
+        ClassCache.locate(Map.of("PDDLS_CDS_ARCHIVE", "/x/y.cache"), jar, java, 17, List.of("plan")).file());
   }
 
   @Test
   void aPlainJavaDashJarWithAUsableCacheRunsAsTheLauncherRunsIt() throws IOException {
-    Path cache = cache(17, "archive");
+    Path cache = cache(17, "resolve", "archive");
     List<String> args = List.of("resolve", "--domain", "d.pddls");
     List<String> expected = new ArrayList<>(List.of(java.toString(), "-XX:SharedArchiveFile=" + cache,
         "-Xshare:auto", "-Xlog:cds=off", "-Xlog:cds+dynamic=off"));
@@ -67,11 +76,12 @@ class CachedRelaunchTest {
     expected.addAll(args);
     assertEquals(Optional.of(expected), relaunch(Map.of(), List.of("-Dfoo=bar", "-Xmx2g"), 17, args));
 
-    Path aot = cache(25, "cache");
+    Path aot = cache(25, "plan", "cache");
+    Path coreAot = cache(25, "check", "cache");
     List<String> plan = List.of("plan", "x");
     assertEquals(Optional.of(List.of(java.toString(), "-XX:AOTCache=" + aot, "-Xlog:aot*=off,cds*=off", "-jar",
         jar.toString(), "plan", "x")), relaunch(Map.of(), List.of(), 25, plan));
-    assertEquals(Optional.of(List.of(java.toString(), "-XX:AOTCache=" + aot, "-Xlog:aot*=off,cds*=off", "-Xint",
+    assertEquals(Optional.of(List.of(java.toString(), "-XX:AOTCache=" + coreAot, "-Xlog:aot*=off,cds*=off", "-Xint",
         "-jar", jar.toString(), "check", "x")), relaunch(Map.of("PDDLS_JAVA_OPTS", " -Xint "), List.of(), 25,
         List.of("check", "x")));
   }
@@ -80,7 +90,7 @@ class CachedRelaunchTest {
   void everythingElseRunsHere() throws IOException {
     List<String> args = List.of("check", "x.pddl");
     assertEquals(Optional.empty(), relaunch(Map.of(), List.of(), 17, args), "no cache");
-    Path cache = cache(17, "archive");
+    Path cache = cache(17, "check", "archive");
     assertTrue(relaunch(Map.of(), List.of(), 17, args).isPresent());
     assertEquals(Optional.empty(), relaunch(Map.of("PDDLS_CDS", "0"), List.of(), 17, args));
     assertEquals(Optional.empty(), relaunch(Map.of(), List.of(), 17, List.of("serve", "--port", "0")),
@@ -109,8 +119,8 @@ class CachedRelaunchTest {
     assertEquals(Optional.empty(), relaunch(Map.of(), List.of(), 17, args), "older than the java binary");
   }
 
-  private Path cache(int feature, String content) throws IOException {
-    Path cache = ClassCache.locate(Map.of(), jar, java, feature).file();
+  private Path cache(int feature, String command, String content) throws IOException {
+    Path cache = ClassCache.locate(Map.of(), jar, java, feature, List.of(command)).file();
     Files.writeString(cache, content);
     return cache;
   }

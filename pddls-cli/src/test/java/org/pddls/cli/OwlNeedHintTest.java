@@ -39,4 +39,12 @@ class OwlNeedHintTest {
     assertTrue(OwlNeedHint.needsOwl(new String[] {"ask", "--kb=" + owl}));
     assertTrue(OwlNeedHint.needsOwl(new String[] {"resolve", "--kb", dir.resolve("missing.ttl").toString()}));
   }
+
+  /** The launcher picks its class cache by the same constructs: one pattern, written twice, kept equal. */
+  @Test
+  void theLauncherGrepsForTheSameConstructs() throws Exception {
+    String launcher = Files.readString(Path.of("src/main/dist/pddls"));
+    assertTrue(launcher.contains("owl_constructs='" + OwlNeedHint.CONSTRUCTS_ERE + "'"),
+        "src/main/dist/pddls must hold OwlNeedHint.CONSTRUCTS_ERE as owl_constructs");
+  }
 }

@@ -116,9 +116,16 @@ final class PlanCommand extends CliCommand {
     boolean reasoningBound = reasoningTimeout != null && reasoningTimeout.compareTo(timeout) < 0;
     Duration reasoningLimit = reasoningBound ? reasoningTimeout : timeout;
     String limitOption = reasoningBound ? "--reasoning-timeout" : "--timeout";
+    // The resolution ends by the command's deadline (the files read so far spent some of it), or sooner
+    // with the deprecated --reasoning-timeout.
+    Deadline resolutionDeadline = deadline;
+    if (reasoningBound) {
+      Deadline own = Deadline.after(reasoningTimeout);
+      resolutionDeadline = own.remaining().compareTo(deadline.remaining()) < 0 ? own : deadline;
+    }
     ResolutionInputs.PlainTask task = planQuery.given()
-        ? planQuery.planned(inputs, read, reasoningLimit, limitOption, reporter)
-        : inputs.toPlainPddl(read, reasoningLimit, limitOption, reporter);
+        ? planQuery.planned(inputs, read, reasoningLimit, resolutionDeadline, limitOption, reporter)
+        : inputs.toPlainPddl(read, reasoningLimit, resolutionDeadline, limitOption, reporter);
     if (task == null) {
       return ExitCodes.BAD_INPUT;
     }

@@ -65,8 +65,8 @@ final class PlanQueryOptions {
 
   /** What the planner gets from a plan query: the resolution's plain PDDL and its names' IRIs. */
   ResolutionInputs.PlainTask planned(ResolutionInputs inputs, ResolutionInputs.ParsedFiles read, Duration timeout,
-      String timeoutOption, Reporter reporter) {
-    PlanQueryResult r = resolve(inputs, read, timeout, Deadline.after(timeout), timeoutOption, reporter);
+      Deadline deadline, String timeoutOption, Reporter reporter) {
+    PlanQueryResult r = resolve(inputs, read, timeout, deadline, timeoutOption, reporter);
     return r == null ? null : new ResolutionInputs.PlainTask(r.resolution().domain(), r.resolution().problem(),
         java.util.List.of(r.resolution().names()));
   }

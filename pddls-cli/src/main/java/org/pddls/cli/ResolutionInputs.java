@@ -117,12 +117,13 @@ final class ResolutionInputs {
    * The plain PDDL a planner reads. With knowledge or several domains, the resolver's output; otherwise
    * the problem as written, checked (the resolver would add nothing, and skipping it keeps plain PDDL
    * free of the reasoning stack's start-up time). Null (errors reported) on bad input. {@link
-   * PlainTask#names()} names the output's names by IRI: the resolution's own after a resolution.
+   * PlainTask#names()} names the output's names by IRI: the resolution's own after a resolution, which ends
+   * by {@code deadline}.
    */
-  PlainTask toPlainPddl(ParsedFiles read, Duration reasoningTimeout, String timeoutOption, Reporter reporter) {
+  PlainTask toPlainPddl(ParsedFiles read, Duration reasoningTimeout, Deadline deadline, String timeoutOption,
+      Reporter reporter) {
     if (!kbFiles.isEmpty() || read.domains().size() > 1) {
-      Resolution resolution =
-          resolve(read, reasoningTimeout, Deadline.after(reasoningTimeout), timeoutOption, reporter);
+      Resolution resolution = resolve(read, reasoningTimeout, deadline, timeoutOption, reporter);
       return resolution == null ? null
           : new PlainTask(resolution.domain(), resolution.problem(), List.of(resolution.names()));
     }

@@ -3,6 +3,11 @@ package org.pddls.reasoning.internal;
 import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.FutureTask;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+import java.util.function.Supplier;
+import org.pddls.core.diag.CallDeadline;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.InputException;
 import org.pddls.core.model.SourceSpan;
@@ -30,11 +35,37 @@ public final class DeepStack {
 
   /** Runs {@code work} on a deep-stack thread and waits for it; what it throws is rethrown. */
   public static <T> T call(String what, String where, Callable<T> work) {
-    FutureTask<T> future = new FutureTask<>(work);
+    return call(what, where, Deadline.NONE, null, work);
+  }
+
+  /**
+   * Like {@link #call(String, String, Callable)}, waiting no longer than {@code deadline}: then the thread is
+   * interrupted and left to end on its own, and {@code expired} is thrown. Only for work whose objects no one
+   * else uses (a parser's own OWL API manager): the abandoned thread may still run on for a while.
+   */
+  public static <T> T call(String what, String where, Deadline deadline, Supplier<? extends RuntimeException> expired,
+      Callable<T> work) {
+    // The deadline of the call running here is the thread's own (CallDeadline): the work keeps it.
+    Deadline call = CallDeadline.current();
+    FutureTask<T> future = new FutureTask<>(() -> CallDeadline.within(call, () -> {
+      try {
+        return work.call();
+      } catch (RuntimeException | Error e) {
+        throw e;
+      } catch (Exception e) {
+        throw new IllegalStateException(e);
+      }
+    }));
     Thread t = thread(future, "pddls-deep-" + what.replace(' ', '-'));
     t.start();
     try {
-      return future.get();
+      if (!deadline.isBounded()) {
+        return future.get();
+      }
+      return future.get(Math.max(deadline.remaining().toMillis(), 1), TimeUnit.MILLISECONDS);
+    } catch (TimeoutException e) {
+      t.interrupt();
+      throw expired.get();
     } catch (InterruptedException e) {
       t.interrupt();
       Thread.currentThread().interrupt();

@@ -19,7 +19,6 @@ import org.pddls.core.diag.DiagnosticCollector;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.kb.internal.DocumentInput;
-import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.kb.internal.KnowledgeLoader;
 
 /**
@@ -174,13 +173,12 @@ public final class KnowledgeBase {
           }
         }
       }
-      List<KnowledgeLoader.Loaded> loaded = new KnowledgeLoader(settings, deadline).load(inputs, collector);
+      KnowledgeLoader loader = new KnowledgeLoader(settings, deadline);
+      List<KnowledgeLoader.Loaded> loaded = loader.load(inputs, collector);
       collector.throwIfErrors();
-      Graph union = Graphs.newGraph();
+      Graph union = loader.union(loaded);
       Map<KnowledgeSource, Graph> bySource = new LinkedHashMap<>();
       for (KnowledgeLoader.Loaded l : loaded) {
-        l.graph().find().forEachRemaining(union::add);
-        union.getPrefixMapping().setNsPrefixes(l.graph().getPrefixMapping());
         bySource.put(l.source(), l.graph());
       }
       LOG.debug("knowledge: {} triples from {} documents in {} ms", union.size(), loaded.size(),

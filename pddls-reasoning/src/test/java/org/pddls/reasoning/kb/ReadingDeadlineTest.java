@@ -24,6 +24,25 @@ class ReadingDeadlineTest {
     assertEquals("reasoning-timeout", e.diagnostics().get(0).code());
   }
 
+  /**
+   * The OWL API parses through the deadline, but then writes the ontology's RDF and RIOT reads it back: for a
+   * class of 100,000 individuals, many times the parse. A deadline the parse fits in ends the reading in the
+   * timeout error, not after the whole mapping.
+   */
+  @Test
+  void anOwlDocumentWhoseMappingToRdfOutlivesTheDeadlineStopsAtIt() {
+    StringBuilder ofn = new StringBuilder("Prefix(:=<http://e.org/>)\nOntology(<http://e.org/o>\n");
+    ofn.append("EquivalentClasses(:C ObjectOneOf(");
+    for (int i = 0; i < 100_000; i++) {
+      ofn.append(" :i").append(i);
+    }
+    ofn.append("))\n)\n");
+    KnowledgeBase.Builder b = KnowledgeBase.builder().deadline(Deadline.after(Duration.ofSeconds(2)))
+        .add("one-of.ofn", ofn.toString(), KnowledgeFormat.OWL_FUNCTIONAL, null);
+    ReasoningTimeoutException e = assertThrows(ReasoningTimeoutException.class, () -> b.build(ErrorHandler.silent()));
+    assertEquals("reasoning-timeout", e.diagnostics().get(0).code());
+  }
+
   @Test
   void withoutADeadlineTheSameDocumentReads() {
     KnowledgeBase kb = KnowledgeBase.builder()

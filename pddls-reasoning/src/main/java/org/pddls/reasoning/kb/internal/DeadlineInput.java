@@ -2,7 +2,10 @@ package org.pddls.reasoning.kb.internal;
 
 import java.io.ByteArrayInputStream;
 import java.io.FilterInputStream;
+import java.io.FilterOutputStream;
+import java.io.IOException;
 import java.io.InputStream;
+import java.io.OutputStream;
 import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
@@ -10,7 +13,8 @@ import org.pddls.reasoning.owl.ReasoningTimeoutException;
 
 /**
  * A document's bytes as a stream that stops the parser once the run's deadline has passed: every read asks
- * the deadline, so a parser (RIOT, Titanium, the OWL API) gives up within one buffer of the deadline.
+ * the deadline, so a parser (RIOT, Titanium, the OWL API) gives up within one buffer of the deadline; and a
+ * writer's stream that stops the OWL API's Turtle writer the same way.
  */
 final class DeadlineInput {
 
@@ -43,11 +47,35 @@ final class DeadlineInput {
       }
 
       private void check() {
-        if (deadline.expired()) {
-          throw new Expired();
-        }
+        DeadlineInput.check(deadline);
       }
     };
+  }
+
+  /** {@code out} as a stream that stops the writer once the deadline has passed, as {@link #of} stops a reader. */
+  static OutputStream output(OutputStream out, Deadline deadline) {
+    if (!deadline.isBounded()) {
+      return out;
+    }
+    return new FilterOutputStream(out) {
+      @Override
+      public void write(int b) throws IOException {
+        check(deadline);
+        out.write(b);
+      }
+
+      @Override
+      public void write(byte[] b, int off, int len) throws IOException {
+        check(deadline);
+        out.write(b, off, len);
+      }
+    };
+  }
+
+  private static void check(Deadline deadline) {
+    if (deadline.expired()) {
+      throw new Expired();
+    }
   }
 
   /** Whether {@code e} or a cause of it is the deadline passing (parsers wrap what their input throws). */

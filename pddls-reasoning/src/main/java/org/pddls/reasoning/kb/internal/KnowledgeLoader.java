@@ -85,6 +85,25 @@ public final class KnowledgeLoader {
     return loaded;
   }
 
+  /**
+   * The documents' triples in one graph, with their prefixes. In proportion to the knowledge: stops at the
+   * deadline like the reading before it.
+   */
+  public Graph union(List<Loaded> loaded) {
+    Graph union = Graphs.newGraph();
+    for (Loaded l : loaded) {
+      int[] copied = {0};
+      l.graph().find().forEachRemaining(t -> {
+        if ((++copied[0] & 4095) == 0 && deadline.expired()) {
+          throw DeadlineInput.timedOut(l.source().name(), deadline);
+        }
+        union.add(t);
+      });
+      union.getPrefixMapping().setNsPrefixes(l.graph().getPrefixMapping());
+    }
+    return union;
+  }
+
   private Optional<Loaded> read(DocumentInput in, DiagnosticCollector collector) {
     KnowledgeFormat format = in.format();
     if (format == null && in.file() != null) {
@@ -108,9 +127,13 @@ public final class KnowledgeLoader {
       return Optional.empty();
     }
     KnowledgeFormat f = format;
-    // The OWL API recurses on nested class expressions (parsing, indexing, writing RDF): a deep stack.
-    Graph g = format.readByOwlApi()
-        ? DeepStack.call("reading " + format, in.name(), () -> owl().read(in, f, collector))
+    // The OWL API recurses on nested class expressions (parsing, indexing, writing RDF): a deep stack. Its
+    // parser reads through the deadline, but its RDF mapping and writer look at no clock: the reading is left
+    // to end on its own at the deadline (its manager is its own).
+    OwlApiReader reader = format.readByOwlApi() ? owl() : null;
+    Graph g = reader != null
+        ? DeepStack.call("reading " + format, in.name(), deadline, () -> DeadlineInput.timedOut(in.name(), deadline),
+            () -> reader.read(in, f, collector))
         : rdf.read(in, format, collector);
     if (g == null) {
       return Optional.empty();

@@ -1,13 +1,11 @@
 package org.pddls.reasoning.kb.internal;
 
-import java.io.ByteArrayInputStream;
 import org.pddls.core.diag.Deadline;
 import java.io.ByteArrayOutputStream;
 import java.util.Map;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFParser;
-import org.apache.jena.riot.RiotException;
 import org.apache.jena.riot.system.StreamRDFLib;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.DiagnosticCollector;
@@ -32,7 +30,9 @@ import org.xml.sax.SAXParseException;
 /**
  * Reads OWL functional syntax, Manchester syntax and OWL/XML with the OWL API (only the parser of the named
  * format is tried, so the error is that parser's), then maps the ontology to triples with the OWL API's own
- * RDF mapping: written as Turtle ({@code @prefix} style) into a buffer and read back by RIOT.
+ * RDF mapping: written as Turtle ({@code @prefix} style) into a buffer and read back by RIOT. Each of the three
+ * passes reads or writes through the deadline; the mapping between them does not, which is why {@link
+ * KnowledgeLoader} waits for a reading no longer than the deadline.
  */
 final class OwlApiReader {
 
@@ -67,8 +67,11 @@ final class OwlApiReader {
     }
     ByteArrayOutputStream turtle = new ByteArrayOutputStream();
     try {
-      manager.saveOntology(ontology, new TurtleDocumentFormat(), turtle);
-    } catch (OWLOntologyStorageException e) {
+      manager.saveOntology(ontology, new TurtleDocumentFormat(), DeadlineInput.output(turtle, deadline));
+    } catch (OWLOntologyStorageException | RuntimeException e) {
+      if (DeadlineInput.isExpiry(e, deadline)) {
+        throw DeadlineInput.timedOut(in.name(), deadline);
+      }
       collector.report(
           Diagnostic.error(SourceSpan.at(in.name(), 0, 0), "owl-to-rdf",
               "cannot map the ontology to RDF: " + RiotReporter.firstLine(e.getMessage()), ""));
@@ -77,11 +80,14 @@ final class OwlApiReader {
     Graph graph = Graphs.newGraph();
     try {
       RDFParser.create()
-          .source(new ByteArrayInputStream(turtle.toByteArray()))
+          .source(DeadlineInput.of(turtle.toByteArray(), deadline))
           .lang(Lang.TURTLE)
           .base(in.base())
           .parse(StreamRDFLib.graph(graph));
-    } catch (RiotException e) {
+    } catch (RuntimeException e) {
+      if (DeadlineInput.isExpiry(e, deadline)) {
+        throw DeadlineInput.timedOut(in.name(), deadline);
+      }
       collector.report(
           Diagnostic.error(SourceSpan.at(in.name(), 0, 0), "owl-to-rdf",
               "the OWL API's RDF mapping of the ontology is unreadable: " + RiotReporter.firstLine(e.getMessage()), ""));

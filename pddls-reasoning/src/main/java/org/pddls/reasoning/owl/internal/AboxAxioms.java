@@ -19,6 +19,7 @@ import org.semanticweb.owlapi.model.OWLAxiom;
 import org.semanticweb.owlapi.model.OWLDataFactory;
 import org.semanticweb.owlapi.model.OWLOntology;
 import org.semanticweb.owlapi.model.parameters.Imports;
+import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -38,7 +39,8 @@ import org.slf4j.LoggerFactory;
  * </ul>
  * Subjects and objects must be IRIs that the base knows as individuals or not at all. Any other triple
  * (literals, blank nodes, built-in vocabulary, punned or undeclared properties) makes {@link #of} answer
- * null, and the caller takes the parser path for the whole graph.
+ * null, and the caller takes the parser path for the whole graph. Runs as a {@link Watchdog} task: it stops
+ * once its thread is interrupted.
  */
 final class AboxAxioms {
 
@@ -62,6 +64,9 @@ final class AboxAxioms {
     ExtendedIterator<Triple> it = extra.find();
     try {
       while (it.hasNext()) {
+        if ((out.size() & 1023) == 1023 && Thread.currentThread().isInterrupted()) {
+          throw new ReasonerInterruptedException("building the facts' axioms was interrupted");
+        }
         Triple t = it.next();
         OWLAxiom a = axiom(t);
         if (a == null) {

@@ -31,14 +31,15 @@ import org.semanticweb.owlapi.model.OWLOntology;
 final class Explainer {
   private Explainer() {}
 
+  /** {@code watchdog}: the one of the reasoner over {@code ontology}, so that no other task reads it meanwhile. */
   static InconsistentKnowledgeException inconsistent(
-      OWLOntology ontology, KnowledgeBase kb, Graph extra, Duration timeout) {
+      Watchdog watchdog, OWLOntology ontology, KnowledgeBase kb, Graph extra, Duration timeout) {
     List<String> axioms = new ArrayList<>();
     List<Diagnostic> diagnostics = new ArrayList<>();
     Set<OWLAxiom> justification = Set.of();
     String why = "";
     try {
-      justification = Watchdog.run("explanation", timeout, () -> {}, () -> justify(ontology, timeout));
+      justification = watchdog.run("explanation", timeout, () -> {}, () -> justify(ontology, timeout));
     } catch (ReasoningTimeoutException e) {
       why = " (no explanation found within " + timeout.toMillis() + " ms)";
     } catch (RuntimeException e) {

@@ -56,6 +56,11 @@ public final class InertFacts {
    * HermiT needs to see of {@code data}.
    */
   public Graph extraOf(Graph data, Graph asserted) {
+    return extraOf(data, asserted, () -> {});
+  }
+
+  /** {@link #extraOf(Graph, Graph)}, calling {@code tick} once per triple looked at: a deadline's check. */
+  public Graph extraOf(Graph data, Graph asserted, Runnable tick) {
     Graph out = Graphs.newGraph();
     List<Triple> candidates = new ArrayList<>();
     // The nodes the other triples use: a predicate one of them mentions is not inert, and an individual
@@ -63,6 +68,7 @@ public final class InertFacts {
     Set<Node> used = new HashSet<>();
     Set<Node> typed = new HashSet<>();
     data.find().forEachRemaining(t -> {
+      tick.run();
       if (asserted.contains(t)) {
         return;
       }
@@ -78,6 +84,7 @@ public final class InertFacts {
     while (changed) {
       changed = false;
       for (int i = 0; i < kept.length; i++) {
+        tick.run();
         Triple t = candidates.get(i);
         if (!kept[i] && (used.contains(t.getPredicate()) || !known(t.getSubject(), typed)
             || !known(t.getObject(), typed))) {

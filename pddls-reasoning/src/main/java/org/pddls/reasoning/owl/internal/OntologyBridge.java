@@ -29,6 +29,7 @@ import org.semanticweb.owlapi.model.OWLOntologyCreationException;
 import org.semanticweb.owlapi.model.OWLOntologyManager;
 import org.semanticweb.owlapi.model.parameters.Imports;
 import org.semanticweb.owlapi.rdf.rdfxml.parser.OWLRDFConsumer;
+import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
 
 /**
  * Jena graph → OWL API ontology, through the OWL API's own RDF-to-OWL mapping: the triples are handed to
@@ -37,6 +38,10 @@ import org.semanticweb.owlapi.rdf.rdfxml.parser.OWLRDFConsumer;
  * written and parsed back: that would cost a large knowledge base's cold start dearly, and the parsers refuse
  * an empty document, which an empty graph would be.
  * {@code owl:imports} triples are left out: the knowledge base already merged the import closure.
+ *
+ * <p>The mapping takes time in proportion to the triples and runs as a {@link Watchdog} task: it stops between
+ * triples once its thread is interrupted ({@link ReasonerInterruptedException}, which the watchdog reads as
+ * the task's timeout).
  */
 final class OntologyBridge {
 
@@ -60,7 +65,11 @@ final class OntologyBridge {
       consumer.startModel(iri);
       Map<String, IRI> iris = new HashMap<>();
       prelude.forEachRemaining(t -> feed(consumer, t, iris));
+      int[] fed = {0};
       graph.find().forEachRemaining(t -> {
+        if ((++fed[0] & 1023) == 0 && Thread.currentThread().isInterrupted()) {
+          throw new ReasonerInterruptedException("the mapping to OWL was interrupted");
+        }
         if (!t.getPredicate().equals(IMPORTS)) {
           feed(consumer, t, iris);
         }
@@ -68,6 +77,9 @@ final class OntologyBridge {
       consumer.endModel();
       manager.setOntologyFormat(ontology, format);
       return ontology;
+    } catch (ReasonerInterruptedException e) {
+      manager.removeOntology(ontology);
+      throw e;
     } catch (OWLOntologyCreationException | RuntimeException e) {
       if (ontology != null) {
         manager.removeOntology(ontology);

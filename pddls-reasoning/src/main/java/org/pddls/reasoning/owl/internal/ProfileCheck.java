@@ -41,16 +41,23 @@ final class ProfileCheck {
     return String.valueOf(v).replaceAll("\\s+", " ").replaceAll(" in OntologyID\\([^)]*\\)", "").strip();
   }
 
-  static void warn(OWLOntology ontology, String where, int max, ErrorHandler handler) {
-    SourceSpan span = new SourceSpan(where, 0, 0, 0, 0);
-    // A class or property used (rdf:type, rdfs:subClassOf, a property assertion) but never declared is
-    // declared by its use, as the OWL API's lax parsing and Protégé read RDFS-style knowledge: only what
-    // really leaves OWL 2 DL is reported, in a stable order.
-    List<OWLProfileViolation> violations = new OWL2DLProfile().checkOntology(ontology).getViolations().stream()
+  /**
+   * What leaves OWL 2 DL, in a stable order. A class or property used (rdf:type, rdfs:subClassOf, a property
+   * assertion) but never declared is declared by its use, as the OWL API's lax parsing and Protégé read
+   * RDFS-style knowledge: only what really leaves OWL 2 DL is listed. Time in proportion to the ontology: a
+   * {@link Watchdog} task.
+   */
+  static List<OWLProfileViolation> violations(OWLOntology ontology) {
+    return new OWL2DLProfile().checkOntology(ontology).getViolations().stream()
         .filter(v -> !IMPLICIT_DECLARATIONS.contains(v.getClass()))
         .sorted(Comparator.comparing((OWLProfileViolation v) -> v.getClass().getSimpleName())
             .thenComparing(ProfileCheck::text))
         .toList();
+  }
+
+  /** The warnings of {@code violations}, on the caller's thread (the handler is the caller's). */
+  static void report(List<OWLProfileViolation> violations, String where, int max, ErrorHandler handler) {
+    SourceSpan span = new SourceSpan(where, 0, 0, 0, 0);
     if (violations.isEmpty()) {
       return;
     }

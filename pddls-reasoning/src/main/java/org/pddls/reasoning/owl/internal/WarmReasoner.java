@@ -3,7 +3,6 @@ package org.pddls.reasoning.owl.internal;
 import java.time.Duration;
 import java.util.Collection;
 import java.util.Collections;
-import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -56,7 +55,11 @@ public final class WarmReasoner implements OwlInferences {
   private final AboxAxioms abox;
   private final Reasoner reasoner;
   private final Map<String, Duration> timings;
-  private Set<OWLAxiom> currentExtra = Set.of();
+  /** Every task over the ontology, its manager and HermiT, one at a time, each bounded by the deadline. */
+  private final Watchdog watchdog;
+  private final ExtraAxioms extra;
+  /** Whether HermiT may lag behind the ontology: an update stopped between its change and its flush. */
+  private boolean unflushed;
   /** What the last materialization pushed to HermiT, and what it inferred from it (see withoutOwnInferences). */
   private Graph lastPremises;
   private Graph lastInferred;
@@ -64,31 +67,49 @@ public final class WarmReasoner implements OwlInferences {
   private Graph baseInferred;
 
   private WarmReasoner(KnowledgeBase kb, ReasonerSettings settings, OWLOntologyManager manager,
-      OWLOntology ontology, Reasoner reasoner, Map<String, Duration> timings) {
+      OWLOntology ontology, Reasoner reasoner, Map<String, Duration> timings, Watchdog watchdog, Base base) {
     this.kb = kb;
     this.settings = settings;
     this.manager = manager;
     this.ontology = ontology;
-    this.baseAxioms = ontology.axioms().collect(Collectors.toUnmodifiableSet());
-    this.inert = new InertFacts(
-        baseAxioms.stream().filter(OWLAxiom::isLogicalAxiom).flatMap(OWLAxiom::signature)
-            .map(e -> e.getIRI().toString()).collect(Collectors.toSet()),
-        baseAxioms.stream().flatMap(OWLAxiom::individualsInSignature)
-            .map(e -> e.getIRI().toString()).collect(Collectors.toSet()));
-    this.abox = new AboxAxioms(ontology, manager.getOWLDataFactory());
+    this.baseAxioms = base.axioms();
+    this.inert = base.inert();
+    this.abox = base.abox();
     this.reasoner = reasoner;
     this.timings = Collections.unmodifiableMap(timings);
+    this.watchdog = watchdog;
+    this.extra = new ExtraAxioms(manager, ontology);
   }
 
+  /** What the calls compare their facts with: the base ontology's axioms and signature, read once. */
+  private record Base(Set<OWLAxiom> axioms, InertFacts inert, AboxAxioms abox) {
+    static Base of(OWLOntology ontology, OWLOntologyManager manager) {
+      Set<OWLAxiom> axioms = ontology.axioms().collect(Collectors.toUnmodifiableSet());
+      InertFacts inert = new InertFacts(
+          axioms.stream().filter(OWLAxiom::isLogicalAxiom).flatMap(OWLAxiom::signature)
+              .map(e -> e.getIRI().toString()).collect(Collectors.toSet()),
+          axioms.stream().flatMap(OWLAxiom::individualsInSignature)
+              .map(e -> e.getIRI().toString()).collect(Collectors.toSet()));
+      return new Base(axioms, inert, new AboxAxioms(ontology, manager.getOWLDataFactory()));
+    }
+  }
+
+  /**
+   * Every step in proportion to the knowledge (the mapping to OWL, the profile check, HermiT's loading,
+   * classification and realization, reading the base's signature) is a task of one {@link Watchdog}, so
+   * preparing ends by the deadline; a task left running is the only user of what this call then drops.
+   */
   public static WarmReasoner prepare(KnowledgeBase kb, ReasonerSettings settings, ErrorHandler handler) {
     Map<String, Duration> timings = new LinkedHashMap<>();
+    Watchdog watchdog = new Watchdog();
     OWLOntologyManager manager = OfflineOwlApi.manager();
     OWLOntology ontology =
-        timed(timings, "bridge", () -> Watchdog.run("bridging to OWL", settings, () -> {},
+        timed(timings, "bridge", () -> watchdog.run("bridging to OWL", settings, () -> {},
             () -> OntologyBridge.toOntology(manager, kb.graph(), Collections.emptyIterator())));
     if (settings.checkProfile()) {
       timed(timings, "profile", () -> {
-        ProfileCheck.warn(ontology, ProfileCheck.label(kb), settings.maxProfileWarnings(), handler);
+        ProfileCheck.report(watchdog.run("profile check", settings, () -> {}, () -> ProfileCheck.violations(ontology)),
+            ProfileCheck.label(kb), settings.maxProfileWarnings(), handler);
         return null;
       });
     }
@@ -105,28 +126,30 @@ public final class WarmReasoner implements OwlInferences {
     };
     Reasoner reasoner;
     try {
-      reasoner = timed(timings, "load", () -> Watchdog.run("loading", settings, interrupt,
+      reasoner = timed(timings, "load", () -> watchdog.run("loading", settings, interrupt,
           () -> new Reasoner(c, ontology)));
     } catch (MalformedLiteralException e) {
       throw illTyped(e, ProfileCheck.label(kb));
     }
     holder[0] = reasoner;
     boolean consistent = timed(timings, "consistency",
-        () -> Watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent));
+        () -> watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent));
     if (!consistent) {
       reasoner.dispose();
-      throw Explainer.inconsistent(ontology, kb, null, settings.deadline().bound(settings.explanationTimeout()));
+      throw Explainer.inconsistent(watchdog, ontology, kb, null, settings.deadline().bound(settings.explanationTimeout()));
     }
-    timed(timings, "classify", () -> Watchdog.run("classification", settings, reasoner::interrupt, () -> {
+    timed(timings, "classify", () -> watchdog.run("classification", settings, reasoner::interrupt, () -> {
       reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.OBJECT_PROPERTY_HIERARCHY);
       return null;
     }));
-    timed(timings, "realize", () -> Watchdog.run("realization", settings, reasoner::interrupt, () -> {
+    timed(timings, "realize", () -> watchdog.run("realization", settings, reasoner::interrupt, () -> {
       reasoner.precomputeInferences(InferenceType.CLASS_ASSERTIONS);
       return null;
     }));
-    LOG.debug("HermiT prepared {} axioms: {}", ontology.getAxiomCount(), timings);
-    return new WarmReasoner(kb, settings, manager, ontology, reasoner, timings);
+    Base base = timed(timings, "index", () -> watchdog.run("indexing the knowledge", settings, () -> {},
+        () -> Base.of(ontology, manager)));
+    LOG.debug("HermiT prepared {} axioms: {}", base.axioms().size(), timings);
+    return new WarmReasoner(kb, settings, manager, ontology, reasoner, timings, watchdog, base);
   }
 
   @Override
@@ -152,7 +175,9 @@ public final class WarmReasoner implements OwlInferences {
   public synchronized Graph materialize(Graph data, Collection<String> individualIris,
       Collection<String> propertyIris) {
     long start = System.nanoTime();
-    Graph pushed = withoutOwnInferences(inert.extraOf(data, kb.graph()));
+    // The caller's graphs, read on its thread: a clock in the loops instead of a watchdog task.
+    TaskClock clock = TaskClock.start("reading the facts", settings);
+    Graph pushed = withoutOwnInferences(inert.extraOf(data, kb.graph(), clock), clock);
     Set<OWLAxiom> wanted = pushed.isEmpty() ? Set.of() : extraAxioms(pushed);
     Set<String> individuals = individualIris == null ? null : Set.copyOf(individualIris);
     Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
@@ -183,13 +208,19 @@ public final class WarmReasoner implements OwlInferences {
    * class hierarchy and types back to HermiT, a reload each time, since the extra axioms then differed
    * between the two steps).
    */
-  private Graph withoutOwnInferences(Graph extra) {
+  private Graph withoutOwnInferences(Graph extra, TaskClock clock) {
     if (lastInferred == null || lastInferred.isEmpty() || lastPremises.size() > extra.size()
-        || !lastPremises.find().filterDrop(extra::contains).toList().isEmpty()) {
+        || !lastPremises.find().filterDrop(t -> {
+          clock.tick();
+          return extra.contains(t);
+        }).toList().isEmpty()) {
       return extra;
     }
     Graph kept = Graphs.newGraph();
-    extra.find().filterDrop(lastInferred::contains).forEachRemaining(kept::add);
+    extra.find().filterDrop(t -> {
+      clock.tick();
+      return lastInferred.contains(t);
+    }).forEachRemaining(kept::add);
     return kept;
   }
 
@@ -205,12 +236,13 @@ public final class WarmReasoner implements OwlInferences {
 
   @Override
   public synchronized Entailment entailment(Graph extraAssertions, Triple fact) {
+    watchdog.settle("entailment check", settings);
     OWLAxiom[] question = FactAxioms.of(manager.getOWLDataFactory(), ontology, fact);
     useExtra(extraAssertions);
     if (question == null) {
       return Entailment.NOT_ENTAILED;
     }
-    return Watchdog.run("entailment check", settings, reasoner::interrupt, () -> {
+    return watchdog.run("entailment check", settings, reasoner::interrupt, () -> {
       if (reasoner.isEntailed(question[0])) {
         return Entailment.ENTAILED;
       }
@@ -235,14 +267,16 @@ public final class WarmReasoner implements OwlInferences {
     long start = System.nanoTime();
     useExtra(extra, wanted);
     long used = System.nanoTime();
-    Set<OWLNamedIndividual> individuals = individuals(individualIris);
     Set<String> properties = propertyIris == null ? null : Set.copyOf(propertyIris);
-    long all = individualIris == null ? individuals.size() : ontology.individualsInSignature(Imports.INCLUDED).count();
-    Materializer m = new Materializer(reasoner, ontology, settings, kb.graph(), known);
-    Graph out = Watchdog.run("materialization", settings, reasoner::interrupt,
-        () -> m.run(individuals, properties, all));
+    int[] asked = new int[1];
+    Graph out = watchdog.run("materialization", settings, reasoner::interrupt, () -> {
+      Set<OWLNamedIndividual> individuals = individuals(individualIris);
+      asked[0] = individuals.size();
+      long all = individualIris == null ? individuals.size() : ontology.individualsInSignature(Imports.INCLUDED).count();
+      return new Materializer(reasoner, ontology, settings, kb.graph(), known).run(individuals, properties, all);
+    });
     LOG.debug("HermiT: bridge + update + consistency {} ms, materialization {} ms ({} individuals)",
-        (used - start) / 1_000_000, (System.nanoTime() - used) / 1_000_000, individuals.size());
+        (used - start) / 1_000_000, (System.nanoTime() - used) / 1_000_000, asked[0]);
     return out;
   }
 
@@ -253,41 +287,58 @@ public final class WarmReasoner implements OwlInferences {
 
   private void useExtra(Graph extra, Set<OWLAxiom> wanted) {
     applyExtra(wanted);
-    boolean consistent = Watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent);
+    boolean consistent = watchdog.run("consistency check", settings, reasoner::interrupt, reasoner::isConsistent);
     if (!consistent) {
-      throw Explainer.inconsistent(ontology, kb, extra, settings.deadline().bound(settings.explanationTimeout()));
+      throw Explainer.inconsistent(watchdog, ontology, kb, extra,
+          settings.deadline().bound(settings.explanationTimeout()));
     }
   }
 
-  /** The axioms of {@code extra} that the base lacks: built directly for plain ABox triples, else parsed. */
+  /**
+   * The axioms of {@code extra} that the base lacks: built directly for plain ABox triples, else by the OWL
+   * API's RDF mapping (in a scratch ontology of this manager); a task, since both take time in proportion to
+   * the facts.
+   */
   private Set<OWLAxiom> extraAxioms(Graph extra) {
-    Set<OWLAxiom> direct = abox.of(extra);
-    Set<OWLAxiom> all = direct != null ? direct : OntologyBridge.axiomsOf(manager, ontology, extra);
-    return all.stream().filter(a -> !baseAxioms.contains(a)).collect(Collectors.toSet());
+    return watchdog.run("bridging facts to OWL", settings, () -> {}, () -> {
+      Set<OWLAxiom> direct = abox.of(extra);
+      Set<OWLAxiom> all = direct != null ? direct : OntologyBridge.axiomsOf(manager, ontology, extra);
+      return all.stream().filter(a -> !baseAxioms.contains(a)).collect(Collectors.toSet());
+    });
   }
 
+  /**
+   * Makes the ontology the base plus {@code wanted} and HermiT current with it: one task, since the OWL API
+   * indexes each axiom changed; stopped at the deadline between steps of the change, or in HermiT's flush,
+   * the next update starts from what the ontology then holds.
+   */
   private void applyExtra(Set<OWLAxiom> wanted) {
-    if (wanted.equals(currentExtra)) {
+    // Most calls of a control loop change nothing: answered here, without a thread.
+    watchdog.settle("update", settings);
+    if (!unflushed && extra.holds(wanted)) {
       return;
     }
-    Set<OWLAxiom> remove = new HashSet<>(currentExtra);
-    remove.removeAll(wanted);
-    Set<OWLAxiom> add = new HashSet<>(wanted);
-    add.removeAll(currentExtra);
-    manager.removeAxioms(ontology, remove.stream());
-    manager.addAxioms(ontology, add.stream());
-    currentExtra = Set.copyOf(wanted);
-    long start = System.nanoTime();
-    boolean incremental = reasoner.canProcessPendingChangesIncrementally();
-    Watchdog.run("update", settings, reasoner::interrupt, () -> {
+    watchdog.run("update", settings, reasoner::interrupt, () -> {
+      long start = System.nanoTime();
+      unflushed = true;
+      ExtraAxioms.Change change = extra.change(wanted);
+      boolean incremental = reasoner.canProcessPendingChangesIncrementally();
       reasoner.flush();
       reasoner.precomputeInferences(InferenceType.CLASS_HIERARCHY, InferenceType.CLASS_ASSERTIONS);
+      unflushed = false;
+      if (LOG.isDebugEnabled()) {
+        LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms; added e.g. {}", change.added().size(),
+            change.removed(), incremental, (System.nanoTime() - start) / 1_000_000,
+            change.added().stream().limit(3).toList());
+      }
       return null;
     });
-    if (LOG.isDebugEnabled()) {
-      LOG.debug("HermiT update (+{} -{} axioms, incremental={}) in {} ms; added e.g. {}", add.size(), remove.size(),
-          incremental, (System.nanoTime() - start) / 1_000_000, add.stream().limit(3).toList());
-    }
+  }
+
+  /** What the ontology holds beyond the base once no task runs: the facts of the last update, or of its part done. */
+  synchronized Set<OWLAxiom> heldExtra() {
+    watchdog.settle("update", settings);
+    return extra.held();
   }
 
   private Set<OWLNamedIndividual> individuals(Collection<String> iris) {

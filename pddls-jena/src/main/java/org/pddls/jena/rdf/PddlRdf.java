@@ -45,9 +45,12 @@ import org.pddls.jena.rdf.internal.RiotDiagnostics;
  */
 public final class PddlRdf {
   private final PddlRdfSettings settings;
+  /** The names' IRIs of every document converted: the vocabulary context processed once for all of them. */
+  private final NameIris.Expander names;
 
   private PddlRdf(PddlRdfSettings settings) {
     this.settings = settings;
+    this.names = new NameIris.Expander(new ClasspathContextLoader(settings.contextLoader()));
   }
 
   public static PddlRdf create() {
@@ -75,7 +78,7 @@ public final class PddlRdf {
       return JsonLdDocuments.of(document);
     }
     try {
-      return EmbeddedJsonLd.of(document, jsonLdOptions());
+      return EmbeddedJsonLd.of(document, names);
     } catch (EmbeddedJsonLd.ExpansionException e) {
       DiagnosticCollector collector = collector(ErrorHandler.silent());
       collector.report(Diagnostic.error(SourceSpan.at(document.span().file(), 0, 0), "context-unavailable",
@@ -146,15 +149,14 @@ public final class PddlRdf {
    * gives the same graph, or the same error.
    */
   public void writeTriples(PddlDocument document, Consumer<Triple> sink) {
-    JsonLdOptions options = jsonLdOptions();
     GraphWriter.Symbols symbols = GraphWriter.symbols(document);
     NameIris iris = null;
     try {
-      iris = NameIris.of(document, symbols.instance(), symbols.vocabulary(), options);
+      iris = names.of(document, symbols.instance(), symbols.vocabulary());
     } catch (NameIris.ExpansionException e) {
       // reported by the JSON-LD path below, exactly as it reports it
     }
-    if (iris != null && iris.allAbsolute(options.getUriValidation())) {
+    if (iris != null && iris.allAbsolute(names.uriValidation())) {
       GraphWriter.write(document, symbols, iris, sink);
     } else {
       toRdfThroughJsonLd(document).getGraph().find().forEachRemaining(sink);

@@ -3,7 +3,6 @@ package org.pddls.jena.rdf;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import com.apicatalog.jsonld.JsonLdOptions;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -29,6 +28,8 @@ import org.pddls.jena.rdf.internal.NameIris;
  */
 class GraphWriterTest {
   private static final PddlRdf RDF = PddlRdf.create();
+  /** One expander for every document, as a PddlRdf has: no document may change what the next one gets. */
+  private static final NameIris.Expander NAMES = new NameIris.Expander(new ClasspathContextLoader(null));
 
   @Test
   void corpusAndScenariosGiveTheJsonLdGraph() {
@@ -105,10 +106,9 @@ class GraphWriterTest {
   private static String difference(PddlDocument doc) {
     Model direct = ModelFactory.createDefaultModel();
     GraphWriter.Symbols symbols = GraphWriter.symbols(doc);
-    JsonLdOptions options = new JsonLdOptions(new ClasspathContextLoader(null));
     try {
-      NameIris iris = NameIris.of(doc, symbols.instance(), symbols.vocabulary(), options);
-      assertTrue(iris.allAbsolute(options.getUriValidation()), "every name has an absolute IRI");
+      NameIris iris = NAMES.of(doc, symbols.instance(), symbols.vocabulary());
+      assertTrue(iris.allAbsolute(NAMES.uriValidation()), "every name has an absolute IRI");
       GraphWriter.write(doc, symbols, iris, direct.getGraph()::add);
     } catch (NameIris.ExpansionException e) {
       return "the names do not expand: " + e.getMessage();

@@ -49,7 +49,8 @@ public final class DomainAnalysis {
   }
 
   public static String predicateIri(LinkedNames names, String domainName, String predicate) {
-    return names.iriOf(SymbolKind.PREDICATE, predicate).orElse(Iris.local(domainName, "predicate", predicate));
+    return names.iriOf(SymbolKind.PREDICATE, predicate)
+        .orElseGet(() -> Iris.local(domainName, "predicate", predicate));
   }
 
   /** The type's IRI; "" for {@code object}, the root every object belongs to. */
@@ -57,7 +58,7 @@ public final class DomainAnalysis {
     if (type.toLowerCase(Locale.ROOT).equals("object")) {
       return names.iriOf(SymbolKind.TYPE, type).orElse("");
     }
-    return names.iriOf(SymbolKind.TYPE, type).orElse(Iris.local(domainName, "type", type));
+    return names.iriOf(SymbolKind.TYPE, type).orElseGet(() -> Iris.local(domainName, "type", type));
   }
 
   public String domainIri() {
@@ -76,7 +77,8 @@ public final class DomainAnalysis {
       for (TypedName p : a.parameters()) {
         types.add(p.type() == null || p.type().names().size() != 1 ? "" : typeIri(p.type().names().get(0)));
       }
-      String iri = names.iriOf(SymbolKind.ACTION, a.name()).orElse(Iris.local(domain.name(), "action", a.name()));
+      String iri = names.iriOf(SymbolKind.ACTION, a.name())
+          .orElseGet(() -> Iris.local(domain.name(), "action", a.name()));
       out.add(new Skill(a.name(), iri, types, requires, adds, deletes));
     }
     return out;

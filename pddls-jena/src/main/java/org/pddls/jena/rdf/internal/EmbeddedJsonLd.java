@@ -2,7 +2,6 @@ package org.pddls.jena.rdf.internal;
 
 import static org.pddls.jena.json.internal.Keys.*;
 
-import com.apicatalog.jsonld.JsonLdOptions;
 import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
@@ -51,13 +50,13 @@ public final class EmbeddedJsonLd {
     }
   }
 
-  public static JsonObject of(PddlDocument document, JsonLdOptions options) throws ExpansionException {
+  public static JsonObject of(PddlDocument document, NameIris.Expander expander) throws ExpansionException {
     JsonObject json = JsonEncoder.encode(document);
     SymbolTables symbols = SymbolTables.of(json);
     JsonArray referenceContext = JsonLdDocuments.context(document);
     NameIris iris;
     try {
-      iris = NameIris.of(document, symbols.instance, symbols.vocabulary, options);
+      iris = expander.of(document, symbols.instance, symbols.vocabulary);
     } catch (NameIris.ExpansionException e) {
       throw new ExpansionException(e.getMessage(), e);
     }

@@ -9,9 +9,11 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import java.util.UUID;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.function.Consumer;
 import java.util.function.Function;
+import java.util.function.Supplier;
 import org.apache.jena.datatypes.xsd.XSDDatatype;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.NodeFactory;
@@ -48,13 +50,15 @@ public final class GraphWriter {
   private final Function<String, Node> instance;
   private final Function<String, Node> vocabulary;
   private final String language;
+  private final Supplier<Node> blanks;
 
   private GraphWriter(Consumer<Triple> out, Function<String, Node> instance, Function<String, Node> vocabulary,
-      String language) {
+      String language, Supplier<Node> blanks) {
     this.out = out;
     this.instance = instance;
     this.vocabulary = vocabulary;
     this.language = language;
+    this.blanks = blanks;
   }
 
   /** The names of the document's symbol tables. */
@@ -68,14 +72,14 @@ public final class GraphWriter {
     }, n -> {
       vocab.add(n);
       return none;
-    }, null).document(document);
+    }, null, () -> none).document(document);
     return new Symbols(inst, vocab);
   }
 
   /** Writes the document's triples; every name of {@code symbols} must have its IRI in {@code iris}. */
   public static void write(PddlDocument document, Symbols symbols, NameIris iris, Consumer<Triple> out) {
     GraphWriter w = new GraphWriter(out, n -> NodeFactory.createURI(iris.instance(n)),
-        n -> NodeFactory.createURI(iris.vocabulary(n)), iris.language());
+        n -> NodeFactory.createURI(iris.vocabulary(n)), iris.language(), freshBlanks());
     Node doc = w.document(document);
     Node name = w.key(NAME);
     for (String n : symbols.instance()) {
@@ -88,6 +92,20 @@ public final class GraphWriter {
       out.accept(Triple.create(doc, w.key(VOCABULARY_SYMBOLS), iri));
       out.accept(Triple.create(iri, name, w.literal(n)));
     }
+  }
+
+  /**
+   * Fresh blank nodes for one document: one random UUID drawn for the document, each node's label that UUID
+   * counted on by one, instead of a UUID drawn from {@code SecureRandom} for every node (Jena's fresh blank
+   * node). Labels of two documents meet only if two random draws of 122 bits fall within a document's node
+   * count of each other.
+   */
+  private static Supplier<Node> freshBlanks() {
+    UUID first = UUID.randomUUID();
+    long high = first.getMostSignificantBits();
+    long low = first.getLeastSignificantBits();
+    long[] next = {0};
+    return () -> NodeFactory.createBlankNode(new UUID(high, low + next[0]++).toString());
   }
 
   // ---- documents
@@ -412,7 +430,7 @@ public final class GraphWriter {
   // ---- nodes and triples
 
   private Node node(String kind) {
-    Node n = NodeFactory.createBlankNode();
+    Node n = blanks.get();
     out.accept(Triple.create(n, TYPE, key(kind)));
     return n;
   }
@@ -461,7 +479,7 @@ public final class GraphWriter {
   private Node rdfList(List<Node> items) {
     Node head = NIL;
     for (int i = items.size() - 1; i >= 0; i--) {
-      Node cell = NodeFactory.createBlankNode();
+      Node cell = blanks.get();
       out.accept(Triple.create(cell, FIRST, items.get(i)));
       out.accept(Triple.create(cell, REST, head));
       head = cell;

@@ -6,6 +6,7 @@ import jakarta.json.JsonArray;
 import jakarta.json.JsonArrayBuilder;
 import jakarta.json.JsonObject;
 import jakarta.json.JsonObjectBuilder;
+import jakarta.json.JsonValue;
 import java.util.Set;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.jena.context.JsonLdContexts;
@@ -41,13 +42,25 @@ public final class JsonLdDocuments {
     return b.build();
   }
 
-  /** The {@code @context} of the reference form. */
+  /** The {@code @context} of the reference form: {@link #contextHead}'s items, then {@link #ownContext}. */
   static JsonArray context(PddlDocument document) {
-    JsonArrayBuilder context = Jsons.PROVIDER.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext());
-    if (document.context() != null) {
-      context.add(JsonLdContexts.toJsonLd(document.context()));
+    JsonArrayBuilder context = Jsons.PROVIDER.createArrayBuilder();
+    contextHead().forEach(context::add);
+    JsonValue own = ownContext(document);
+    if (own != null) {
+      context.add(own);
     }
     return context.build();
+  }
+
+  /** The start of every document's {@code @context}: the vocabulary context (by IRI) and the local context. */
+  static JsonArray contextHead() {
+    return Jsons.PROVIDER.createArrayBuilder().add(PddlVocabulary.CONTEXT_IRI).add(localContext()).build();
+  }
+
+  /** The document's own {@code :context} as JSON-LD, the last item of its {@code @context}; null if it has none. */
+  static JsonValue ownContext(PddlDocument document) {
+    return document.context() == null ? null : JsonLdContexts.toJsonLd(document.context());
   }
 
   private static JsonObject localContext() {

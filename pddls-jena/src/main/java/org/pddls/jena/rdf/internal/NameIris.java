@@ -2,10 +2,13 @@ package org.pddls.jena.rdf.internal;
 
 import static org.pddls.jena.json.internal.Keys.*;
 
-import com.apicatalog.jsonld.JsonLd;
 import com.apicatalog.jsonld.JsonLdError;
 import com.apicatalog.jsonld.JsonLdOptions;
-import com.apicatalog.jsonld.document.JsonDocument;
+import com.apicatalog.jsonld.context.ActiveContext;
+import com.apicatalog.jsonld.expansion.Expansion;
+import com.apicatalog.jsonld.json.JsonUtils;
+import com.apicatalog.jsonld.loader.DocumentLoader;
+import com.apicatalog.jsonld.processor.ProcessingRuntime;
 import com.apicatalog.jsonld.uri.UriUtils;
 import com.apicatalog.jsonld.uri.UriValidationPolicy;
 import jakarta.json.JsonArray;
@@ -24,9 +27,9 @@ import org.pddls.jena.json.Jsons;
  * The IRI each name of a document gets in its PDDL-JSON-LD (reference form): one JSON-LD expansion, by
  * Titanium, of a probe that carries the reference form's own {@code @context} and every name under a key of
  * each rule ({@code pddl:object} for instance names, {@code pddl:typeName} for vocabulary names), so that the
- * {@code :context} rules hold exactly as the processor applies them. The same probe gives the default
- * language of the document's strings (its context's {@code @language}), read from a plain string under
- * {@code pddl:name}.
+ * {@code :context} rules hold exactly as the processor applies them ({@link Expander}). The same probe gives
+ * the default language of the document's strings (its context's {@code @language}), read from a plain string
+ * under {@code pddl:name}.
  */
 public final class NameIris {
 
@@ -71,32 +74,79 @@ public final class NameIris {
   }
 
   /**
-   * Expands the names; a name that does not expand to an IRI is an {@link ExpansionException}.
-   *
-   * @param instanceNames the document's instance names, in the order its symbol table lists them
-   * @param vocabularyNames its vocabulary names
+   * Expands names against the reference form's {@code @context} (the vocabulary context, the local context,
+   * then the document's own {@code :context}). JSON-LD processes an array of contexts one after the other,
+   * each on the active context the ones before it left; the head of the array is the same for every
+   * document, so it is processed once, and each document's own context on top of it: the IRIs are those of
+   * expanding the probe with the whole array, without building the vocabulary's hundred term definitions for
+   * every document. Thread-safe: the processed head is only read (every context processed on it makes a copy).
    */
-  public static NameIris of(PddlDocument document, Collection<String> instanceNames,
-      Collection<String> vocabularyNames, JsonLdOptions options) throws ExpansionException {
-    List<String> inst = new ArrayList<>(instanceNames);
-    List<String> vocab = new ArrayList<>(vocabularyNames);
-    var probe = Jsons.PROVIDER.createObjectBuilder()
-        .add(CONTEXT, JsonLdDocuments.context(document))
-        .add(NAME, "probe");
-    if (!inst.isEmpty()) {
-      probe.add(OBJECT, Jsons.PROVIDER.createArrayBuilder(inst));
+  public static final class Expander {
+    private final JsonLdOptions options;
+    private volatile ActiveContext head;
+
+    /** @param loader the loader of every context document (the vocabulary context among them) */
+    public Expander(DocumentLoader loader) {
+      this.options = new JsonLdOptions(loader);
+      // Nothing kept from one document to the next: each document's references are asked of the loader, as
+      // a processor of its own would ask them.
+      options.setContextCache(null);
+      options.setDocumentCache(null);
     }
-    if (!vocab.isEmpty()) {
-      probe.add(TYPE_NAME, Jsons.PROVIDER.createArrayBuilder(vocab));
+
+    public UriValidationPolicy uriValidation() {
+      return options.getUriValidation();
     }
-    JsonArray expanded;
-    try {
-      expanded = JsonLd.expand(JsonDocument.of(probe.build())).options(options).get();
-    } catch (JsonLdError e) {
-      throw new ExpansionException(e.getMessage(), e);
+
+    /**
+     * Expands the names; a name that does not expand to an IRI is an {@link ExpansionException}.
+     *
+     * @param instanceNames the document's instance names, in the order its symbol table lists them
+     * @param vocabularyNames its vocabulary names
+     */
+    public NameIris of(PddlDocument document, Collection<String> instanceNames, Collection<String> vocabularyNames)
+        throws ExpansionException {
+      List<String> inst = new ArrayList<>(instanceNames);
+      List<String> vocab = new ArrayList<>(vocabularyNames);
+      var probe = Jsons.PROVIDER.createObjectBuilder();
+      JsonValue own = JsonLdDocuments.ownContext(document);
+      if (own != null) {
+        // An array of one item: processed as it is as the last item of the whole array.
+        probe.add(CONTEXT, Jsons.PROVIDER.createArrayBuilder().add(own));
+      }
+      probe.add(NAME, "probe");
+      if (!inst.isEmpty()) {
+        probe.add(OBJECT, Jsons.PROVIDER.createArrayBuilder(inst));
+      }
+      if (!vocab.isEmpty()) {
+        probe.add(TYPE_NAME, Jsons.PROVIDER.createArrayBuilder(vocab));
+      }
+      JsonArray expanded;
+      try {
+        // What ExpansionProcessor.expand does with a document that has no URL, the options giving no base
+        // and no expand context, from the processed head instead of the initial context.
+        JsonValue value = Expansion.with(head(), probe.build(), null, null)
+            .frameExpansion(false).ordered(options.isOrdered()).compute();
+        if (value instanceof JsonObject o && o.size() == 1 && o.containsKey("@graph")) {
+          value = o.get("@graph");
+        }
+        expanded = JsonUtils.isNull(value) ? JsonValue.EMPTY_JSON_ARRAY : JsonUtils.toJsonArray(value);
+      } catch (JsonLdError e) {
+        throw new ExpansionException(e.getMessage(), e);
+      }
+      JsonObject node = expanded.isEmpty() ? JsonValue.EMPTY_JSON_OBJECT : expanded.getJsonObject(0);
+      return new NameIris(iris(node, OBJECT, inst), iris(node, TYPE_NAME, vocab), language(node));
     }
-    JsonObject node = expanded.isEmpty() ? JsonValue.EMPTY_JSON_OBJECT : expanded.getJsonObject(0);
-    return new NameIris(iris(node, OBJECT, inst), iris(node, TYPE_NAME, vocab), language(node));
+
+    private ActiveContext head() throws JsonLdError {
+      ActiveContext h = head;
+      if (h == null) {
+        h = new ActiveContext(null, null, ProcessingRuntime.of(options)).newContext()
+            .create(JsonLdDocuments.contextHead(), null);
+        head = h;
+      }
+      return h;
+    }
   }
 
   /** True when every name's IRI is absolute: JSON-LD's RDF leaves out the triples of a relative one. */

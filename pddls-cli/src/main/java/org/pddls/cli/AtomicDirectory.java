@@ -93,10 +93,12 @@ final class AtomicDirectory {
     List<Diagnostic> problems = new ArrayList<>();
     for (String name : files.keySet()) {
       Path file = target.resolve(name);
-      // A symbolic link is replaced by the file, as a rename does; a folder or a device would be lost.
-      if (Files.exists(file, LinkOption.NOFOLLOW_LINKS) && !Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)
-          && !Files.isSymbolicLink(file)) {
-        String what = Files.isDirectory(file, LinkOption.NOFOLLOW_LINKS) ? "a folder" : "a special file";
+      // Only a regular file is replaced. A folder or a device would be lost; a symbolic link would be
+      // replaced by a file while its target kept the old content, and writing through it would put one
+      // file of the set outside DIR, where the set cannot be replaced as one.
+      if (Files.exists(file, LinkOption.NOFOLLOW_LINKS) && !Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)) {
+        String what = Files.isSymbolicLink(file) ? "a symbolic link"
+            : Files.isDirectory(file, LinkOption.NOFOLLOW_LINKS) ? "a folder" : "a special file";
         problems.add(Diagnostic.error(new SourceSpan(given.resolve(name).toString(), 0, 0, 0, 0),
             "out-in-the-way", "is " + what + ", where the output file " + name + " goes (nothing was written)",
             "move it away, or give another folder for --out"));

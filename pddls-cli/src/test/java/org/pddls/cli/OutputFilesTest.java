@@ -111,6 +111,27 @@ class OutputFilesTest {
     assertEquals(List.of("domain.pddl", "problem.pddl", "resolution.jsonld"), names(out), "no temporary left");
   }
 
+  /** A link where an output file goes, to a folder or to a file: refused, the old set and the link kept. */
+  @Test
+  void aSymbolicLinkInTheWayOfResolveLeavesTheOldSet() throws IOException {
+    Path elsewhere = Files.createDirectories(dir.resolve("elsewhere"));
+    Path linkedFile = Files.writeString(elsewhere.resolve("kept.pddl"), "kept");
+    for (Path target : List.of(elsewhere, linkedFile)) {
+      Path out = Files.createDirectories(dir.resolve("out-" + target.getFileName()));
+      Files.writeString(out.resolve("domain.pddl"), "old domain");
+      Path link = Files.createSymbolicLink(out.resolve("problem.pddl"), target);
+      List<String> args = new ArrayList<>(List.of("resolve", "--out", out.toString()));
+      args.addAll(Fixtures.example("stacking"));
+      CliRun r = CliRun.run(args.toArray(String[]::new));
+      assertEquals(2, r.exitCode(), r::toString);
+      assertTrue(r.err().contains("problem.pddl: error: is a symbolic link") && r.err().contains("[out-in-the-way]"),
+          r::toString);
+      assertEquals("old domain", Files.readString(out.resolve("domain.pddl")));
+      assertTrue(Files.isSymbolicLink(link), "the link is kept");
+    }
+    assertEquals("kept", Files.readString(linkedFile));
+  }
+
   @Test
   void anExistingFolderGetsTheNewSetAndKeepsOtherFiles() throws IOException {
     Path out = Files.createDirectories(dir.resolve("out"));

@@ -41,4 +41,26 @@ class ContextChainTest {
     assertEquals("context-chain-too-long", seen.get(0).code(), seen::toString);
     assertFalse(seen.get(0).message().contains("remote"), seen::toString);
   }
+
+  /** Thousands of chained documents: the same error on an ordinary stack, from the walk, not a stack overflow. */
+  @Test
+  void thousandsOfChainedDocumentsStopAtTheLimit(@TempDir Path dir) throws Exception {
+    int n = 3000;
+    for (int i = 0; i < n; i++) {
+      String context = i + 1 < n ? "\"c" + (i + 1) + ".jsonld\"" : "{\"t\": \"http://example.org/t\"}";
+      Files.writeString(dir.resolve("c" + i + ".jsonld"), "{\"@context\": " + context + "}");
+    }
+    Domain d = Fixtures.demoDomain(Fixtures.contextIn(dir.resolve("d.pddls").toString(), "<", "c0.jsonld"));
+    List<Diagnostic> seen = new ArrayList<>();
+    Thread t = new Thread(null, () -> {
+      try {
+        ContextResolver.create(ContextSettings.builder().allowFolder(dir).build()).resolve(d, seen::add);
+      } catch (ContextException expected) {
+        // the diagnostics say why
+      }
+    }, "resolve", 512L << 10);
+    t.start();
+    t.join();
+    assertEquals("context-chain-too-long", seen.get(0).code(), seen::toString);
+  }
 }

@@ -189,6 +189,9 @@ public final class LiteralQuestions {
 
   /** The core parser reads the literal as the goal of a tiny problem; positions are mapped back. */
   private static Formula read(String text, String source, Counting reporter) {
+    if (!balanced(text, source, reporter)) {
+      return null;
+    }
     String wrapped = "(define (problem pddls-ask) (:domain pddls-ask) (:init) (:goal\n" + text + "\n))";
     List<Diagnostic> seen = new ArrayList<>();
     try {
@@ -203,6 +206,30 @@ public final class LiteralQuestions {
       }
       return null;
     }
+  }
+
+  /**
+   * Whether the literal's parentheses pair up; else one error in the literal's own terms, at its column (the
+   * parser would report it against the problem the literal is wrapped in, which the user never wrote).
+   */
+  private static boolean balanced(String text, String source, Counting reporter) {
+    int depth = 0;
+    for (int i = 0; i < text.length(); i++) {
+      char c = text.charAt(i);
+      if (c == '(') {
+        depth++;
+      } else if (c == ')' && --depth < 0) {
+        reporter.report(Diagnostic.error(SourceSpan.at(source, 1, i + 1), "literal-syntax",
+            "a ')' closes nothing in '" + text + "'", "give one literal: (p a b) or (not (p a b))"));
+        return false;
+      }
+    }
+    if (depth > 0) {
+      reporter.report(Diagnostic.error(SourceSpan.at(source, 1, text.length() + 1), "literal-syntax",
+          "'" + text + "' lacks " + depth + " closing ')'", "close every '(' of the literal"));
+      return false;
+    }
+    return true;
   }
 
   /** Line 2 of the wrapped text is the literal: report it as line 1 of the literal's source. */

@@ -76,7 +76,7 @@ public final class ParserEngine {
               SourceSpan.at(spans.file(), 1, 1),
               "too-deep",
               "nesting too deep to parse (stack overflow)",
-              "simplify the input, or lower ParserSettings.maxNestingDepth"));
+              "simplify the input: nest it less deeply"));
     } catch (RuntimeException e) {
       collector.report(
           Diagnostic.error(

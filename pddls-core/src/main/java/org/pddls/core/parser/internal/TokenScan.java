@@ -89,7 +89,7 @@ final class TokenScan {
               spans.of(t),
               "too-deep",
               "nesting deeper than " + maxDepth + " at " + t.getLine() + ":" + Spans.column(t),
-              "simplify the formula, or raise ParserSettings.maxNestingDepth"));
+              "simplify the formula: nest it at most " + maxDepth + " levels deep"));
       return false;
     }
     if (depth == open.length) {

@@ -278,7 +278,8 @@ public final class ContextExpansion {
           Diagnostic.error(
               at,
               "context-chain-too-long",
-              "the context references a chain of more than 256 context documents (the JSON-LD processor's limit)",
+              "the context references a chain of more than " + ReferenceWalker.MAX_CHAIN
+                  + " context documents (the JSON-LD processor's limit)",
               "merge the context documents into fewer"));
       return;
     }

@@ -26,6 +26,9 @@ import org.pddls.core.model.ContextReference;
  */
 final class ReferenceWalker {
 
+  /** The longest chain of context documents the JSON-LD processor follows (Titanium's context overflow). */
+  static final int MAX_CHAIN = 256;
+
   private final GuardedDocumentLoader loader;
   private final ErrorHandler handler;
   private final Set<String> terms = new HashSet<>();
@@ -60,6 +63,18 @@ final class ReferenceWalker {
     Boolean known = done.get(iri);
     if (known != null) {
       return known;
+    }
+    if (path.size() >= MAX_CHAIN) {
+      // The JSON-LD processor refuses a longer chain anyway; stop here, before the walk's own recursion
+      // (two frames a level) could run out of stack on thousands of chained documents.
+      handler.report(
+          Diagnostic.error(
+              ref.document().span(),
+              "context-chain-too-long",
+              "the context references a chain of more than " + MAX_CHAIN
+                  + " context documents (the JSON-LD processor's limit), reaching " + iri,
+              "merge the context documents into fewer"));
+      return false;
     }
     boolean ok = load(ref, iri, path);
     done.put(iri, ok);

@@ -210,37 +210,47 @@ final class TaskAssembler {
    * deletes. An action left with no effect is a self-loop and is dropped by the caller.
    */
   private static List<ConditionalEffect> withoutNoOps(Condition pre, List<ConditionalEffect> effects) {
-    BitSet addedAlways = new BitSet();
-    BitSet deletedSometimes = new BitSet();
+    // Small sorted sets, not bit sets: a bit set sized by the largest fact id, three per action, made the
+    // work and the garbage grow as actions x facts (gigabytes on large tasks).
+    IntList always = new IntList();
     for (ConditionalEffect e : effects) {
       if (e.condition().isTrue()) {
         for (int f : e.add()) {
-          addedAlways.set(f);
+          always.add(f);
         }
       }
     }
+    int[] addedAlwaysSet = sortedSet(always.toArray());
+    IntList sometimes = new IntList();
     for (ConditionalEffect e : effects) {
       for (int f : e.delete()) {
-        if (!addedAlways.get(f)) {
-          deletedSometimes.set(f);
+        if (java.util.Arrays.binarySearch(addedAlwaysSet, f) < 0) {
+          sometimes.add(f);
         }
       }
     }
-    BitSet required = new BitSet();
-    for (int f : pre.positive()) {
-      required.set(f);
-    }
+    int[] deletedSometimesSet = sortedSet(sometimes.toArray());
+    int[] requiredSet = sortedSet(pre.positive().clone());
+    java.util.function.IntPredicate addedAlways = f -> java.util.Arrays.binarySearch(addedAlwaysSet, f) >= 0;
+    java.util.function.IntPredicate deletedSometimes =
+        f -> java.util.Arrays.binarySearch(deletedSometimesSet, f) >= 0;
+    java.util.function.IntPredicate required = f -> java.util.Arrays.binarySearch(requiredSet, f) >= 0;
     List<ConditionalEffect> out = new ArrayList<>(effects.size());
     for (ConditionalEffect e : effects) {
       int[] add = java.util.Arrays.stream(e.add())
-          .filter(f -> !(required.get(f) && !deletedSometimes.get(f))).toArray();
-      int[] delete = java.util.Arrays.stream(e.delete()).filter(f -> !addedAlways.get(f)).toArray();
+          .filter(f -> !(required.test(f) && !deletedSometimes.test(f))).toArray();
+      int[] delete = java.util.Arrays.stream(e.delete()).filter(f -> !addedAlways.test(f)).toArray();
       if (add.length > 0 || delete.length > 0 || !e.numeric().isEmpty()) {
         out.add(add.length == e.add().length && delete.length == e.delete().length
             ? e : new ConditionalEffect(e.condition(), add, delete, e.numeric()));
       }
     }
     return out;
+  }
+
+  private static int[] sortedSet(int[] values) {
+    java.util.Arrays.sort(values);
+    return java.util.Arrays.stream(values).distinct().toArray();
   }
 
   /** The remapped condition, or null when it can never hold. */

@@ -10,6 +10,7 @@ import java.util.Map;
 import org.apache.jena.riot.Lang;
 import org.pddls.core.model.PddlDocument;
 import org.pddls.jena.context.ContextResolver;
+import org.pddls.jena.rdf.JsonLdContextForm;
 import org.pddls.jena.rdf.PddlRdf;
 import org.pddls.jena.rdf.PddlRdfSettings;
 import org.pddls.jena.rdf.PddlVocabulary;
@@ -26,9 +27,12 @@ final class LinkedRdfOutput {
 
   private LinkedRdfOutput() {}
 
-  /** Whether documents in {@code format} need their contexts loaded to be written. */
+  /**
+   * Whether documents in {@code format} need their contexts loaded to be written: the RDF syntaxes, and
+   * JSON-LD with its context embedded.
+   */
   static boolean handles(String format) {
-    return LANGS.containsKey(format.toLowerCase(Locale.ROOT));
+    return LANGS.containsKey(format.toLowerCase(Locale.ROOT)) || format.equalsIgnoreCase("jsonld");
   }
 
   static AtomicOutput.Content of(PddlDocument document, String format, Path input, ContextResolver contexts) {
@@ -45,6 +49,9 @@ final class LinkedRdfOutput {
     };
     PddlRdf rdf = PddlRdf.create(PddlRdfSettings.DEFAULT.withContextLoader(loader));
     Lang lang = LANGS.get(format.toLowerCase(Locale.ROOT));
+    if (lang == null) {
+      return (OutputStream out) -> rdf.writeJsonLd(document, JsonLdContextForm.EMBEDDED, out);
+    }
     return (OutputStream out) -> rdf.writeRdf(rdf.toRdf(document), lang, out);
   }
 }

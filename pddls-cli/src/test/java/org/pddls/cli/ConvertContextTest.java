@@ -41,6 +41,27 @@ class ConvertContextTest {
     assertTrue(r.out().contains("<http://example.org/k#Item>"), r::toString);
   }
 
+  /** JSON-LD with the context embedded: the referenced document loaded as for Turtle, by folder or catalog. */
+  @Test
+  void anAllowedContextIsEmbeddedInJsonLd() throws IOException {
+    Path d = domain();
+    CliRun r = CliRun.run("convert", d.toString(), "--to", "jsonld", "--allow-folder", dir.toString());
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().contains("\"http://example.org/k#Item\""), r::toString);
+    Files.createDirectories(dir.resolve("k"));
+    Files.move(dir.resolve("ctx.jsonld"), dir.resolve("k/ctx.jsonld"));
+    Path byIri = Files.writeString(dir.resolve("byiri.pddls"), Files.readString(d)
+        .replace("\"ctx.jsonld\"", "\"https://example.org/ctx.jsonld\""));
+    Path catalog = Files.writeString(dir.resolve("catalog-v001.xml"), """
+        <catalog xmlns="urn:oasis:names:tc:entity:xmlns:xml:catalog">
+          <uri name="https://example.org/ctx.jsonld" uri="k/ctx.jsonld"/>
+        </catalog>
+        """);
+    CliRun c = CliRun.run("convert", byIri.toString(), "--to", "jsonld", "--catalog", catalog.toString());
+    assertEquals(0, c.exitCode(), c::toString);
+    assertTrue(c.out().contains("\"http://example.org/k#Item\""), c::toString);
+  }
+
   @Test
   void libraryHintsNameTheOptions() {
     assertEquals("raise --timeout or simplify the query", LibraryHints.forCommandLine(

@@ -82,6 +82,7 @@ public final class NameIris {
    * every document. Thread-safe: the processed head is only read (every context processed on it makes a copy).
    */
   public static final class Expander {
+    private static final java.net.URI LOCAL_BASE = java.net.URI.create(org.pddls.jena.rdf.PddlVocabulary.LOCAL);
     private final JsonLdOptions options;
     private volatile ActiveContext head;
 
@@ -124,8 +125,10 @@ public final class NameIris {
       JsonArray expanded;
       try {
         // What ExpansionProcessor.expand does with a document that has no URL, the options giving no base
-        // and no expand context, from the processed head instead of the initial context.
-        JsonValue value = Expansion.with(head(), probe.build(), null, null)
+        // and no expand context, from the processed head instead of the initial context. A relative context
+        // reference resolves against the local namespace, as the JSON-LD path's base resolves it (a
+        // loader maps that namespace to the document's folder).
+        JsonValue value = Expansion.with(head(), probe.build(), null, LOCAL_BASE)
             .frameExpansion(false).ordered(options.isOrdered()).compute();
         if (value instanceof JsonObject o && o.size() == 1 && o.containsKey("@graph")) {
           value = o.get("@graph");

@@ -5,7 +5,9 @@ import java.util.Deque;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import java.time.Duration;
 import org.apache.jena.graph.Node;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
@@ -31,8 +33,7 @@ final class Closure {
 
   private final Rules rules;
   private final Facts facts;
-  private final long until;
-  private final long budgetMillis;
+  private final Deadline deadline;
   private final Deque<Fact> queue = new ArrayDeque<>();
   private long steps;
 
@@ -42,9 +43,7 @@ final class Closure {
   Closure(Rules rules, Facts facts, long timeoutMillis) {
     this.rules = rules;
     this.facts = facts;
-    this.budgetMillis = timeoutMillis;
-    long now = System.nanoTime();
-    this.until = timeoutMillis >= Long.MAX_VALUE / 2_000_000 ? Long.MAX_VALUE : now + timeoutMillis * 1_000_000;
+    this.deadline = Deadline.after(Duration.ofMillis(Math.max(1, timeoutMillis)));
   }
 
   Facts facts() {
@@ -72,9 +71,9 @@ final class Closure {
   /** Derives everything that follows from the facts queued so far. */
   Closure run() {
     while (!queue.isEmpty()) {
-      if ((++steps & 1023) == 0 && System.nanoTime() - until > 0) {
+      if ((++steps & 1023) == 0 && deadline.expired()) {
         throw new ReasoningTimeoutException(Diagnostic.error(SourceSpan.NONE, "reasoning-timeout",
-            "OWL reasoning (structural closure) did not finish within " + budgetMillis + " ms",
+            "OWL reasoning (structural closure) did not finish within " + deadline.budget().toMillis() + " ms",
             "raise the timeout or simplify the ontology"));
       }
       Fact f = queue.poll();

@@ -36,18 +36,16 @@ class ConvertContextTest {
   @Test
   void anAllowedContextGivesTheGraphItsIris() throws IOException {
     Path d = domain();
-    CliRun r = CliRun.run("convert", d.toString(), "--to", "turtle", "--allow-folder", dir.toString());
-    assertEquals(0, r.exitCode(), r::toString);
-    assertTrue(r.out().contains("<http://example.org/k#Item>"), r::toString);
+    assertConvertedWith("<http://example.org/k#Item>", "convert", d.toString(), "--to", "turtle", "--allow-folder",
+        dir.toString());
   }
 
   /** JSON-LD with the context embedded: the referenced document loaded as for Turtle, by folder or catalog. */
   @Test
   void anAllowedContextIsEmbeddedInJsonLd() throws IOException {
     Path d = domain();
-    CliRun r = CliRun.run("convert", d.toString(), "--to", "jsonld", "--allow-folder", dir.toString());
-    assertEquals(0, r.exitCode(), r::toString);
-    assertTrue(r.out().contains("\"http://example.org/k#Item\""), r::toString);
+    assertConvertedWith("\"http://example.org/k#Item\"", "convert", d.toString(), "--to", "jsonld", "--allow-folder",
+        dir.toString());
     Files.createDirectories(dir.resolve("k"));
     Files.move(dir.resolve("ctx.jsonld"), dir.resolve("k/ctx.jsonld"));
     Path byIri = Files.writeString(dir.resolve("byiri.pddls"), Files.readString(d)
@@ -57,9 +55,15 @@ class ConvertContextTest {
           <uri name="https://example.org/ctx.jsonld" uri="k/ctx.jsonld"/>
         </catalog>
         """);
-    CliRun c = CliRun.run("convert", byIri.toString(), "--to", "jsonld", "--catalog", catalog.toString());
-    assertEquals(0, c.exitCode(), c::toString);
-    assertTrue(c.out().contains("\"http://example.org/k#Item\""), c::toString);
+    assertConvertedWith("\"http://example.org/k#Item\"", "convert", byIri.toString(), "--to", "jsonld", "--catalog",
+        catalog.toString());
+  }
+
+  /** The command succeeds and its output holds {@code iri}, the context's meaning of the domain's type. */
+  private static void assertConvertedWith(String iri, String... args) {
+    CliRun r = CliRun.run(args);
+    assertEquals(0, r.exitCode(), r::toString);
+    assertTrue(r.out().contains(iri), r::toString);
   }
 
   @Test

@@ -274,13 +274,7 @@ public final class ContextExpansion {
         e == null ? "jsonld-failure" : "jsonld-" + e.getCode().name().toLowerCase(Locale.ROOT).replace('_', '-');
     String message = e == null ? String.valueOf(outcome.crash().getMessage()) : e.getMessage();
     if (causedBy(e, JsonLdErrorCode.CONTEXT_OVERFLOW)) {
-      diagnostics.report(
-          Diagnostic.error(
-              at,
-              "context-chain-too-long",
-              "the context references a chain of more than " + ReferenceWalker.MAX_CHAIN
-                  + " context documents (the JSON-LD processor's limit)",
-              "merge the context documents into fewer"));
+      diagnostics.report(ReferenceWalker.chainTooLong(at, ""));
       return;
     }
     if (e != null && e.getCode() == JsonLdErrorCode.LOADING_REMOTE_CONTEXT_FAILED) {

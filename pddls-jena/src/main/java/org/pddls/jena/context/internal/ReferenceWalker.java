@@ -17,6 +17,7 @@ import java.util.Set;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.model.ContextReference;
+import org.pddls.core.model.SourceSpan;
 
 /**
  * Loads every context document a reference leads to, before the JSON-LD processor does, so that a refused,
@@ -37,6 +38,12 @@ final class ReferenceWalker {
   ReferenceWalker(GuardedDocumentLoader loader, ErrorHandler handler) {
     this.loader = loader;
     this.handler = handler;
+  }
+
+  /** A chain of context documents longer than the processor follows, at {@code at}; {@code where} says how far. */
+  static Diagnostic chainTooLong(SourceSpan at, String where) {
+    return Diagnostic.error(at, "context-chain-too-long", "the context references a chain of more than " + MAX_CHAIN
+        + " context documents (the JSON-LD processor's limit)" + where, "merge the context documents into fewer");
   }
 
   /** True if the reference (already absolute) and everything below it loaded without a cycle. */
@@ -67,13 +74,7 @@ final class ReferenceWalker {
     if (path.size() >= MAX_CHAIN) {
       // The JSON-LD processor refuses a longer chain anyway; stop here, before the walk's own recursion
       // (two frames a level) could run out of stack on thousands of chained documents.
-      handler.report(
-          Diagnostic.error(
-              ref.document().span(),
-              "context-chain-too-long",
-              "the context references a chain of more than " + MAX_CHAIN
-                  + " context documents (the JSON-LD processor's limit), reaching " + iri,
-              "merge the context documents into fewer"));
+      handler.report(chainTooLong(ref.document().span(), ", reaching " + iri));
       return false;
     }
     boolean ok = load(ref, iri, path);

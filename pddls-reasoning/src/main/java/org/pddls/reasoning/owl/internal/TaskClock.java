@@ -5,11 +5,12 @@ import org.pddls.reasoning.owl.ReasonerSettings;
 
 /**
  * The bound of one task run on the caller's own thread, for work over the caller's Jena graphs (which a
- * {@link Watchdog} thread left running past the deadline must not go on reading): its loops {@link #tick()},
+ * {@link Watchdog} thread left running past the deadline must not go on reading) and for the structural
+ * closure, which needs no OWL API: its loops {@link #tick()},
  * and the clock is read every {@value #INTERVAL} ticks. Past the bound, the same timeout error as a watchdog
  * task's. Not thread-safe: one per task.
  */
-final class TaskClock implements Runnable {
+public final class TaskClock implements Runnable {
 
   static final int INTERVAL = 1024;
 
@@ -27,12 +28,12 @@ final class TaskClock implements Runnable {
   }
 
   /** The task {@code task}, starting now, bounded as a watchdog task is ({@link ReasonerSettings#taskTimeout()}). */
-  static TaskClock start(String task, ReasonerSettings settings) {
+  public static TaskClock start(String task, ReasonerSettings settings) {
     return new TaskClock(task, settings);
   }
 
   /** One step of the task's loop: throws the timeout error once the bound has passed. */
-  void tick() {
+  public void tick() {
     if (--untilClock <= 0) {
       untilClock = INTERVAL;
       if (System.nanoTime() - end > 0) {

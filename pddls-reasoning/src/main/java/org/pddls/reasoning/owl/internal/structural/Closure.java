@@ -5,18 +5,13 @@ import java.util.Deque;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import java.time.Duration;
 import org.apache.jena.graph.Node;
-import org.pddls.core.diag.Deadline;
-import org.pddls.core.diag.Diagnostic;
-import org.pddls.core.model.SourceSpan;
-import org.pddls.reasoning.owl.ReasoningTimeoutException;
 
 /**
  * Applies {@link Rules} to a {@link Facts} layer until nothing new follows (semi-naive: each new fact is
  * joined once with everything known when it is taken from the queue, and a fact is known as soon as it is
  * queued, so every combination is found by the later of its facts). Throws {@link Beyond} at an
- * inconsistency or an equality, and {@link ReasoningTimeoutException} past its time.
+ * inconsistency or an equality; its clock throws the reasoning timeout past the call's bound.
  */
 final class Closure {
 
@@ -33,17 +28,17 @@ final class Closure {
 
   private final Rules rules;
   private final Facts facts;
-  private final Deadline deadline;
+  private final Runnable clock;
   private final Deque<Fact> queue = new ArrayDeque<>();
-  private long steps;
 
   /**
-   * @param timeoutMillis how long the closure may take (the reasoning task's bound)
+   * @param clock ticked once per fact taken from the queue: the call's task clock ({@code TaskClock}), which
+   *     throws the reasoning timeout past the call's bound
    */
-  Closure(Rules rules, Facts facts, long timeoutMillis) {
+  Closure(Rules rules, Facts facts, Runnable clock) {
     this.rules = rules;
     this.facts = facts;
-    this.deadline = Deadline.after(Duration.ofMillis(Math.max(1, timeoutMillis)));
+    this.clock = clock;
   }
 
   Facts facts() {
@@ -71,11 +66,7 @@ final class Closure {
   /** Derives everything that follows from the facts queued so far. */
   Closure run() {
     while (!queue.isEmpty()) {
-      if ((++steps & 1023) == 0 && deadline.expired()) {
-        throw new ReasoningTimeoutException(Diagnostic.error(SourceSpan.NONE, "reasoning-timeout",
-            "OWL reasoning (structural closure) did not finish within " + deadline.budget().toMillis() + " ms",
-            "raise the timeout or simplify the ontology"));
-      }
+      clock.run();
       Fact f = queue.poll();
       if (f instanceof TypeFact t) {
         typeFact(t.x(), t.c());

@@ -21,7 +21,7 @@ final class FactAnswer {
    * @param asserted the knowledge's triples, {@code extra} the call's (may be null): a fact of a property no
    *     rule reads is entailed iff asserted, the closure does not hold it
    */
-  static Entailment of(Signature sig, Facts facts, Triple fact, Graph asserted, Graph extra, long timeoutMillis) {
+  static Entailment of(Signature sig, Facts facts, Triple fact, Graph asserted, Graph extra, Runnable clock) {
     Node a = fact.getSubject();
     Node p = fact.getPredicate();
     Node o = fact.getObject();
@@ -38,7 +38,7 @@ final class FactAnswer {
       if (facts.hasType(a, o)) {
         return Entailment.ENTAILED;
       }
-      Closure hypothesis = new Closure(sig.rules, new Facts(facts), timeoutMillis);
+      Closure hypothesis = new Closure(sig.rules, new Facts(facts), clock);
       hypothesis.type(a, o);
       return test(hypothesis);
     }
@@ -51,7 +51,7 @@ final class FactAnswer {
     if (facts.hasEdge(p, a, o) || asserted.contains(fact) || (extra != null && extra.contains(fact))) {
       return Entailment.ENTAILED;
     }
-    Closure hypothesis = new Closure(sig.rules, new Facts(facts), timeoutMillis);
+    Closure hypothesis = new Closure(sig.rules, new Facts(facts), clock);
     hypothesis.edge(p, a, o);
     return test(hypothesis);
   }

@@ -70,11 +70,6 @@ final class Facts {
     return union(f -> f.types.get(x));
   }
 
-  /** The classes this layer alone adds to {@code x}. */
-  Set<Node> ownTypes(Node x) {
-    return types.getOrDefault(x, Set.of());
-  }
-
   Set<Node> objects(Node p, Node x) {
     return union(f -> inner(f.out, p, x));
   }
@@ -95,11 +90,6 @@ final class Facts {
   /** The individuals with a {@code p} edge to them (a chain's link before {@code owl:topObjectProperty}). */
   Set<Node> allObjects(Node p) {
     return keys(f -> f.in.get(p));
-  }
-
-  /** The individuals this layer and its parents hold a class of. */
-  Set<Node> typed() {
-    return keys(f -> f.types);
   }
 
   /** Every edge of {@code p}, visited as (subject, object). */

@@ -26,15 +26,15 @@ final class Hierarchies {
 
   /**
    * @param facts the closed facts the hypotheses are laid over (left unchanged)
-   * @param timeoutMillis the bound of each hypothesis's closure
+   * @param clock the call's clock, ticked by every hypothesis's closure
    */
-  static Hierarchies of(Signature sig, Facts facts, boolean ofClasses, boolean ofProperties, long timeoutMillis) {
+  static Hierarchies of(Signature sig, Facts facts, boolean ofClasses, boolean ofProperties, Runnable clock) {
     Map<Node, Set<Node>> classes = new HashMap<>();
     Map<Node, Set<Node>> properties = new HashMap<>();
     if (ofClasses) {
       for (Node c : sig.all(Kind.CLASS)) {
         Node fresh = NodeFactory.createBlankNode();
-        Closure hypothesis = new Closure(sig.rules, new Facts(facts), timeoutMillis);
+        Closure hypothesis = new Closure(sig.rules, new Facts(facts), clock);
         hypothesis.type(fresh, c);
         Set<Node> above = new LinkedHashSet<>(hypothesis.run().facts().types(fresh));
         above.remove(c);
@@ -46,7 +46,7 @@ final class Hierarchies {
       for (Node p : all) {
         Node a = NodeFactory.createBlankNode();
         Node b = NodeFactory.createBlankNode();
-        Closure hypothesis = new Closure(sig.rules, new Facts(facts), timeoutMillis);
+        Closure hypothesis = new Closure(sig.rules, new Facts(facts), clock);
         hypothesis.edge(p, a, b);
         Facts f = hypothesis.run().facts();
         Set<Node> above = new LinkedHashSet<>();

@@ -5,7 +5,6 @@ import java.util.Collection;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
-import java.util.function.BiFunction;
 import java.util.function.Supplier;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
@@ -16,6 +15,7 @@ import org.pddls.reasoning.owl.Entailment;
 import org.pddls.reasoning.owl.OwlInferences;
 import org.pddls.reasoning.owl.ReasonerSettings;
 import org.pddls.reasoning.owl.internal.InertFacts;
+import org.pddls.reasoning.owl.internal.TaskClock;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -69,7 +69,7 @@ public final class StructuralInferences implements OwlInferences {
     Signature sig = scan.signature();
     Facts facts;
     try {
-      facts = closure(sig, null, settings).facts();
+      facts = closure(sig, null, clock(settings)).facts();
     } catch (Beyond b) {
       LOG.debug("OWL reasoning by HermiT: the knowledge's closure meets {}", b.getMessage());
       return null;
@@ -85,7 +85,8 @@ public final class StructuralInferences implements OwlInferences {
     if (baseInferred == null) {
       Graph g;
       try {
-        g = ClosureGraph.of(sig, facts, hierarchies(sig, facts), settings, null, null, kb.graph(), null);
+        g = ClosureGraph.of(sig, facts, hierarchiesFor(sig, facts, clock(settings)), settings, null, null, kb.graph(),
+            null);
       } catch (Beyond b) {
         LOG.debug("inferred(): the hierarchies meet {}; HermiT answers", b.getMessage());
         g = hermit().inferred();
@@ -98,8 +99,8 @@ public final class StructuralInferences implements OwlInferences {
   @Override
   public synchronized Graph infer(Graph extraAssertions, Collection<String> individualIris,
       Collection<String> propertyIris) {
-    Graph out = answer(extraAssertions, "infer", (s, f) -> ClosureGraph.of(s, f, hierarchies(s, f), settings,
-        individualIris, propertyIris, kb.graph(), extraAssertions));
+    Graph out = answer(extraAssertions, "infer", (s, f, clock) -> ClosureGraph.of(s, f,
+        hierarchiesFor(s, f, clock), settings, individualIris, propertyIris, kb.graph(), extraAssertions));
     return out != null ? out : hermit().infer(extraAssertions, individualIris, propertyIris);
   }
 
@@ -112,8 +113,8 @@ public final class StructuralInferences implements OwlInferences {
   public synchronized Graph materialize(Graph data, Collection<String> individualIris,
       Collection<String> propertyIris) {
     long start = System.nanoTime();
-    Graph out = answer(data, "materialize", (s, f) -> ClosureGraph.of(s, f, hierarchies(s, f), settings,
-        individualIris, propertyIris, kb.graph(), data));
+    Graph out = answer(data, "materialize", (s, f, clock) -> ClosureGraph.of(s, f, hierarchiesFor(s, f, clock),
+        settings, individualIris, propertyIris, kb.graph(), data));
     if (out == null) {
       return hermit().materialize(data, individualIris, propertyIris);
     }
@@ -135,7 +136,7 @@ public final class StructuralInferences implements OwlInferences {
       }
     }
     Entailment answer = answer(extraAssertions, "entailment",
-        (s, f) -> FactAnswer.of(s, f, fact, kb.graph(), extraAssertions, timeoutMillis(settings)));
+        (s, f, clock) -> FactAnswer.of(s, f, fact, kb.graph(), extraAssertions, clock));
     if (answer == null) {
       LOG.debug("entailment of {} goes to HermiT", fact);
       return hermit().entailment(extraAssertions, fact);
@@ -152,14 +153,21 @@ public final class StructuralInferences implements OwlInferences {
     return Collections.unmodifiableMap(out);
   }
 
+  /** One call's work over a signature and its facts, every closure of it ticking the call's one clock. */
+  @FunctionalInterface
+  private interface CallWork<T> {
+    T apply(Signature s, Facts f, Runnable clock);
+  }
+
   /**
    * One call's answer over the knowledge's closure with {@code extra} laid over it, or null when the extra
    * facts leave the fragment or the closure meets what it does not decide (HermiT answers then).
    */
-  private <T> T answer(Graph extra, String call, BiFunction<Signature, Facts, T> work) {
+  private <T> T answer(Graph extra, String call, CallWork<T> work) {
+    Runnable clock = clock(settings);
     try {
       if (extra == null || extra.isEmpty()) {
-        return work.apply(sig, facts);
+        return work.apply(sig, facts, clock);
       }
       FragmentScan.Outcome o = FragmentScan.extend(sig, extra, kb.graph());
       if (!o.inside()) {
@@ -168,13 +176,13 @@ public final class StructuralInferences implements OwlInferences {
       }
       Signature s = o.signature();
       for (Triple claim : s.hierarchyClaims) {
-        if (!hierarchies(sig, facts).entails(claim.getSubject(), claim.getPredicate(), claim.getObject())) {
+        if (!baseHierarchies(clock).entails(claim.getSubject(), claim.getPredicate(), claim.getObject())) {
           LOG.debug("{}: the extra facts state a hierarchy the knowledge does not entail ({}); HermiT answers",
               call, claim);
           return null;
         }
       }
-      return work.apply(s, closure(s, facts, settings).facts());
+      return work.apply(s, closure(s, facts, clock).facts(), clock);
     } catch (Beyond b) {
       LOG.debug("{}: the closure meets {}; HermiT answers", call, b.getMessage());
       return null;
@@ -182,17 +190,25 @@ public final class StructuralInferences implements OwlInferences {
   }
 
   /**
-   * The hierarchies over {@code f}: the knowledge's own, computed once, unless the facts can move a class or a
-   * property in them (a chain or transitive property reads the facts, a disjointness or functional property
-   * can make a class unsatisfiable through them) and {@code f} holds extra facts.
+   * The hierarchies over {@code f} the settings ask for (null when neither): the knowledge's own, unless the
+   * facts can move a class or a property in them (a chain or transitive property reads the facts, a
+   * disjointness or functional property can make a class unsatisfiable through them) and {@code f} holds
+   * extra facts.
    */
-  private Hierarchies hierarchies(Signature s, Facts f) {
-    boolean wanted = settings.classHierarchy() || settings.propertyHierarchy();
-    if (f != facts && wanted && s.rules.hierarchyDependsOnFacts()) {
-      return Hierarchies.of(s, f, settings.classHierarchy(), settings.propertyHierarchy(), timeoutMillis(settings));
+  private Hierarchies hierarchiesFor(Signature s, Facts f, Runnable clock) {
+    if (!settings.classHierarchy() && !settings.propertyHierarchy()) {
+      return null;
     }
+    if (f != facts && s.rules.hierarchyDependsOnFacts()) {
+      return Hierarchies.of(s, f, settings.classHierarchy(), settings.propertyHierarchy(), clock);
+    }
+    return baseHierarchies(clock);
+  }
+
+  /** The knowledge's own hierarchies, both, computed once (the extra facts' hierarchy triples are checked on them). */
+  private Hierarchies baseHierarchies(Runnable clock) {
     if (hierarchies == null) {
-      hierarchies = Hierarchies.of(sig, facts, true, true, timeoutMillis(settings));
+      hierarchies = Hierarchies.of(sig, facts, true, true, clock);
     }
     return hierarchies;
   }
@@ -201,8 +217,8 @@ public final class StructuralInferences implements OwlInferences {
    * The closure of the signature's assertions over {@code parent} (null: the knowledge's own facts). Facts of
    * properties no rule reads stay out ({@link Rules#reads}): the answers find them among the asserted triples.
    */
-  private static Closure closure(Signature s, Facts parent, ReasonerSettings settings) {
-    Closure c = new Closure(s.rules, new Facts(parent), timeoutMillis(settings));
+  private static Closure closure(Signature s, Facts parent, Runnable clock) {
+    Closure c = new Closure(s.rules, new Facts(parent), clock);
     s.types.forEach((a, cs) -> cs.forEach(k -> c.type(a, k)));
     for (Triple t : s.edges) {
       if (s.rules.reads(t.getPredicate())) {
@@ -217,8 +233,9 @@ public final class StructuralInferences implements OwlInferences {
     return c.run();
   }
 
-  private static long timeoutMillis(ReasonerSettings settings) {
-    return settings.taskTimeout().toMillis();
+  /** One call's bound, as a task of HermiT's would have it ({@link ReasonerSettings#taskTimeout()}). */
+  private static Runnable clock(ReasonerSettings settings) {
+    return TaskClock.start("structural closure", settings);
   }
 
   private OwlInferences hermit() {

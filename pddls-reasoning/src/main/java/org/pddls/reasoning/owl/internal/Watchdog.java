@@ -24,12 +24,18 @@ import org.semanticweb.owlapi.reasoner.TimeOutException;
  *
  * <p>The caller does not wait for a task that ignores the interrupt (the OWL API's RDF mapping and axiom
  * indexes, HermiT's loading): it is left to finish on its own, and the next task of the same watchdog first
- * waits for it, within that task's own timeout. So the ontology, its manager and the reasoner are never used
+ * waits for it, within that task's own timeout. The left task is interrupted again every
+ * {@value #REPEAT_MILLIS} ms until it ends: HermiT forgets an interrupt that comes between its reasoning
+ * tasks (its flush, then the tableau's start clears the flag), so one interrupt in a flush would let the
+ * following satisfiability check run to its end. So the ontology, its manager and the reasoner are never used
  * by two threads at once, and a call returns by its deadline however long the abandoned work runs on.
  */
 final class Watchdog {
   /** How long an interrupted task is given to stop before the caller leaves it. */
   private static final long GRACE_MILLIS = 250;
+
+  /** How often a task left running is interrupted again. */
+  static final long REPEAT_MILLIS = 100;
 
   /** The thread of a task left running after its timeout; null when none is. */
   private Thread straggler;
@@ -94,7 +100,10 @@ final class Watchdog {
     }
   }
 
-  /** Interrupts the task and gives it a moment to stop; one that does not is the straggler. */
+  /**
+   * Interrupts the task and gives it a moment to stop; one that does not is the straggler, and a daemon
+   * interrupts it again until it ends.
+   */
   private void abandon(Thread worker, Runnable interrupt) {
     interrupt.run();
     worker.interrupt();
@@ -105,6 +114,21 @@ final class Watchdog {
     }
     if (worker.isAlive()) {
       straggler = worker;
+      Thread again = new Thread(() -> interruptUntilEnded(worker, interrupt), worker.getName() + "-stop");
+      again.setDaemon(true);
+      again.start();
+    }
+  }
+
+  private static void interruptUntilEnded(Thread worker, Runnable interrupt) {
+    try {
+      while (worker.isAlive()) {
+        interrupt.run();
+        worker.interrupt();
+        worker.join(REPEAT_MILLIS);
+      }
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
     }
   }
 

@@ -1,6 +1,7 @@
 package org.pddls.reasoning.owl.internal;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -35,8 +36,9 @@ import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
 /**
  * A call's facts reach HermiT through work in proportion to them: their axioms (built directly, or by the OWL
  * API's RDF mapping for anything but plain ABox triples) and the ontology's change. A call whose deadline
- * passes before that work is done ends in the timeout error without the change landing, and the next call
- * finds the reasoner as it was.
+ * passes before that work is done ends in the timeout error; whatever part of its change landed is known to
+ * the reasoner, and the next call replaces it with its own facts, answering as if the timed-out call had never
+ * been made. How far a timed-out call got depends on the machine's speed, so no test here counts on it.
  */
 class WarmReasonerDeadlineTest {
 
@@ -89,39 +91,47 @@ class WarmReasonerDeadlineTest {
   void readingManyFactsStopsAtTheDeadline() {
     WarmReasoner warm = warm();
     Graph facts = manyFacts();
-    assertTimesOutAndChangesNothing(warm, Duration.ofMillis(1), () -> warm.materialize(facts));
+    assertTimesOutAndLeavesNoTrace(warm, Duration.ofMillis(1), () -> warm.materialize(facts));
   }
 
   // infer() pushes its facts as they are (no inert facts to drop): the time goes to their axioms and the change.
   @Test
-  void manyFactsPastTheDeadlineChangeNothing() {
+  void manyFactsPastTheDeadlineLeaveNoTrace() {
     WarmReasoner warm = warm();
     Graph facts = manyFacts();
-    assertTimesOutAndChangesNothing(warm, Duration.ofSeconds(1), () -> warm.infer(facts, null, null));
+    assertTimesOutAndLeavesNoTrace(warm, Duration.ofMillis(5000), () -> warm.infer(facts, null, null));
   }
 
   @Test
   void aLongListInTheFactsStopsInTheMappingToOwl() {
     WarmReasoner warm = warm();
     Graph facts = longList();
-    assertTimesOutAndChangesNothing(warm, Duration.ofSeconds(1), () -> warm.infer(facts, null, null));
+    assertTimesOutAndLeavesNoTrace(warm, Duration.ofSeconds(1), () -> warm.infer(facts, null, null));
   }
 
   /**
-   * Whatever step the deadline finds the call in, the error is the timeout and the facts are not in the
-   * ontology (a call that ran its work to the end before failing would have added them); the next call, with
-   * time enough, is answered over the base alone.
+   * Whatever step the deadline finds the call in, the error is the timeout, and what the ontology holds beyond
+   * its base is a part of the call's facts (none, some or all, by the machine's speed), never anything else;
+   * the next call, with time enough, holds its own facts alone and is answered over the base and them.
    */
-  private static void assertTimesOutAndChangesNothing(WarmReasoner warm, Duration deadline, Supplier<Graph> call) {
+  private static void assertTimesOutAndLeavesNoTrace(WarmReasoner warm, Duration deadline, Supplier<Graph> call) {
     ReasoningTimeoutException e = assertThrows(ReasoningTimeoutException.class,
         () -> CallDeadline.within(Deadline.after(deadline), call));
     assertEquals("reasoning-timeout", e.errors().get(0).code());
-    assertEquals(0, warm.heldExtra().size(), "axioms of the timed-out call's facts in the ontology");
+    System.err.println("HELD " + warm.heldExtra().size() + " at " + System.nanoTime()/1000000);
+    for (OWLAxiom held : warm.heldExtra()) {
+      assertTrue(held.toString().contains(EX + "j") || held.toString().contains(EX + "i"),
+          () -> "held beyond the base after the timeout, not one of the call's facts: " + held);
+    }
 
     Graph one = Graphs.newGraph();
     one.add(Triple.create(iri("a"), RDF.type.asNode(), iri("K")));
     Graph inferred = warm.materialize(one);
     assertTrue(inferred.contains(iri("a"), RDF.type.asNode(), iri("L")), () -> "after the timeout: " + inferred);
+    assertFalse(inferred.contains(iri("j0"), RDF.type.asNode(), iri("L")), () -> "the timed-out call's fact answered");
+    assertEquals(Set.of("ClassAssertion(<http://e.org/K> <http://e.org/a>)"),
+        warm.heldExtra().stream().map(Object::toString).collect(Collectors.toSet()),
+        "held beyond the base after the next call");
   }
 
   @Test

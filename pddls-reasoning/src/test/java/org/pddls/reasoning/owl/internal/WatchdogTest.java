@@ -3,14 +3,17 @@ package org.pddls.reasoning.owl.internal;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.time.Duration;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.Test;
 import org.pddls.reasoning.owl.ReasoningTimeoutException;
+import org.semanticweb.owlapi.reasoner.ReasonerInterruptedException;
 
 /**
  * A task that ignores the interrupt (as the OWL API's mapping and indexes do) is left running at its timeout,
@@ -46,5 +49,32 @@ class WatchdogTest {
 
     release.countDown();
     assertEquals("ok", watchdog.run("after", Duration.ofSeconds(30), () -> {}, () -> "ok"));
+  }
+
+  /**
+   * HermiT forgets an interrupt that comes between two of its reasoning tasks. A task that missed the first
+   * interrupt is interrupted again, so the next call does not wait for the whole of its work.
+   */
+  @Test
+  void aTaskThatMissedTheInterruptIsInterruptedAgain() {
+    AtomicInteger interrupts = new AtomicInteger();
+    AtomicBoolean stopped = new AtomicBoolean();
+    Callable<String> missesTheFirst = () -> {
+      long end = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+      while (System.nanoTime() < end) {
+        if (interrupts.get() >= 2) {
+          stopped.set(true);
+          throw new ReasonerInterruptedException("stopped");
+        }
+        Thread.onSpinWait();
+      }
+      return "ran to its end";
+    };
+    Watchdog watchdog = new Watchdog();
+    assertThrows(ReasoningTimeoutException.class,
+        () -> watchdog.run("long", Duration.ofMillis(50), interrupts::incrementAndGet, missesTheFirst));
+
+    assertEquals("ok", watchdog.run("next", Duration.ofSeconds(20), () -> {}, () -> "ok"));
+    assertTrue(stopped.get(), "the left task was not stopped by a second interrupt");
   }
 }

@@ -253,7 +253,14 @@ public final class JsonWriter {
 
   private void string(String s) {
     buffer.append('"');
-    for (int i = 0; i < s.length(); i++) {
+    int first = firstToEscape(s);
+    if (first == s.length()) {
+      // Most strings (names, IRIs) need no escape: appended whole, not a character at a time.
+      buffer.append(s).append('"');
+      return;
+    }
+    buffer.append(s, 0, first);
+    for (int i = first; i < s.length(); i++) {
       char c = s.charAt(i);
       switch (c) {
         case '"' -> buffer.append("\\\"");
@@ -273,5 +280,16 @@ public final class JsonWriter {
       }
     }
     buffer.append('"');
+  }
+
+  /** The index of the first character that needs an escape, or the length when none does. */
+  private static int firstToEscape(String s) {
+    for (int i = 0; i < s.length(); i++) {
+      char c = s.charAt(i);
+      if (c < 0x20 || c == '"' || c == '\\') {
+        return i;
+      }
+    }
+    return s.length();
   }
 }

@@ -65,16 +65,14 @@ public final class ConditionalPredicates {
   }
 
   /**
-   * As {@link #evaluate(Graph, Collection, ErrorHandler)}, with each rule's errors placed at the file that
-   * states it.
-   *
-   * @param ruleSource a predicate IRI → the name of the document stating its rules (null: not known)
+   * As {@link #evaluate(Graph, Collection, ErrorHandler)}, with each rule's diagnostics placed where the rule
+   * is written.
    */
   public CpResult evaluate(Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler,
-      java.util.function.Function<String, String> ruleSource) {
+      RuleSites sites) {
     StageDiagnostics reporter = new StageDiagnostics(handler);
-    return new RuleEvaluation(settings, data, signatures, reporter, ruleSource)
-        .run(RuleDiscovery.discover(data, reporter, ruleSource));
+    return new RuleEvaluation(settings, data, signatures, reporter, sites)
+        .run(RuleDiscovery.discover(data, reporter, sites));
   }
 
   /** Evaluates the given rules over {@code data} (shapes are read from {@code data}). */

@@ -1,6 +1,8 @@
 package org.pddls.reasoning.cp;
 
 import java.util.Objects;
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.NodeFactory;
 
 /**
  * One {@code predicate pddls:establishedWith rule} statement of a knowledge base.
@@ -29,5 +31,16 @@ public record ConditionalRule(String predicate, RuleForm form, String body, int 
     return form == RuleForm.SHACL_SHAPE
         ? "SHACL shape <" + body + "> of <" + predicate + ">"
         : "SPARQL rule #" + ordinal + " of <" + predicate + ">";
+  }
+
+  /**
+   * The statement's object: the query as a plain literal (its text; the tag or type it had is not kept), the
+   * shape's IRI, or its blank node.
+   */
+  public Node object() {
+    if (form == RuleForm.SPARQL) {
+      return NodeFactory.createLiteralString(body);
+    }
+    return body.contains(":") ? NodeFactory.createURI(body) : NodeFactory.createBlankNode(body);
   }
 }

@@ -5,12 +5,15 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.GraphMemFactory;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.kb.KnowledgeBase;
@@ -34,6 +37,26 @@ class ReasoningFailuresTest {
     assertTrue(e.justification().stream().anyMatch(a -> a.contains("DisjointWith") || a.contains("Disjoint")), e::getMessage);
     assertTrue(e.justification().stream().noneMatch(a -> a.contains("Bird")), e::getMessage);
     assertTrue(e.diagnostics().stream().skip(1).allMatch(d -> d.span().file().equals("animals.ttl")), e::getMessage);
+  }
+
+  /**
+   * An axiom of the explanation is placed where it is written: its document, line and column, and only the
+   * document that asserts it (not the one that declares its class).
+   */
+  @Test
+  void eachAxiomOfAnInconsistencyIsPlacedWhereItIsWritten(@TempDir Path dir) throws Exception {
+    Path animals = Files.writeString(dir.resolve("animals.ttl"), PREFIXES
+        + "ex:Cat a owl:Class ;\n  owl:disjointWith ex:Dog .\nex:Dog a owl:Class .\n");
+    Path tom = Files.writeString(dir.resolve("tom.ttl"), PREFIXES + "\nex:tom a ex:Cat .\nex:tom a   ex:Dog .\n");
+    KnowledgeBase kb = KnowledgeBase.builder().add(animals).add(tom).build(ErrorHandler.silent());
+    InconsistentKnowledgeException e = assertThrows(InconsistentKnowledgeException.class,
+        () -> OwlReasoner.create().prepare(kb));
+    List<String> places = e.diagnostics().stream().skip(1).map(d -> d.span().label() + " " + d.message().strip())
+        .sorted().toList();
+    assertEquals(List.of(
+        animals + ":3:20 ex:Cat DisjointWith ex:Dog",
+        tom + ":3:10 ex:tom Type ex:Cat",
+        tom + ":4:12 ex:tom Type ex:Dog"), places, e::getMessage);
   }
 
   @Test

@@ -85,9 +85,9 @@ class ReasoningPipelineTest {
     assertEquals("cp-no-fixpoint", r.warnings().get(r.warnings().size() - 1).code());
   }
 
-  /** A predicate with rules in two files: a rule's error names both files, not only the first one read. */
+  /** A predicate with rules in two files: a rule's error names the file that states that rule, not the first read. */
   @Test
-  void aRuleErrorNamesEverySourceWithRulesOfItsPredicate() {
+  void aRuleErrorNamesTheSourceStatingIt() {
     AssertedGraph first = new AssertedGraph("first.ttl", TestKnowledge.turtle(
         "<urn:ex:p> <uri:pddls#establishedWith> \"SELECT ?x ?y WHERE { ?x <urn:ex:q> ?y }\"@sparql ."));
     AssertedGraph second = new AssertedGraph("second.ttl", TestKnowledge.turtle(
@@ -101,6 +101,6 @@ class ReasoningPipelineTest {
     }
     org.pddls.core.diag.Diagnostic refusal = seen.stream().filter(d -> d.code().equals("cp-java-refused"))
         .findFirst().orElseThrow(() -> new AssertionError("no refusal in " + seen));
-    assertTrue(refusal.span().file().contains("second.ttl"), refusal.format());
+    assertEquals("second.ttl", refusal.span().file(), refusal.format());
   }
 }

@@ -14,10 +14,10 @@ import org.apache.jena.graph.Triple;
 import org.apache.jena.vocabulary.RDF;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
-import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.cp.ConditionalRule;
 import org.pddls.reasoning.cp.CpVocabulary;
 import org.pddls.reasoning.cp.RuleForm;
+import org.pddls.reasoning.cp.RuleSites;
 
 /** Reads {@code p pddls:establishedWith rule} statements; checks that a shape IRI names a shape. */
 public final class RuleDiscovery {
@@ -27,12 +27,11 @@ public final class RuleDiscovery {
   private RuleDiscovery() {}
 
   public static List<ConditionalRule> discover(Graph graph, ErrorHandler handler) {
-    return discover(graph, handler, p -> null);
+    return discover(graph, handler, RuleSites.NONE);
   }
 
-  /** @param ruleSource a predicate IRI → the file stating its rules (null: not known), where warnings go */
-  public static List<ConditionalRule> discover(
-      Graph graph, ErrorHandler handler, java.util.function.Function<String, String> ruleSource) {
+  /** @param sites where the statements are written, where their warnings go */
+  public static List<ConditionalRule> discover(Graph graph, ErrorHandler handler, RuleSites sites) {
     List<Triple> statements = graph.find(Node.ANY, ESTABLISHED_WITH, Node.ANY).toList();
     // Graph order is not stable: sort so that rule numbers and evaluation order are.
     statements.sort(Comparator.comparing((Triple t) -> t.getSubject().toString())
@@ -43,13 +42,12 @@ public final class RuleDiscovery {
       Node p = t.getSubject();
       Node rule = t.getObject();
       if (!p.isURI()) {
-        warn(handler, SourceSpan.NONE, Codes.NOT_A_RULE, "pddls:establishedWith on " + p + ", not a predicate IRI: ignored",
+        warn(handler, RuleSite.NONE, Codes.NOT_A_RULE, "pddls:establishedWith on " + p + ", not a predicate IRI: ignored",
             "state rules on the predicate's IRI");
         continue;
       }
       String predicate = p.getURI();
-      String file = ruleSource.apply(predicate);
-      SourceSpan where = file == null ? SourceSpan.NONE : SourceSpan.at(file, 0, 0);
+      RuleSite where = RuleSite.of(sites, predicate, rule);
       if (rule.isLiteral()) {
         if (isSparql(rule)) {
           int n = sparqlCount.merge(predicate, 1, Integer::sum);
@@ -84,8 +82,8 @@ public final class RuleDiscovery {
     return lang.isEmpty() ? "datatype <" + literal.getLiteralDatatypeURI() + ">" : "language tag @" + lang;
   }
 
-  private static void warn(ErrorHandler handler, SourceSpan where, String code, String message, String hint) {
-    handler.report(Diagnostic.warning(where, code, message, hint));
+  private static void warn(ErrorHandler handler, RuleSite where, String code, String message, String hint) {
+    handler.report(Diagnostic.warning(where.span(), code, message, hint));
   }
 
   /** Shapes the graph defines, for "did you mean". */

@@ -1,17 +1,14 @@
 package org.pddls.reasoning.cp.internal;
 
-import java.util.function.Function;
-import org.pddls.core.model.SourceSpan;
-import java.util.Collection;
-import java.util.LinkedHashMap;
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.HashSet;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.apache.jena.graph.Graph;
 import org.apache.jena.graph.Node;
-import org.apache.jena.graph.NodeFactory;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.ConditionalRule;
 import org.pddls.reasoning.cp.CpException;
@@ -20,6 +17,7 @@ import org.pddls.reasoning.cp.CpSettings;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.cp.PredicateSignature;
 import org.pddls.reasoning.cp.RuleForm;
+import org.pddls.reasoning.cp.RuleSites;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 
@@ -35,17 +33,17 @@ public final class RuleEvaluation {
   /** Whether the last rule evaluated gave distinct facts (known for SELECT DISTINCT rules). */
   private boolean distinct;
 
-  private final Function<String, String> ruleSource;
+  private final RuleSites sites;
 
   public RuleEvaluation(
       CpSettings settings, Graph data, Collection<PredicateSignature> signatures, ErrorHandler handler) {
-    this(settings, data, signatures, handler, p -> null);
+    this(settings, data, signatures, handler, RuleSites.NONE);
   }
 
-  /** @param ruleSource a predicate IRI → the name of the file stating its rules, or null when not known */
+  /** @param sites where the rules are written, for their diagnostics */
   public RuleEvaluation(CpSettings settings, Graph data, Collection<PredicateSignature> signatures,
-      ErrorHandler handler, Function<String, String> ruleSource) {
-    this.ruleSource = ruleSource;
+      ErrorHandler handler, RuleSites sites) {
+    this.sites = sites;
     this.settings = settings;
     this.data = data;
     for (PredicateSignature s : signatures) {
@@ -64,13 +62,12 @@ public final class RuleEvaluation {
     for (ConditionalRule rule : rules) {
       long start = System.nanoTime();
       distinct = false;
-      String source = ruleSource.apply(rule.predicate());
-      reporter.at(source == null ? SourceSpan.NONE : SourceSpan.at(source, 0, 0));
+      reporter.at(RuleSite.of(sites, rule));
       List<EstablishedFact> found;
       try {
         found = evaluate(rule);
       } finally {
-        reporter.at(SourceSpan.NONE);
+        reporter.at(RuleSite.NONE);
       }
       long ms = (System.nanoTime() - start) / 1_000_000;
       millis.merge(rule.id(), ms, Long::sum);
@@ -102,9 +99,7 @@ public final class RuleEvaluation {
       distinct = found.distinct();
       return found.facts();
     }
-    Node shape = rule.body().contains(":")
-        ? NodeFactory.createURI(rule.body())
-        : NodeFactory.createBlankNode(rule.body());
+    Node shape = rule.object();
     Graph closure = ShapeClosure.of(data, shape);
     String service = ShapeClosure.firstServiceQuery(closure);
     if (service != null) {

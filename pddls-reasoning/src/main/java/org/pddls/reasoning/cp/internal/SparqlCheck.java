@@ -45,7 +45,8 @@ public final class SparqlCheck {
    * a SELECT DISTINCT without LIMIT or OFFSET, the same query without DISTINCT (the runner makes the rows
    * distinct as they stream in), else null. Shared between runs: neither query may be changed.
    */
-  record Outcome(Query query, Query withoutDistinct, String code, String message, String hint) {
+  /** A query to run, or why not; {@code line}, {@code column}: where in the text a syntax error is (0: none). */
+  record Outcome(Query query, Query withoutDistinct, String code, String message, String hint, int line, int column) {
     boolean ok() {
       return query != null;
     }
@@ -63,6 +64,8 @@ public final class SparqlCheck {
   };
 
   private static final Pattern POSITION = Pattern.compile("\\s*at line (\\d+), column (\\d+)\\.?");
+  // ARQ's own checks (an undeclared prefix) start their message with the position instead.
+  private static final Pattern LEADING_POSITION = Pattern.compile("^Line (\\d+), column (\\d+):\\s*");
 
   private SparqlCheck() {}
 
@@ -101,7 +104,11 @@ public final class SparqlCheck {
       int line = e.getLine();
       int column = e.getColumn();
       Matcher m = POSITION.matcher(detail);
-      if (m.find()) {
+      if (!m.find()) {
+        m = LEADING_POSITION.matcher(detail);
+        m = m.find() ? m : null;
+      }
+      if (m != null) {
         line = Integer.parseInt(m.group(1));
         column = Integer.parseInt(m.group(2));
         detail = (detail.substring(0, m.start()) + detail.substring(m.end())).strip();
@@ -111,10 +118,10 @@ public final class SparqlCheck {
             ruleName + ": SPARQL syntax error in the query" + (detail.isEmpty() ? "" : ": " + detail),
             "check the query's syntax");
       }
-      return refused(Codes.SPARQL_SYNTAX,
+      return new Outcome(null, null, Codes.SPARQL_SYNTAX,
           ruleName + ": SPARQL syntax error at line " + line + ", column " + column + " of the query: "
               + detail,
-          "lines and columns count from the start of the literal");
+          "lines and columns count from the start of the literal", line, column);
     } catch (RuntimeException e) {
       return refused(Codes.SPARQL_SYNTAX, ruleName + ": bad SPARQL query: " + firstLine(e.getMessage()), "");
     }
@@ -127,16 +134,16 @@ public final class SparqlCheck {
     List<String> scripts = found.scripts();
     List<String> javaCalls = found.javaCalls();
     if (!services.isEmpty()) {
-      return refused(Codes.SERVICE_REFUSED,
+      return refusedAt(text, services.get(0), Codes.SERVICE_REFUSED,
           ruleName + " calls SERVICE " + services.get(0) + ": federated queries are refused",
           "rules run over the local knowledge base only");
     }
     if (!scripts.isEmpty()) {
-      return refused(Codes.SCRIPT_REFUSED,
+      return refusedAt(text, scripts.get(0), Codes.SCRIPT_REFUSED,
           ruleName + " calls the script function <" + scripts.get(0) + ">: script functions are refused", "");
     }
     if (!javaCalls.isEmpty()) {
-      return refused(Codes.JAVA_REFUSED,
+      return refusedAt(text, javaCalls.get(0), Codes.JAVA_REFUSED,
           ruleName + " calls <" + javaCalls.get(0) + ">: java: extension functions load classes by name and"
               + " are refused", "use the SPARQL 1.1 built-in functions");
     }
@@ -149,7 +156,7 @@ public final class SparqlCheck {
     // Fixes the result variables now (ARQ computes them on first use), so that runs that share the query
     // only read it.
     query.getResultVars();
-    return new Outcome(query, withoutDistinct, "", "", "");
+    return new Outcome(query, withoutDistinct, "", "", "", 0, 0);
   }
 
   private static String name(org.apache.jena.graph.Node n) {
@@ -288,7 +295,33 @@ public final class SparqlCheck {
   }
 
   private static Outcome refused(String code, String message, String hint) {
-    return new Outcome(null, null, code, message, hint);
+    return new Outcome(null, null, code, message, hint, 0, 0);
+  }
+
+  /**
+   * Refused at where the query writes {@code iri}: in full ({@code <java:...>}), else the IRI of the PREFIX it
+   * is written with ({@code j:strlen} after {@code PREFIX j: <java:...>}); nowhere when neither is found.
+   */
+  private static Outcome refusedAt(String text, String iri, String code, String message, String hint) {
+    String bare = iri.startsWith("<") && iri.endsWith(">") ? iri.substring(1, iri.length() - 1) : iri;
+    int at = text.indexOf("<" + bare + ">");
+    for (int cut = bare.length() - 1; at < 0 && cut > 0; cut--) {
+      if (":/#.".indexOf(bare.charAt(cut)) >= 0) {
+        at = text.indexOf("<" + bare.substring(0, cut + 1) + ">");
+      }
+    }
+    if (at < 0) {
+      return refused(code, message, hint);
+    }
+    int line = 1;
+    int lineStart = 0;
+    for (int i = 0; i < at; i++) {
+      if (text.charAt(i) == '\n') {
+        line++;
+        lineStart = i + 1;
+      }
+    }
+    return new Outcome(null, null, code, message, hint, line, at - lineStart + 1);
   }
 
   static String firstLine(String s) {

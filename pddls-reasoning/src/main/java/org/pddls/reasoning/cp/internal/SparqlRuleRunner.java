@@ -35,7 +35,11 @@ final class SparqlRuleRunner {
       ConditionalRule rule, PredicateSignature signature, Graph data, CpSettings settings, StageDiagnostics reporter) {
     SparqlCheck.Outcome outcome = SparqlCheck.check(rule.body(), rule.describe());
     if (!outcome.ok()) {
-      reporter.error(outcome.code(), outcome.message(), outcome.hint());
+      if (outcome.line() > 0) {
+        reporter.errorInside(outcome.line(), outcome.column(), outcome.code(), outcome.message(), outcome.hint());
+      } else {
+        reporter.error(outcome.code(), outcome.message(), outcome.hint());
+      }
       return Facts.NONE;
     }
     Query query = outcome.query();

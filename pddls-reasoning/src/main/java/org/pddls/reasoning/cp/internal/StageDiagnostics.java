@@ -5,7 +5,6 @@ import java.util.List;
 import org.pddls.core.diag.Diagnostic;
 import org.pddls.core.diag.ErrorHandler;
 import org.pddls.core.diag.Severity;
-import org.pddls.core.model.SourceSpan;
 
 /**
  * Forwards diagnostics to the caller's handler and keeps them, so that a stage can finish its pass and then
@@ -15,7 +14,7 @@ public final class StageDiagnostics implements ErrorHandler {
 
   private final ErrorHandler downstream;
   private final List<Diagnostic> all = new ArrayList<>();
-  private SourceSpan where = SourceSpan.NONE;
+  private RuleSite where = RuleSite.NONE;
 
   public StageDiagnostics(ErrorHandler downstream) {
     this.downstream = downstream == null ? ErrorHandler.silent() : downstream;
@@ -27,17 +26,22 @@ public final class StageDiagnostics implements ErrorHandler {
     downstream.report(diagnostic);
   }
 
-  /** Where the next {@link #warning} and {@link #error} are placed: the file of the rule being evaluated. */
-  public void at(SourceSpan span) {
-    this.where = span == null ? SourceSpan.NONE : span;
+  /** Where the next {@link #warning} and {@link #error} are placed: the rule being evaluated. */
+  void at(RuleSite site) {
+    this.where = site == null ? RuleSite.NONE : site;
   }
 
   public void warning(String code, String message, String hint) {
-    report(Diagnostic.warning(where, code, message, hint));
+    report(Diagnostic.warning(where.span(), code, message, hint));
   }
 
   public void error(String code, String message, String hint) {
-    report(Diagnostic.error(where, code, message, hint));
+    report(Diagnostic.error(where.span(), code, message, hint));
+  }
+
+  /** An error at a position in the text of the rule being evaluated (line and column from 1). */
+  void errorInside(int line, int column, String code, String message, String hint) {
+    report(Diagnostic.error(where.inside(line, column), code, message, hint));
   }
 
   public List<Diagnostic> warnings() {

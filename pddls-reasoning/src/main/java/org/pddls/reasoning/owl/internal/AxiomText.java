@@ -2,17 +2,29 @@ package org.pddls.reasoning.owl.internal;
 
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
 import java.util.Set;
+import java.util.TreeMap;
 import org.apache.jena.graph.Graph;
+import org.apache.jena.graph.Node;
+import org.apache.jena.graph.Triple;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFParser;
 import org.apache.jena.shared.PrefixMapping;
+import org.apache.jena.vocabulary.OWL2;
+import org.apache.jena.vocabulary.RDF;
+import org.apache.jena.vocabulary.RDFS;
+import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeSource;
 import org.pddls.reasoning.kb.internal.Graphs;
 import org.pddls.reasoning.kb.internal.OfflineOwlApi;
+import org.pddls.reasoning.kb.internal.TriplePositions;
 import org.semanticweb.owlapi.formats.TurtleDocumentFormat;
 import org.semanticweb.owlapi.manchestersyntax.renderer.ManchesterOWLSyntaxOWLObjectRendererImpl;
+import org.semanticweb.owlapi.model.AxiomType;
 import org.semanticweb.owlapi.model.OWLAxiom;
 import org.semanticweb.owlapi.model.OWLOntology;
 import org.semanticweb.owlapi.model.OWLOntologyManager;
@@ -45,26 +57,46 @@ final class AxiomText {
     return renderer.render(axiom.getAxiomWithoutAnnotations()).replaceAll("\\s+", " ").strip();
   }
 
-  /** "a.ttl, b.owl", "the added facts", or "" when unknown. */
-  String sourceOf(OWLAxiom axiom) {
+  /**
+   * Where the axiom is asserted: "a.ttl, b.owl", "the added facts", or no place when unknown; a document's line
+   * and column when one document alone asserts it. The triples of the axiom's declarations are not its own:
+   * the OWL API writes a class assertion with the declaration of its class, and the class is declared in
+   * the ontology, not where the assertion is.
+   */
+  SourceSpan placeOf(OWLAxiom axiom) {
     Graph triples = triplesOf(axiom);
+    boolean declaration = axiom.isOfType(AxiomType.DECLARATION);
     // The knowledge's documents first, the added facts last, whatever order the triples come in.
-    Set<String> names = new java.util.TreeSet<>();
-    boolean[] added = {false};
-    triples.find().forEachRemaining(t -> {
-      if (t.getSubject().isBlank() || t.getObject().isBlank()) {
-        return;
+    Map<String, KnowledgeSource> byName = new TreeMap<>();
+    List<Triple> own = new ArrayList<>();
+    boolean added = false;
+    for (Triple t : triples.find().toList()) {
+      if (t.getSubject().isBlank() || t.getObject().isBlank() || (!declaration && declares(t))) {
+        continue;
       }
+      own.add(t);
       for (KnowledgeSource s : kb.sourcesOf(t)) {
-        names.add(s.name());
+        byName.putIfAbsent(s.name(), s);
       }
-      added[0] |= extra != null && extra.contains(t);
-    });
-    java.util.List<String> all = new java.util.ArrayList<>(names);
-    if (added[0]) {
+      added |= extra != null && extra.contains(t);
+    }
+    if (byName.size() == 1 && !added) {
+      Set<Triple> wanted = Set.copyOf(own);
+      return TriplePositions.locate(byName.values().iterator().next(), wanted::contains);
+    }
+    List<String> all = new ArrayList<>(byName.keySet());
+    if (added) {
       all.add("the added facts");
     }
-    return String.join(", ", all);
+    return all.isEmpty() ? SourceSpan.NONE : SourceSpan.at(String.join(", ", all), 0, 0);
+  }
+
+  private static final Set<Node> DECLARED_AS = Set.of(OWL2.Class.asNode(), OWL2.NamedIndividual.asNode(),
+      OWL2.ObjectProperty.asNode(), OWL2.DatatypeProperty.asNode(), OWL2.AnnotationProperty.asNode(),
+      RDFS.Datatype.asNode());
+
+  private static boolean declares(Triple t) {
+    return t.getPredicate().equals(RDF.type.asNode()) && DECLARED_AS.contains(t.getObject());
   }
 
   private static Graph triplesOf(OWLAxiom axiom) {

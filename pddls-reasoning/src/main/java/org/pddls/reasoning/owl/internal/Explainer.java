@@ -60,14 +60,10 @@ final class Explainer {
         .sorted(Comparator.comparing(Object::toString)).collect(Collectors.toList());
     for (OWLAxiom a : sorted) {
       String rendered = text.render(a);
-      String source = text.sourceOf(a);
+      SourceSpan place = text.placeOf(a);
       axioms.add(rendered);
       diagnostics.add(
-          Diagnostic.error(
-              SourceSpan.at(source, 0, 0),
-              "inconsistency-axiom",
-              "  " + rendered,
-              source.isEmpty() ? "source not known" : ""));
+          Diagnostic.error(place, "inconsistency-axiom", "  " + rendered, place.file().isEmpty() ? "source not known" : ""));
     }
     return new InconsistentKnowledgeException(diagnostics, axioms);
   }

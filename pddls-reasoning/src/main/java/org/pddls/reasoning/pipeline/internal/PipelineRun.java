@@ -1,8 +1,5 @@
 package org.pddls.reasoning.pipeline.internal;
 
-import org.pddls.reasoning.cp.CpVocabulary;
-import org.apache.jena.graph.NodeFactory;
-import org.apache.jena.graph.Node;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.LinkedHashMap;
@@ -18,6 +15,7 @@ import org.pddls.core.diag.ErrorHandler;
 import org.pddls.reasoning.cp.ConditionalPredicates;
 import org.pddls.reasoning.cp.ConditionalRule;
 import org.pddls.reasoning.cp.CpResult;
+import org.pddls.reasoning.cp.RuleSites;
 import org.pddls.reasoning.cp.EstablishedFact;
 import org.pddls.reasoning.cp.PredicateSignature;
 import org.pddls.reasoning.cp.internal.StageDiagnostics;
@@ -48,9 +46,8 @@ public final class PipelineRun {
   // The triples added, in order; no duplicates since add() checks the ledger first. (A list, not a second
   // hash set of the 177,665 established triples: the result sees it as a set through AddedTriples.)
   private final List<Triple> added = new ArrayList<>();
-  // Predicate IRI → the sources that state rules of it (", "-separated, in order), where those rules' errors
-  // are placed: every source when several state rules of one predicate, never only the first.
-  private final Map<String, String> ruleSources = new HashMap<>();
+  // Where the rules are written, for their diagnostics.
+  private RuleSites ruleSites = RuleSites.NONE;
   // How many of the added triples the materializer has seen (those before its last call).
   private int seenByMaterializer;
 
@@ -77,7 +74,7 @@ public final class PipelineRun {
       int roundNow = round;
       // One provenance per rule and round, shared by its facts (a rule establishes its own predicate only).
       Map<ConditionalRule, Provenance> provenances = new HashMap<>();
-      CpResult result = cp.evaluate(view, signatures, reporter, ruleSources::get);
+      CpResult result = cp.evaluate(view, signatures, reporter, ruleSites);
       long evaluated = System.nanoTime();
       int newFacts = 0;
       int newTriples = 0;
@@ -114,14 +111,8 @@ public final class PipelineRun {
 
   private void assertSources(List<AssertedGraph> sources) {
     Map<Triple, List<String>> bySource = new LinkedHashMap<>();
-    Node establishedWith = NodeFactory.createURI(CpVocabulary.ESTABLISHED_WITH);
+    ruleSites = new DocumentRuleSites(sources);
     for (AssertedGraph source : sources) {
-      source.graph().find(Node.ANY, establishedWith, Node.ANY).forEach(t -> {
-        if (t.getSubject().isURI()) {
-          ruleSources.merge(t.getSubject().getURI(), source.name(),
-              (known, name) -> List.of(known.split(", ")).contains(name) ? known : known + ", " + name);
-        }
-      });
       source.graph().find().forEach(t -> {
         List<String> names = bySource.computeIfAbsent(t, k -> new ArrayList<>(1));
         if (!names.contains(source.name())) {

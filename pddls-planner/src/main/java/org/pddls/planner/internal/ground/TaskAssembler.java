@@ -231,26 +231,50 @@ final class TaskAssembler {
     }
     int[] deletedSometimesSet = sortedSet(sometimes.toArray());
     int[] requiredSet = sortedSet(pre.positive().clone());
-    java.util.function.IntPredicate addedAlways = f -> java.util.Arrays.binarySearch(addedAlwaysSet, f) >= 0;
-    java.util.function.IntPredicate deletedSometimes =
-        f -> java.util.Arrays.binarySearch(deletedSometimesSet, f) >= 0;
-    java.util.function.IntPredicate required = f -> java.util.Arrays.binarySearch(requiredSet, f) >= 0;
     List<ConditionalEffect> out = new ArrayList<>(effects.size());
     for (ConditionalEffect e : effects) {
-      int[] add = java.util.Arrays.stream(e.add())
-          .filter(f -> !(required.test(f) && !deletedSometimes.test(f))).toArray();
-      int[] delete = java.util.Arrays.stream(e.delete()).filter(f -> !addedAlways.test(f)).toArray();
+      // An add of a fact the action requires and never deletes changes nothing; nor does a delete of a fact
+      // it always adds.
+      int[] add = dropping(e.add(), requiredSet, deletedSometimesSet);
+      int[] delete = dropping(e.delete(), addedAlwaysSet, null);
       if (add.length > 0 || delete.length > 0 || !e.numeric().isEmpty()) {
-        out.add(add.length == e.add().length && delete.length == e.delete().length
-            ? e : new ConditionalEffect(e.condition(), add, delete, e.numeric()));
+        out.add(add == e.add() && delete == e.delete() ? e : new ConditionalEffect(e.condition(), add, delete, e.numeric()));
       }
     }
     return out;
   }
 
+  /**
+   * {@code facts} without those in the sorted set {@code in} (and not in the sorted set {@code unless}, when
+   * given); the same array when none is dropped. Plain loops: this runs for every grounded action.
+   */
+  private static int[] dropping(int[] facts, int[] in, int[] unless) {
+    int kept = 0;
+    int[] out = null;
+    for (int i = 0; i < facts.length; i++) {
+      int f = facts[i];
+      boolean drop = java.util.Arrays.binarySearch(in, f) >= 0
+          && (unless == null || java.util.Arrays.binarySearch(unless, f) < 0);
+      if (drop && out == null) {
+        out = java.util.Arrays.copyOf(facts, facts.length);
+        kept = i;
+      } else if (!drop && out != null) {
+        out[kept++] = f;
+      }
+    }
+    return out == null ? facts : java.util.Arrays.copyOf(out, kept);
+  }
+
+  /** {@code values} sorted without repeats, in place (the array is the caller's own copy). */
   private static int[] sortedSet(int[] values) {
     java.util.Arrays.sort(values);
-    return java.util.Arrays.stream(values).distinct().toArray();
+    int n = 0;
+    for (int i = 0; i < values.length; i++) {
+      if (n == 0 || values[i] != values[n - 1]) {
+        values[n++] = values[i];
+      }
+    }
+    return n == values.length ? values : java.util.Arrays.copyOf(values, n);
   }
 
   /** The remapped condition, or null when it can never hold. */

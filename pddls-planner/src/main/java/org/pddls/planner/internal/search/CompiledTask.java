@@ -21,6 +21,7 @@ final class CompiledTask {
   static final int[] NONE = new int[0];
   static final NumericCondition[] NO_CONDITIONS = new NumericCondition[0];
   static final NumericEffect[] NO_EFFECTS = new NumericEffect[0];
+  private static final WhenEffect[] NO_WHEN = new WhenEffect[0];
 
   /** An effect with a condition: fires when the condition holds in the state before the action. */
   record WhenEffect(int[] conditionPositive, int[] conditionNegative, NumericCondition[] conditionNumeric,
@@ -100,6 +101,15 @@ final class CompiledTask {
   }
 
   private void compileEffects(int a, List<ConditionalEffect> effects) {
+    if (effects.size() == 1 && effects.get(0).condition().isTrue()) {
+      // Most actions: one unconditional effect, taken as it is (no lists to gather parts in).
+      ConditionalEffect only = effects.get(0);
+      add[a] = only.add().clone();
+      delete[a] = only.delete().clone();
+      numericEffects[a] = only.numeric().toArray(NO_EFFECTS);
+      whenEffects[a] = NO_WHEN;
+      return;
+    }
     IntList adds = new IntList();
     IntList deletes = new IntList();
     List<NumericEffect> numeric = new ArrayList<>();
@@ -118,7 +128,7 @@ final class CompiledTask {
     add[a] = adds.toArray();
     delete[a] = deletes.toArray();
     numericEffects[a] = numeric.toArray(NO_EFFECTS);
-    whenEffects[a] = when.toArray(new WhenEffect[0]);
+    whenEffects[a] = when.isEmpty() ? NO_WHEN : when.toArray(NO_WHEN);
   }
 
   /** -0.0 and 0.0 are the same value, so they must be the same state. */

@@ -199,6 +199,13 @@
         <groupId>org.apache.jena</groupId>
         <artifactId>jena-fuseki-main</artifactId>
         <version>${jena.version}</version>
+        <exclusions>
+          <!-- Bouncy Castle comes with Shiro's password hashes (argon2, bcrypt), which only a Shiro
+               configuration uses; PDDLS's servers use Jetty's basic authentication. Its 4,600 classes were
+               a seventh of the command line's jar, and its versioned classes made the jar multi-release,
+               both paid for on every start. -->
+          <exclusion><groupId>org.bouncycastle</groupId><artifactId>bcprov-jdk18on</artifactId></exclusion>
+        </exclusions>
       </dependency>
       <dependency>
         <groupId>org.apache.jena</groupId>

@@ -82,6 +82,11 @@ final class AskCommand extends CliCommand {
           + " (default: ${DEFAULT-VALUE}).")
   Duration timeout;
 
+  @Override
+  protected Duration deadlineOption() {
+    return timeout;
+  }
+
   @Mixin ContextOptions contextOptions = new ContextOptions();
 
   @Parameters(arity = "1..*", paramLabel = "LITERAL", description = "Ground literals, e.g. \"(on a b)\" or \"(not (on a b))\".")
@@ -89,7 +94,7 @@ final class AskCommand extends CliCommand {
 
   @Override
   protected int run(Reporter reporter) {
-    Deadline deadline = Deadline.after(timeout);
+    Deadline deadline = deadline();
     InputFiles input = new InputFiles(Formats.load(), ParserSettings.DEFAULT);
     Domain domain = read(input, domainFile, Domain.class, reporter);
     Problem problem = read(input, problemFile, Problem.class, reporter);

@@ -1,7 +1,10 @@
 package org.pddls.cli;
 
 import java.io.PrintWriter;
+import java.time.Duration;
 import java.util.concurrent.Callable;
+import org.pddls.core.diag.CallDeadline;
+import org.pddls.core.diag.Deadline;
 import org.pddls.core.diag.InputException;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -26,13 +29,30 @@ abstract class CliCommand implements Callable<Integer> {
           + " bytes, or with k, m, g (default: ${DEFAULT-VALUE}).")
   long maxInputSize = ByteSize.parse(DEFAULT_MAX_INPUT_SIZE);
 
+  private Deadline deadline = Deadline.NONE;
+
+  /** The option that sets the command's deadline ({@code --timeout}), or null for a command without one. */
+  protected Duration deadlineOption() {
+    return null;
+  }
+
+  /**
+   * The whole command's deadline, counted from its start; every stage it runs ends by it, those that bound
+   * their own work and, through {@link CallDeadline}, those that do not (parsing, checking, naming).
+   */
+  protected final Deadline deadline() {
+    return deadline;
+  }
+
   @Override
   public final Integer call() {
+    Duration limit = deadlineOption();
+    deadline = limit == null || limit.isNegative() || limit.isZero() ? Deadline.NONE : Deadline.after(limit);
     StartupPreload.awaitJena();
     Reporter reporter = new Reporter(err());
     try {
       InputChecks.of(spec, maxInputSize).checkAll();
-      return run(reporter);
+      return CallDeadline.within(deadline, () -> run(reporter));
     } catch (InputException e) {
       reporter.report(e);
       return ExitCodes.BAD_INPUT;

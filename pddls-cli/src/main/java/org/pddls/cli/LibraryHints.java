@@ -22,13 +22,14 @@ final class LibraryHints {
     OPTIONS.put("(--allow-folder DIR; ContextSettings.allowFolder)", "(--allow-folder DIR)");
     OPTIONS.put("ContextSettings.allowFolder", "--allow-folder DIR");
     OPTIONS.put("(pddls: --max-rule-results; library: --max-rule-results)", "(--max-rule-results)");
+    OPTIONS.put("the call's deadline (CallDeadline.within)", "--timeout");
   }
 
   private LibraryHints() {}
 
   static Diagnostic forCommandLine(Diagnostic d) {
     String hint = d.hint();
-    if (hint == null || hint.indexOf("Settings.") < 0) {
+    if (hint == null || (hint.indexOf("Settings.") < 0 && hint.indexOf("CallDeadline") < 0)) {
       return d;
     }
     String translated = hint;

@@ -7,6 +7,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Locale;
 import org.pddls.core.diag.Deadline;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.plan.Plan;
 import org.pddls.core.plan.PlanText;
 import org.pddls.jena.plan.LinkedPlan;
@@ -70,6 +71,11 @@ final class PlanCommand extends CliCommand {
           + " --search-timeout bounds the planner alone.")
   Duration timeout;
 
+  @Override
+  protected Duration deadlineOption() {
+    return timeout;
+  }
+
   /** The deadline of the resolution alone; {@code --timeout} says it for the whole command. */
   @Option(names = "--reasoning-timeout", paramLabel = "SECONDS", converter = Seconds.class, hidden = true,
       description = "Deprecated: use --timeout.")
@@ -103,7 +109,7 @@ final class PlanCommand extends CliCommand {
           "use --timeout SECONDS (and --search-timeout SECONDS to bound the planner alone)");
     }
     long start = System.nanoTime();
-    Deadline deadline = Deadline.after(timeout);
+    Deadline deadline = deadline();
     Progress progress = progressOption.progress("pddls plan", quiet, err());
     PlannerOptions.Chosen choice = planner.planner(timeout, reporter);
     Planner chosen = choice == null ? null : choice.planner();
@@ -139,8 +145,10 @@ final class PlanCommand extends CliCommand {
       out().print(PlanText.write(found));
       out().flush();
     };
-    // The planner gets what is left of the deadline (or --search-timeout, if shorter).
-    choice = planner.planner(timeout.minusNanos(System.nanoTime() - start), reporter);
+    // The planner gets what is left of the deadline (or --search-timeout, if shorter); none left, the input
+    // took it all.
+    StageClock.of("reading, checking and resolving the input", Reporter.TOOL, deadline).check();
+    choice = planner.planner(deadline.remaining(), reporter);
     if (choice == null) {
       return ExitCodes.BAD_INPUT;
     }

@@ -68,6 +68,11 @@ final class ResolveCommand extends CliCommand {
   Duration timeout;
 
   @Override
+  protected Duration deadlineOption() {
+    return timeout;
+  }
+
+  @Override
   protected int run(Reporter reporter) {
     if (outDir != null) {
       output(null, null).checkTargets();
@@ -75,7 +80,7 @@ final class ResolveCommand extends CliCommand {
     if (!planQuery.checkSources(inputs, reporter)) {
       return ExitCodes.BAD_INPUT;
     }
-    Deadline deadline = Deadline.after(timeout);
+    Deadline deadline = deadline();
     Progress progress = progressOption.progress("pddls resolve", quiet, err());
     progress.step("reading " + (inputs.domainFiles.size() + 1) + " files");
     ResolutionInputs.ParsedFiles read = inputs.read(reporter);

@@ -183,19 +183,25 @@ class AskCommandTest {
     Path rules = write("rules.ttl", ANIMALS + "<urn:ex:likes> <uri:pddls#establishedWith> \"SELECT ?x WHERE {\"@sparql .\n");
     CliRun bad = CliRun.run("ask", "--kb", rules.toString(), "--domain", domain.toString(), "(cat tom)");
     assertEquals(2, bad.exitCode(), bad::toString);
-    assertTrue(bad.err().contains(rules + ": error: SPARQL rule #1 of <urn:ex:likes>"), bad::toString);
+    assertTrue(placed(bad.err(), rules, "error: SPARQL rule #1 of <urn:ex:likes>"), bad::toString);
     assertTrue(!bad.err().contains("<input>"), bad::toString);
 
     Path missing = write("missing.ttl", ANIMALS + "<urn:ex:likes> <uri:pddls#establishedWith> <urn:ex:NoShape> .\n");
     CliRun warned = CliRun.run("ask", "--kb", missing.toString(), "--domain", domain.toString(), "(cat tom)");
     assertEquals(0, warned.exitCode(), warned::toString);
-    assertTrue(warned.err().contains(missing + ": warning: rule of <urn:ex:likes> names shape"), warned::toString);
+    assertTrue(placed(warned.err(), missing, "warning: rule of <urn:ex:likes> names shape"), warned::toString);
 
     Path inconsistent = write("inconsistent.ttl", ANIMALS + "<urn:ex:tom> a <urn:ex:Dog> .\n");
     CliRun r = CliRun.run("ask", "--kb", inconsistent.toString(), "--domain", domain.toString(), "(cat tom)");
     assertEquals(2, r.exitCode(), r::toString);
     assertTrue(r.err().contains(inconsistent + ": error: the knowledge is inconsistent"), r::toString);
     assertTrue(!r.err().contains("<input>"), r::toString);
+  }
+
+  /** Whether {@code err} has a line {@code FILE:LINE:COLUMN: text...}: a rule's diagnostic is where it is written. */
+  private static boolean placed(String err, Path file, String text) {
+    return java.util.regex.Pattern.compile("(?m)^" + java.util.regex.Pattern.quote(file.toString()) + ":\\d+:\\d+: "
+        + java.util.regex.Pattern.quote(text)).matcher(err).find();
   }
 
   /** One deadline for the command: a SHACL-AF rule whose one query is a cross product stops at it. */

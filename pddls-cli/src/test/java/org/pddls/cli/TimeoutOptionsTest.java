@@ -4,10 +4,13 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import picocli.CommandLine.TypeConversionException;
 
 /** --timeout is the whole command's deadline everywhere; plan's planner alone has --search-timeout. */
@@ -43,5 +46,31 @@ class TimeoutOptionsTest {
     assertEquals(0, r.exitCode(), r::toString);
     assertTrue(r.err().contains("warning: --reasoning-timeout is deprecated") && r.err().contains("[deprecated-option]"),
         r::toString);
+  }
+
+  /**
+   * The deadline ends the stages that do not bound their own work too: a deadline of a millisecond passes
+   * while a problem of 20,000 objects is parsed, and the command ends there with the timeout, at the file.
+   */
+  @Test
+  void aDeadlinePassedWhileParsingEndsTheCommand(@TempDir Path dir) throws Exception {
+    StringBuilder text = new StringBuilder("(define (problem big) (:domain stacking) (:objects");
+    for (int i = 0; i < 20_000; i++) {
+      text.append(" o").append(i);
+    }
+    text.append(" - thing) (:init (on-table o0) (clear o0)) (:goal (on-table o0)))");
+    Path big = Files.writeString(dir.resolve("big.pddl"), text);
+    String domain = Fixtures.path("stacking", "domain.pddls");
+    List<List<String>> commands = List.of(
+        List.of("plan", "--quiet", "--domain", domain, "--problem", big.toString(), "--timeout", "0.001"),
+        List.of("resolve", "--quiet", "--domain", domain, "--problem", big.toString(), "--timeout", "0.001",
+            "--out", dir.resolve("out").toString()));
+    for (List<String> command : commands) {
+      CliRun r = CliRun.run(command.toArray(String[]::new));
+      assertEquals(2, r.exitCode(), r::toString);
+      assertTrue(r.err().contains(big + ": error: parsing " + big + " did not finish by the deadline of 0.001 s"
+          + " (raise --timeout or give a smaller input) [timeout]"), r::toString);
+    }
+    assertTrue(Files.notExists(dir.resolve("out")), "nothing written");
   }
 }

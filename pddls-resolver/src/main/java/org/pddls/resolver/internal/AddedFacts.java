@@ -13,6 +13,7 @@ import org.apache.jena.graph.Node;
 import org.apache.jena.graph.Triple;
 import org.apache.jena.util.iterator.ExtendedIterator;
 import org.apache.jena.vocabulary.RDF;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.InitElement;
@@ -76,6 +77,7 @@ final class AddedFacts {
     }
     Set<String> changed = Effects.changedPredicates(domain);
     Graph g = result.graph();
+    StageClock clock = StageClock.of("collecting the facts to add", SourceSpan.NONE);
     List<Found> found = new ArrayList<>();
     for (PredicateDeclaration p : domain.predicates()) {
       Optional<String> iri = table.predicateIri(p.name());
@@ -90,6 +92,7 @@ final class AddedFacts {
       ExtendedIterator<Triple> it = unary ? g.find(Node.ANY, RDF.type.asNode(), pn) : g.find(Node.ANY, pn, Node.ANY);
       try {
         while (it.hasNext()) {
+          clock.tick();
           Triple t = it.next();
           Argument a = argument(t.getSubject());
           Argument b = unary ? null : argument(t.getObject());

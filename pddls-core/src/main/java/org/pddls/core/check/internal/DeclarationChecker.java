@@ -5,6 +5,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.model.FunctionDeclaration;
 import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.PredicateDeclaration;
@@ -67,7 +68,12 @@ final class DeclarationChecker {
    * such as the domain's constants when checking a problem's objects.
    */
   void objects(List<TypedName> objects, String section, Map<String, SourceSpan> earlier) {
+    objects(objects, section, earlier, StageClock.of("checking " + section, SourceSpan.NONE));
+  }
+
+  void objects(List<TypedName> objects, String section, Map<String, SourceSpan> earlier, StageClock clock) {
     for (TypedName o : objects) {
+      clock.tick();
       typeOf(o);
       if (earlier.putIfAbsent(PddlNames.key(o.name()), o.span()) != null) {
         pass.report.quirk(

@@ -5,6 +5,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import org.pddls.core.diag.DiagnosticCollector;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.model.Action;
 import org.pddls.core.model.Atom;
 import org.pddls.core.model.Domain;
@@ -16,6 +17,7 @@ import org.pddls.core.model.Not;
 import org.pddls.core.model.PddlNames;
 import org.pddls.core.model.Problem;
 import org.pddls.core.model.SourceSpan;
+import org.pddls.core.model.TypedName;
 import org.pddls.core.model.Structure;
 import org.pddls.core.model.Term;
 import org.pddls.core.model.TimedLiteral;
@@ -50,16 +52,22 @@ public final class ProblemChecker {
     requirements.addAll(problem.requirements());
     TypeHierarchy types = TypeHierarchy.of(domain);
     Symbols symbols = DomainChecker.symbols(domain, types);
-    problem.objects().forEach(symbols::addObject);
+    // Each object and init element is a step: a problem of millions is checked only until the call's deadline.
+    StageClock clock = StageClock.of("checking problem " + problem.name(), SourceSpan.at(problem.span().file(), 0, 0));
+    for (TypedName o : problem.objects()) {
+      clock.tick();
+      symbols.addObject(o);
+    }
     Pass pass = new Pass(report, new Requirements(requirements), types, symbols, true);
-    new ProblemChecker(pass).run(problem, domain);
+    new ProblemChecker(pass).run(problem, domain, clock);
   }
 
-  private void run(Problem problem, Domain domain) {
+  private void run(Problem problem, Domain domain, StageClock clock) {
     Map<String, SourceSpan> constants = new HashMap<>();
     domain.constants().forEach(c -> constants.putIfAbsent(PddlNames.key(c.name()), c.span()));
-    checkers.declarations().objects(problem.objects(), ":objects", constants);
+    checkers.declarations().objects(problem.objects(), ":objects", constants, clock);
     for (InitElement e : problem.init()) {
+      clock.tick();
       init(e);
     }
     if (problem.goal() != null) {

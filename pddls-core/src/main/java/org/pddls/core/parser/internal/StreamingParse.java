@@ -6,6 +6,7 @@ import org.antlr.v4.runtime.CharStream;
 import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import org.pddls.core.diag.ErrorHandler;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.model.Domain;
 import org.pddls.core.model.InitElement;
 import org.pddls.core.model.PddlDocument;
@@ -49,6 +50,8 @@ final class StreamingParse {
   private final Builders b;
   private final DocumentBuilder documents;
   private final ChunkParser chunks;
+  /** Every token is a step: a file of any size is read only until the call's deadline. */
+  private final StageClock clock;
   /** Parentheses open, counted as the pre-scan ({@link TokenScan}) counts them. */
   private int depth;
 
@@ -63,12 +66,16 @@ final class StreamingParse {
     this.b = new Builders(spans, diagnostics, settings, source);
     this.documents = new DocumentBuilder(b);
     this.chunks = new ChunkParser(lexer);
+    String file = spans.file() == null ? "" : spans.file();
+    this.clock = StageClock.of("parsing " + (file.isEmpty() ? "the input" : file), SourceSpan.at(file, 0, 0));
   }
 
   /** The document, or null when the classic parse must run; then nothing has been reported. */
   PddlDocument parse() {
     try {
       return document();
+    } catch (StageClock.DeadlinePassedException e) {
+      throw e; // not the input's fault: the classic parse would only take longer
     } catch (RuntimeException | StackOverflowError e) {
       return null; // GiveUp, or anything unexpected: the classic parse knows how to report it
     }
@@ -274,6 +281,7 @@ final class StreamingParse {
 
   /** The next token; one on the error channel means a lexical error, which the classic parse reports. */
   private Token next() {
+    clock.tick();
     Token t = lexer.nextToken();
     if (t.getChannel() != Token.DEFAULT_CHANNEL) {
       throw GiveUp.INSTANCE;

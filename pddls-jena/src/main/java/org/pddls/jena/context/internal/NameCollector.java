@@ -3,6 +3,7 @@ package org.pddls.jena.context.internal;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.model.Action;
 import org.pddls.core.model.DerivedPredicate;
 import org.pddls.core.model.Domain;
@@ -67,7 +68,9 @@ final class NameCollector {
   void problem(Problem p) {
     add(SymbolKind.PROBLEM, p.name(), p.span());
     add(SymbolKind.DOMAIN, p.domain(), p.span());
+    StageClock clock = StageClock.of("naming the objects of problem " + p.name(), SourceSpan.at(p.span().file(), 0, 0));
     for (TypedName o : p.objects()) {
+      clock.tick();
       add(SymbolKind.OBJECT, o.name(), o.span());
       superTypes(o, o.span());
     }

@@ -57,7 +57,7 @@ public final class Grounder {
   private static Grounding run(Domain domain, Problem problem, Deadline deadline) {
     long start = System.nanoTime();
     FeatureGuard.check(domain, problem);
-    Universe universe = new Universe(domain, problem);
+    Universe universe = new Universe(domain, problem, deadline);
     ActionNormalizer normalizer = new ActionNormalizer(universe);
     List<ActionSchema> schemas = new ArrayList<>();
     for (Action action : domain.actions()) {
@@ -77,7 +77,7 @@ public final class Grounder {
 
     AtomTable atoms = new AtomTable(deadline);
     NumericTable numbers = new NumericTable();
-    readInit(problem, universe, atoms, numbers);
+    readInit(problem, universe, atoms, numbers, deadline);
     int initialAtoms = atoms.size();
 
     boolean[] staticPredicate = new boolean[universe.predicateCount()];
@@ -129,8 +129,10 @@ public final class Grounder {
     return new Grounding(task, unreachable);
   }
 
-  private static void readInit(Problem problem, Universe universe, AtomTable atoms, NumericTable numbers) {
+  private static void readInit(Problem problem, Universe universe, AtomTable atoms, NumericTable numbers,
+      Deadline deadline) {
     for (InitElement e : problem.init()) {
+      deadline.check();
       if (e instanceof Atom a) {
         int[] atom = new int[a.arguments().size() + 1];
         atom[0] = universe.predicate(a.predicate(), a.arguments().size());

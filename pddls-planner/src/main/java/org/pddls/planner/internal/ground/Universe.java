@@ -16,6 +16,7 @@ import org.pddls.core.model.Type;
 import org.pddls.core.model.TypeHierarchy;
 import org.pddls.core.model.TypedName;
 import org.pddls.planner.PlanningException;
+import org.pddls.planner.internal.Deadline;
 
 /**
  * The names of a task as ints: objects (domain constants and problem objects), the objects of each type
@@ -34,11 +35,17 @@ final class Universe {
   private final Map<String, Integer> functionIds = new HashMap<>();
 
   Universe(Domain domain, Problem problem) {
+    this(domain, problem, Deadline.none());
+  }
+
+  /** Every object is a step of the call's {@code deadline}: a problem of millions is read only until it. */
+  Universe(Domain domain, Problem problem, Deadline deadline) {
     TypeHierarchy hierarchy = TypeHierarchy.of(domain);
     Map<String, List<Type>> declared = new HashMap<>();
     List<TypedName> all = new ArrayList<>(domain.constants());
     all.addAll(problem.objects());
     for (TypedName object : all) {
+      deadline.check();
       String k = PddlNames.key(object.name());
       if (!objectIds.containsKey(k)) {
         objectIds.put(k, objectNames.size());
@@ -47,6 +54,7 @@ final class Universe {
       declared.computeIfAbsent(k, x -> new ArrayList<>()).add(object.type());
     }
     for (TypedName object : all) {
+      deadline.check();
       int id = objectIds.get(PddlNames.key(object.name()));
       Set<String> types = new LinkedHashSet<>();
       types.add(TypeHierarchy.OBJECT);

@@ -1,0 +1,71 @@
+package org.pddls.core.diag;
+
+import java.time.Duration;
+import org.pddls.core.model.SourceSpan;
+
+/**
+ * The steps of one stage's loop (parsing a file, checking a model, naming its symbols, a resolver's pass)
+ * under a deadline, by default the call's ({@link CallDeadline}): so that a command ends soon after its
+ * deadline whatever stage its time goes to, not only in the stages that bound their own work. A step is a
+ * counter; the clock is read every {@value #INTERVAL} steps, which a loop over millions of items does not
+ * notice. Past the deadline, {@link #tick()} throws {@link DeadlinePassedException}.
+ *
+ * <p>Not thread-safe: one clock per loop and thread. A worker thread, which has no call of its own, takes
+ * {@link #of(String, SourceSpan, Deadline)} with the deadline of the thread that gave it the work.
+ */
+public final class StageClock {
+
+  /** How many steps pass between two looks at the clock. */
+  public static final int INTERVAL = 4096;
+
+  private final String stage;
+  private final SourceSpan where;
+  private final Deadline deadline;
+  private int untilClock = INTERVAL;
+
+  private StageClock(String stage, SourceSpan where, Deadline deadline) {
+    this.stage = stage;
+    this.where = where == null ? SourceSpan.NONE : where;
+    this.deadline = deadline;
+  }
+
+  /** A clock of the call running on this thread; {@code stage} names the work in the error. */
+  public static StageClock of(String stage, SourceSpan where) {
+    return of(stage, where, CallDeadline.current());
+  }
+
+  public static StageClock of(String stage, SourceSpan where, Deadline deadline) {
+    return new StageClock(stage, where, deadline);
+  }
+
+  /** One step: past the deadline (read every {@value #INTERVAL} steps), the stage ends. */
+  public void tick() {
+    if (--untilClock <= 0) {
+      untilClock = INTERVAL;
+      check();
+    }
+  }
+
+  /** Reads the clock now: between stages, before work that does not tick. */
+  public void check() {
+    if (deadline.expired()) {
+      throw new DeadlinePassedException(stage, where, deadline.budget());
+    }
+  }
+
+  /** A stage that ran past the deadline: its diagnostic names the stage and the time given. */
+  public static final class DeadlinePassedException extends InputException {
+    private static final long serialVersionUID = 1L;
+
+    DeadlinePassedException(String stage, SourceSpan where, Duration budget) {
+      super(Diagnostic.error(where, "timeout",
+          stage + " did not finish by the deadline" + (budget == null ? "" : " of " + seconds(budget)),
+          "raise the call's deadline (CallDeadline.within) or give a smaller input"));
+    }
+
+    private static String seconds(Duration d) {
+      return java.math.BigDecimal.valueOf(d.getSeconds()).add(java.math.BigDecimal.valueOf(d.getNano(), 9))
+          .stripTrailingZeros().toPlainString() + " s";
+    }
+  }
+}

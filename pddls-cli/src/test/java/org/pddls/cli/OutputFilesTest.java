@@ -47,17 +47,23 @@ class OutputFilesTest {
     assertTrue(Files.exists(fifo, LinkOption.NOFOLLOW_LINKS));
   }
 
-  /** No reader ever opens the FIFO: the command's deadline ends the wait, exit 2, and nothing replaced it. */
+  /**
+   * No reader ever opens the FIFO: the command's deadline ends the wait, exit 2, and nothing replaced it. The
+   * same plan is made once before, so that the deadline finds the command waiting for the FIFO, not still
+   * loading its classes and planning, on a slow machine too.
+   */
   @Test
   void aFifoNobodyReadsEndsAtTheDeadline() throws Exception {
     Path fifo = dir.resolve("plan.fifo");
     Assumptions.assumeTrue(mkfifo(fifo), "mkfifo not available");
     List<String> args = new ArrayList<>(List.of("plan"));
     args.addAll(Fixtures.example("stacking"));
-    args.addAll(List.of("--timeout", "3", "--out", fifo.toString()));
+    CliRun planned = CliRun.run(args.toArray(String[]::new));
+    assertEquals(0, planned.exitCode(), planned::toString);
+    args.addAll(List.of("--timeout", "5", "--out", fifo.toString()));
     CliRun r = CliRun.run(args.toArray(String[]::new));
     assertEquals(2, r.exitCode(), r::toString);
-    assertTrue(r.err().contains("no process opened this FIFO for reading before the deadline (3 s)"), r::toString);
+    assertTrue(r.err().contains("no process opened this FIFO for reading before the deadline (5 s)"), r::toString);
     assertTrue(r.err().contains("raise --timeout"), r::toString);
     assertTrue(r.err().contains("waiting for a process to read the FIFO"), r::toString);
     assertFalse(Files.isRegularFile(fifo, LinkOption.NOFOLLOW_LINKS), "still a FIFO");

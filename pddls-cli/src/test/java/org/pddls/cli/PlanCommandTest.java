@@ -243,12 +243,16 @@ class PlanCommandTest {
     assertTrue(r.err().contains("wrote more than 16 MiB of plan output"), r::toString);
   }
 
+  /**
+   * Grounding 300 things takes far longer than 10 ms on any machine, and the planner gets what is left of the
+   * command's deadline (at least a millisecond): the deadline stops the grounding, not only a search.
+   */
   @Test
   void theTimeoutCoversGroundingALargeTask() throws IOException {
     Path folder = Fixtures.root().resolve("planning").resolve("stacking-300");
     CliRun r = CliRun.run("plan", "--domain", folder.resolve("domain.pddl").toString(),
-        "--problem", folder.resolve("problem.pddl").toString(), "--timeout", "0.2");
+        "--problem", folder.resolve("problem.pddl").toString(), "--timeout", "0.01");
     assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
-    assertTrue(r.err().contains("time limit"), r::toString);
+    assertTrue(r.err().contains("time limit") && r.err().contains("while grounding"), r::toString);
   }
 }

@@ -33,11 +33,14 @@ class PlanningDeadlineTest {
 
   @Test
   void aDeadlinePassedInTheSearchIsTheTimeLimitToo() {
-    // Grounds in well under the limit on any machine, and no greedy search stacks 60 things in it.
-    PlanningResult result = plan(60, Duration.ofSeconds(3));
-    if (result instanceof PlanningResult.NoPlan none) {
-      assertEquals(PlanningResult.NoPlanReason.TIME_LIMIT, none.reason(), none.explanation());
-    }
+    // 14 pigeons ground at once, and no search goes through their millions of states in the limit.
+    PlanningResult result = EmbeddedPlanner.create(PlannerSettings.builder().timeout(Duration.ofSeconds(3)).build())
+        .plan(PARSER.parseDomain(Pigeonhole.DOMAIN, "pigeonhole.pddl", ErrorHandler.silent()),
+            PARSER.parseProblem(Pigeonhole.problem(14), "pigeonhole.pddl", ErrorHandler.silent()));
+    PlanningResult.NoPlan none = assertInstanceOf(PlanningResult.NoPlan.class, result);
+    assertEquals(PlanningResult.NoPlanReason.TIME_LIMIT, none.reason(), none.explanation());
+    assertTrue(none.statistics().expanded() > 0 && !none.explanation().contains("while grounding"),
+        none.explanation());
   }
 
   @Test

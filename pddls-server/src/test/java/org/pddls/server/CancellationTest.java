@@ -14,6 +14,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -30,6 +31,8 @@ class CancellationTest {
   private static final double LONG = 120;
   /** Against hangs only (a shared machine): a worker still held by a long request would not answer in it. */
   private static final int QUICK_LIMIT = 20;
+  /** How long a poll waits for what it looks for: against hangs only, it returns as soon as it sees it. */
+  private static final long PATIENCE_NANOS = TimeUnit.SECONDS.toNanos(60);
 
   static PlanningServer server;
   static Client client;
@@ -56,7 +59,7 @@ class CancellationTest {
 
   private static String awaitJob(String location, String status) throws InterruptedException {
     String now = "";
-    for (int i = 0; i < 400 && !now.equals(status); i++) {
+    for (long end = System.nanoTime() + PATIENCE_NANOS; !now.equals(status) && System.nanoTime() - end < 0; ) {
       now = client.get(location).json().getString("status");
       if (!now.equals(status)) {
         Thread.sleep(25);
@@ -66,7 +69,8 @@ class CancellationTest {
   }
 
   private static void awaitRunning(int running) throws InterruptedException {
-    for (int i = 0; i < 400 && client.get("/health").json().getInt("running") != running; i++) {
+    for (long end = System.nanoTime() + PATIENCE_NANOS;
+        client.get("/health").json().getInt("running") != running && System.nanoTime() - end < 0; ) {
       Thread.sleep(25);
     }
     assertEquals(running, client.get("/health").json().getInt("running"));
@@ -107,7 +111,7 @@ class CancellationTest {
     Client.Reply r = client.post("/jobs", job);
     assertEquals(202, r.code(), r.body());
     String location = r.response().headers().firstValue("Location").orElseThrow();
-    for (int i = 0; i < 400 && !Files.exists(pids); i++) {
+    for (long end = System.nanoTime() + PATIENCE_NANOS; !Files.exists(pids) && System.nanoTime() - end < 0; ) {
       Thread.sleep(25);
     }
     List<Long> processes = new ArrayList<>();

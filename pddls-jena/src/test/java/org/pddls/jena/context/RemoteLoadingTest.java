@@ -21,6 +21,7 @@ import java.time.Duration;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicInteger;
 import javax.net.ssl.KeyManagerFactory;
 import javax.net.ssl.SSLContext;
@@ -41,10 +42,13 @@ class RemoteLoadingTest {
   private static final String CONTEXT = "{\"@context\": {\"available\": \"http://example.org/r/available\"}}";
 
   private final Map<String, AtomicInteger> hits = new ConcurrentHashMap<>();
+  /** Holds the slow answer until the test is over: no client timeout is long enough to see it. */
+  private final CountDownLatch slowAnswer = new CountDownLatch(1);
   private HttpServer server;
 
   @AfterEach
   void stop() {
+    slowAnswer.countDown();
     if (server != null) {
       server.stop(0);
     }
@@ -85,24 +89,28 @@ class RemoteLoadingTest {
     assertEquals(1, total(), "no request through the guarded reader");
   }
 
+  /**
+   * The answers that come are given a generous timeout (a first TLS handshake on a loaded machine), the one
+   * that never comes a short one.
+   */
   @Test
   void httpsUnderAnAllowedPrefixLoadsButNeverFollowsRedirects(@TempDir Path dir) throws Exception {
     SSLContext ssl = selfSigned(dir);
     String base = startHttps(ssl);
-    ContextSettings settings =
+    ContextSettings.Builder settings =
         ContextSettings.builder()
             .allowRemote(base)
             .sslContext(ssl)
-            .timeout(Duration.ofMillis(2500))
-            .maxDocumentBytes(4096)
-            .build();
-    ContextResolver r = ContextResolver.create(settings);
+            .timeout(Duration.ofSeconds(30))
+            .maxDocumentBytes(4096);
+    ContextResolver r = ContextResolver.create(settings.build());
     assertEquals(
         Optional.of("http://example.org/r/available"),
         resolve(r, base + "ctx.jsonld").iriOf(SymbolKind.PREDICATE, "available"));
     assertRefused(r, base + "redirect", "redirect refused");
     assertRefused(r, base + "big", "size cap");
-    assertRefused(r, base + "slow", "fetching failed");
+    assertRefused(ContextResolver.create(settings.timeout(Duration.ofMillis(500)).build()), base + "slow",
+        "fetching failed");
     assertEquals(1, hits.get("/ctx.jsonld").get(), "the redirect target was not fetched");
     assertRefused(ContextResolver.create(ContextSettings.builder().sslContext(ssl).build()), base + "ctx.jsonld",
         "remote loading is off");
@@ -154,7 +162,7 @@ class RemoteLoadingTest {
       case "/big" -> send(x, "{\"@context\": {\"a\": \"" + "x".repeat(10_000) + "\"}}");
       case "/slow" -> {
         try {
-          Thread.sleep(5000);
+          slowAnswer.await();
         } catch (InterruptedException e) {
           Thread.currentThread().interrupt();
         }

@@ -124,7 +124,8 @@ class SearchTest {
         PlannerSettings.builder().search(algorithm).timeout(Duration.ofMillis(200)).build());
     SearchResult.Failed failed = assertInstanceOf(SearchResult.Failed.class, result);
     assertEquals(NoPlanReason.TIME_LIMIT, failed.reason());
-    assertTrue(System.nanoTime() - start < 2_000_000_000L, "stops soon after the limit");
+    // Generous for a loaded machine: the 2^30 switch settings would take far longer to search.
+    assertTrue(System.nanoTime() - start < 20_000_000_000L, "stops soon after the limit");
   }
 
   @ParameterizedTest

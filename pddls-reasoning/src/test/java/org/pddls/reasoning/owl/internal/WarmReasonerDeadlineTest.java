@@ -99,7 +99,7 @@ class WarmReasonerDeadlineTest {
   void manyFactsPastTheDeadlineLeaveNoTrace() {
     WarmReasoner warm = warm();
     Graph facts = manyFacts();
-    assertTimesOutAndLeavesNoTrace(warm, Duration.ofMillis(5000), () -> warm.infer(facts, null, null));
+    assertTimesOutAndLeavesNoTrace(warm, Duration.ofSeconds(5), () -> warm.infer(facts, null, null));
   }
 
   @Test
@@ -118,7 +118,6 @@ class WarmReasonerDeadlineTest {
     ReasoningTimeoutException e = assertThrows(ReasoningTimeoutException.class,
         () -> CallDeadline.within(Deadline.after(deadline), call));
     assertEquals("reasoning-timeout", e.errors().get(0).code());
-    System.err.println("HELD " + warm.heldExtra().size() + " at " + System.nanoTime()/1000000);
     for (OWLAxiom held : warm.heldExtra()) {
       assertTrue(held.toString().contains(EX + "j") || held.toString().contains(EX + "i"),
           () -> "held beyond the base after the timeout, not one of the call's facts: " + held);

@@ -126,7 +126,7 @@ class RuleSafetyTest {
 
   @Test
   void timeoutIsAnErrorNamingTheRule() {
-    // A cross product of every triple six times over: far beyond 1 ms.
+    // A cross product of every triple six times over (200^6 rows): far beyond the timeout on any machine.
     String slow = "SELECT ?a ?f WHERE { ?a ?p ?b . ?c ?q ?d . ?e ?r ?f . ?g ?s ?h . ?i ?t ?j . ?k ?u ?l }";
     Graph data = withRule(slow);
     for (int i = 0; i < 200; i++) {

@@ -26,8 +26,9 @@ class ReadingDeadlineTest {
 
   /**
    * The OWL API parses through the deadline, but then writes the ontology's RDF and RIOT reads it back: for a
-   * class of 100,000 individuals, many times the parse. A deadline the parse fits in ends the reading in the
-   * timeout error, not after the whole mapping.
+   * class of 100,000 individuals, many times the parse, seconds on a fast machine. The deadline ends the
+   * reading in the timeout error, not after the whole mapping, whether the parse fitted in it (a fast machine)
+   * or not.
    */
   @Test
   void anOwlDocumentWhoseMappingToRdfOutlivesTheDeadlineStopsAtIt() {
@@ -37,7 +38,7 @@ class ReadingDeadlineTest {
       ofn.append(" :i").append(i);
     }
     ofn.append("))\n)\n");
-    KnowledgeBase.Builder b = KnowledgeBase.builder().deadline(Deadline.after(Duration.ofSeconds(2)))
+    KnowledgeBase.Builder b = KnowledgeBase.builder().deadline(Deadline.after(Duration.ofMillis(200)))
         .add("one-of.ofn", ofn.toString(), KnowledgeFormat.OWL_FUNCTIONAL, null);
     ReasoningTimeoutException e = assertThrows(ReasoningTimeoutException.class, () -> b.build(ErrorHandler.silent()));
     assertEquals("reasoning-timeout", e.diagnostics().get(0).code());

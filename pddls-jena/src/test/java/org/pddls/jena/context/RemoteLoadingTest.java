@@ -22,6 +22,9 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import javax.net.ssl.KeyManagerFactory;
 import javax.net.ssl.SSLContext;
@@ -42,8 +45,13 @@ class RemoteLoadingTest {
   private static final String CONTEXT = "{\"@context\": {\"available\": \"http://example.org/r/available\"}}";
 
   private final Map<String, AtomicInteger> hits = new ConcurrentHashMap<>();
-  /** Holds the slow answer until the test is over: no client timeout is long enough to see it. */
+  /**
+   * Holds the slow answers until the test is over (or 20 s, should a client wait for them by mistake): the
+   * clients' short timeout never sees them.
+   */
   private final CountDownLatch slowAnswer = new CountDownLatch(1);
+  /** A thread per exchange: a held answer does not hold up the next request. */
+  private final ExecutorService exchanges = Executors.newCachedThreadPool();
   private HttpServer server;
 
   @AfterEach
@@ -52,6 +60,7 @@ class RemoteLoadingTest {
     if (server != null) {
       server.stop(0);
     }
+    exchanges.shutdownNow();
   }
 
   @Test
@@ -90,8 +99,8 @@ class RemoteLoadingTest {
   }
 
   /**
-   * The answers that come are given a generous timeout (a first TLS handshake on a loaded machine), the one
-   * that never comes a short one.
+   * The answers that come are given a generous timeout (a first TLS handshake on a loaded machine), the ones
+   * that never come in full a short one: no headers, or headers and then a body that trickles in.
    */
   @Test
   void httpsUnderAnAllowedPrefixLoadsButNeverFollowsRedirects(@TempDir Path dir) throws Exception {
@@ -109,8 +118,9 @@ class RemoteLoadingTest {
         resolve(r, base + "ctx.jsonld").iriOf(SymbolKind.PREDICATE, "available"));
     assertRefused(r, base + "redirect", "redirect refused");
     assertRefused(r, base + "big", "size cap");
-    assertRefused(ContextResolver.create(settings.timeout(Duration.ofMillis(500)).build()), base + "slow",
-        "fetching failed");
+    ContextResolver impatient = ContextResolver.create(settings.timeout(Duration.ofSeconds(1)).build());
+    assertRefused(impatient, base + "slow", "fetching failed: no whole answer within the timeout of 1000 ms");
+    assertRefused(impatient, base + "trickle", "fetching failed: no whole answer within the timeout of 1000 ms");
     assertEquals(1, hits.get("/ctx.jsonld").get(), "the redirect target was not fetched");
     assertRefused(ContextResolver.create(ContextSettings.builder().sslContext(ssl).build()), base + "ctx.jsonld",
         "remote loading is off");
@@ -149,6 +159,7 @@ class RemoteLoadingTest {
 
   private void routes() {
     server.createContext("/", this::serve);
+    server.setExecutor(exchanges);
   }
 
   private void serve(HttpExchange x) throws IOException {
@@ -161,16 +172,36 @@ class RemoteLoadingTest {
       }
       case "/big" -> send(x, "{\"@context\": {\"a\": \"" + "x".repeat(10_000) + "\"}}");
       case "/slow" -> {
-        try {
-          slowAnswer.await();
-        } catch (InterruptedException e) {
-          Thread.currentThread().interrupt();
-        }
+        holdSlowAnswer();
         send(x, CONTEXT);
       }
+      case "/trickle" -> trickle(x);
       default -> send(x, CONTEXT);
     }
     x.close();
+  }
+
+  private void holdSlowAnswer() {
+    try {
+      slowAnswer.await(20, TimeUnit.SECONDS);
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+    }
+  }
+
+  /** The headers and a first byte at once, the rest of the body only when the test is over. */
+  private void trickle(HttpExchange x) throws IOException {
+    byte[] bytes = CONTEXT.getBytes(StandardCharsets.UTF_8);
+    x.getResponseHeaders().add("Content-Type", "application/ld+json");
+    try {
+      x.sendResponseHeaders(200, bytes.length);
+      x.getResponseBody().write(bytes, 0, 1);
+      x.getResponseBody().flush();
+      holdSlowAnswer();
+      x.getResponseBody().write(bytes, 1, bytes.length - 1);
+    } catch (IOException e) {
+      // the client gave up: nothing to do
+    }
   }
 
   private static void send(HttpExchange x, String body) throws IOException {

@@ -17,7 +17,7 @@ import javax.net.ssl.SSLContext;
  * @param catalog an OASIS XML catalog ({@code catalog-v001.xml}) mapping context IRIs to local files, or null
  * @param remotePrefixes IRI prefixes that may be fetched over https (never http, never redirected)
  * @param folders folders whose files {@code file:} references (and relative file names) may read
- * @param timeout connect and read timeout of one remote fetch
+ * @param timeout connect and read timeout of one remote fetch: its whole answer, body included
  * @param maxDocumentBytes the largest context document read, local or remote
  * @param knownSchemes IRI schemes that a bare {@code scheme:rest} may use without being taken for an
  *     undefined prefix (lower case)

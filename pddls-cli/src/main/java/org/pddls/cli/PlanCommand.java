@@ -7,7 +7,6 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Locale;
 import org.pddls.core.diag.Deadline;
-import org.pddls.core.diag.StageClock;
 import org.pddls.core.plan.Plan;
 import org.pddls.core.plan.PlanText;
 import org.pddls.jena.plan.LinkedPlan;
@@ -145,9 +144,8 @@ final class PlanCommand extends CliCommand {
       out().print(PlanText.write(found));
       out().flush();
     };
-    // The planner gets what is left of the deadline (or --search-timeout, if shorter); none left, the input
-    // took it all.
-    StageClock.of("reading, checking and resolving the input", Reporter.TOOL, deadline).check();
+    // The planner gets what is left of the deadline (or --search-timeout, if shorter); when nothing is left,
+    // its grounding says the time limit passed.
     choice = planner.planner(deadline.remaining(), reporter);
     if (choice == null) {
       return ExitCodes.BAD_INPUT;

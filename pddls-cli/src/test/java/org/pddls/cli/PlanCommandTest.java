@@ -244,14 +244,25 @@ class PlanCommandTest {
   }
 
   /**
-   * Grounding 300 things takes far longer than 10 ms on any machine, and the planner gets what is left of the
+   * Grounding 400 things takes far longer than 10 ms on any machine, and the planner gets what is left of the
    * command's deadline (at least a millisecond): the deadline stops the grounding, not only a search.
    */
   @Test
-  void theTimeoutCoversGroundingALargeTask() throws IOException {
+  void theTimeoutCoversGroundingALargeTask(@TempDir Path dir) throws IOException {
+    // 400 things on the table: 160,000 put actions to ground, in fewer tokens, objects and init elements than
+    // the parser and checker count before they look at the clock, so grounding is the first stage to see
+    // that the 10 ms have passed, on any machine.
+    StringBuilder problem = new StringBuilder("(define (problem stacking-400) (:domain stacking) (:objects");
+    StringBuilder init = new StringBuilder();
+    for (int i = 0; i < 400; i++) {
+      problem.append(" t").append(i);
+      init.append(" (on-table t").append(i).append(") (clear t").append(i).append(')');
+    }
+    problem.append(" - thing) (:init").append(init).append(") (:goal (on t0 t1)))");
+    Path file = Files.writeString(dir.resolve("problem.pddl"), problem);
     Path folder = Fixtures.root().resolve("planning").resolve("stacking-300");
     CliRun r = CliRun.run("plan", "--domain", folder.resolve("domain.pddl").toString(),
-        "--problem", folder.resolve("problem.pddl").toString(), "--timeout", "0.01");
+        "--problem", file.toString(), "--timeout", "0.01");
     assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
     assertTrue(r.err().contains("time limit") && r.err().contains("while grounding"), r::toString);
   }

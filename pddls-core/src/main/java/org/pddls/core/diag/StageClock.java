@@ -1,6 +1,7 @@
 package org.pddls.core.diag;
 
 import java.time.Duration;
+import java.util.function.Supplier;
 import org.pddls.core.model.SourceSpan;
 
 /**
@@ -18,15 +19,19 @@ public final class StageClock {
   /** How many steps pass between two looks at the clock. */
   public static final int INTERVAL = 4096;
 
-  private final String stage;
-  private final SourceSpan where;
   private final Deadline deadline;
-  private int untilClock = INTERVAL;
+  private final int interval;
+  private final Supplier<? extends RuntimeException> expired;
+  private int untilClock;
 
-  private StageClock(String stage, SourceSpan where, Deadline deadline) {
-    this.stage = stage;
-    this.where = where == null ? SourceSpan.NONE : where;
+  private StageClock(Deadline deadline, int interval, Supplier<? extends RuntimeException> expired) {
+    if (interval < 1) {
+      throw new IllegalArgumentException("interval must be positive: " + interval);
+    }
     this.deadline = deadline;
+    this.interval = interval;
+    this.expired = expired;
+    this.untilClock = interval;
   }
 
   /** A clock of the call running on this thread; {@code stage} names the work in the error. */
@@ -35,13 +40,22 @@ public final class StageClock {
   }
 
   public static StageClock of(String stage, SourceSpan where, Deadline deadline) {
-    return new StageClock(stage, where, deadline);
+    SourceSpan at = where == null ? SourceSpan.NONE : where;
+    return new StageClock(deadline, INTERVAL, () -> new DeadlinePassedException(stage, at, deadline.budget()));
   }
 
-  /** One step: past the deadline (read every {@value #INTERVAL} steps), the stage ends. */
+  /**
+   * A clock that reads {@code deadline} every {@code interval} steps and, past it, throws what {@code expired}
+   * gives: for a stage whose timeout has an error of its own (a reasoning task's).
+   */
+  public static StageClock of(Deadline deadline, int interval, Supplier<? extends RuntimeException> expired) {
+    return new StageClock(deadline, interval, expired);
+  }
+
+  /** One step: past the deadline (read every {@value #INTERVAL} steps, or the clock's own interval), the stage ends. */
   public void tick() {
     if (--untilClock <= 0) {
-      untilClock = INTERVAL;
+      untilClock = interval;
       check();
     }
   }
@@ -49,7 +63,7 @@ public final class StageClock {
   /** Reads the clock now: between stages, before work that does not tick. */
   public void check() {
     if (deadline.expired()) {
-      throw new DeadlinePassedException(stage, where, deadline.budget());
+      throw expired.get();
     }
   }
 

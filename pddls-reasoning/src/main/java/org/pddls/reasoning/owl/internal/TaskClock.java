@@ -1,6 +1,8 @@
 package org.pddls.reasoning.owl.internal;
 
 import java.time.Duration;
+import org.pddls.core.diag.Deadline;
+import org.pddls.core.diag.StageClock;
 import org.pddls.reasoning.owl.ReasonerSettings;
 
 /**
@@ -14,17 +16,12 @@ public final class TaskClock implements Runnable {
 
   static final int INTERVAL = 1024;
 
-  private final String task;
-  private final ReasonerSettings settings;
-  private final Duration bound;
-  private final long end;
-  private int untilClock = INTERVAL;
+  private final StageClock clock;
 
   private TaskClock(String task, ReasonerSettings settings) {
-    this.task = task;
-    this.settings = settings;
-    this.bound = settings.taskTimeout();
-    this.end = System.nanoTime() + bound.toNanos();
+    Duration bound = settings.taskTimeout();
+    this.clock = StageClock.of(Deadline.after(bound), INTERVAL,
+        () -> Watchdog.timedOut(task, Watchdog.stated(settings, bound)));
   }
 
   /** The task {@code task}, starting now, bounded as a watchdog task is ({@link ReasonerSettings#taskTimeout()}). */
@@ -34,12 +31,7 @@ public final class TaskClock implements Runnable {
 
   /** One step of the task's loop: throws the timeout error once the bound has passed. */
   public void tick() {
-    if (--untilClock <= 0) {
-      untilClock = INTERVAL;
-      if (System.nanoTime() - end > 0) {
-        throw Watchdog.timedOut(task, Watchdog.stated(settings, bound));
-      }
-    }
+    clock.tick();
   }
 
   @Override

@@ -313,15 +313,8 @@ public final class SparqlCheck {
     if (at < 0) {
       return refused(code, message, hint);
     }
-    int line = 1;
-    int lineStart = 0;
-    for (int i = 0; i < at; i++) {
-      if (text.charAt(i) == '\n') {
-        line++;
-        lineStart = i + 1;
-      }
-    }
-    return new Outcome(null, null, code, message, hint, line, at - lineStart + 1);
+    int[] position = NestingDepth.lineAndColumn(text, at);
+    return new Outcome(null, null, code, message, hint, position[0], position[1]);
   }
 
   static String firstLine(String s) {

@@ -38,7 +38,7 @@ final class LiteralText {
         return null;
       }
     }
-    return positionOf(doc, at);
+    return NestingDepth.lineAndColumn(doc, at);
   }
 
   /** The offset of a line and column (from 1, lines ending at LF), or -1 beyond the text. */
@@ -55,17 +55,5 @@ final class LiteralText {
     int lineEnd = end < 0 ? s.length() : end;
     int at = offset + column - 1;
     return at <= lineEnd ? at : -1;
-  }
-
-  private static int[] positionOf(String s, int offset) {
-    int line = 1;
-    int lineStart = 0;
-    for (int i = 0; i < offset; i++) {
-      if (s.charAt(i) == '\n') {
-        line++;
-        lineStart = i + 1;
-      }
-    }
-    return new int[] {line, offset - lineStart + 1};
   }
 }

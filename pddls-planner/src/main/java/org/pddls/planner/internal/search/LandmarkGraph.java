@@ -95,6 +95,11 @@ final class LandmarkGraph {
     private final int[] unreached;
     private final int[] stack;
     private final boolean[] blocked;
+    /** Per relaxed fact, the exploration that needs it (a precondition of an achiever of its landmark). */
+    private final int[] neededIn;
+    private int exploration;
+    /** Needed facts the current exploration has not reached yet: at 0 it has what backchaining reads. */
+    private int missing;
 
     Builder(RelaxedTask relaxed, long[] initial) {
       this.relaxed = relaxed;
@@ -107,6 +112,7 @@ final class LandmarkGraph {
       unreached = new int[relaxed.operatorCount];
       stack = new int[relaxed.factCount];
       blocked = new boolean[relaxed.operatorCount];
+      neededIn = new int[relaxed.factCount];
     }
 
     LandmarkGraph run(Deadline deadline) {
@@ -280,27 +286,41 @@ final class LandmarkGraph {
       return Arrays.stream(ops.toArray()).distinct().toArray();
     }
 
-    /** Marks in {@link #reached} the facts relaxed-reachable from the initial state by operators adding none of {@code lFacts}. */
+    /**
+     * Marks in {@link #reached} the facts relaxed-reachable from the initial state by operators adding none of
+     * {@code lFacts}, as far as backchaining reads them: it asks only whether the preconditions of {@code
+     * lFacts}' achievers are reached, and reached facts stay reached, so the exploration stops once all of
+     * them are. (A goal landmark of a tower of 500 things has an achiever whose three preconditions hold in
+     * the initial state: one full exploration of 250,000 operators per landmark took 3 s.)
+     */
     private void reachWithout(int[] lFacts) {
       Arrays.fill(reached, false);
       Arrays.fill(blocked, false);
       System.arraycopy(relaxed.preconditionCount, 0, unreached, 0, relaxed.operatorCount);
+      exploration++;
+      missing = 0;
       for (int f : lFacts) {
         for (int o : addOps[f]) {
           blocked[o] = true;
+          for (int i = relaxed.preStart[o], end = relaxed.preStart[o + 1]; i < end; i++) {
+            int p = relaxed.pre[i];
+            if (neededIn[p] != exploration) {
+              neededIn[p] = exploration;
+              missing++;
+            }
+          }
         }
       }
       int top = 0;
       for (int f = 0; f < relaxed.factCount; f++) {
         if (relaxed.holds(initial, f)) {
-          reached[f] = true;
-          stack[top++] = f;
+          top = reach(f, top);
         }
       }
       for (int o : relaxed.withoutPreconditions) {
         top = fire(o, top);
       }
-      while (top > 0) {
+      while (top > 0 && missing > 0) {
         int f = stack[--top];
         for (int i = relaxed.needStart[f], end = relaxed.needStart[f + 1]; i < end; i++) {
           int o = relaxed.needOps[i];
@@ -318,11 +338,19 @@ final class LandmarkGraph {
       for (int i = relaxed.addStart[o], end = relaxed.addStart[o + 1]; i < end; i++) {
         int g = relaxed.add[i];
         if (!reached[g]) {
-          reached[g] = true;
-          stack[top++] = g;
+          top = reach(g, top);
         }
       }
       return top;
+    }
+
+    private int reach(int f, int top) {
+      reached[f] = true;
+      stack[top] = f;
+      if (neededIn[f] == exploration) {
+        missing--;
+      }
+      return top + 1;
     }
 
     private boolean allReached(int o) {

@@ -15,6 +15,8 @@ import org.apache.jena.riot.system.ParserProfileStd;
 import org.apache.jena.riot.system.PrefixMapFactory;
 import org.apache.jena.riot.system.RiotLib;
 import org.apache.jena.riot.system.StreamRDFLib;
+import org.pddls.core.diag.CallDeadline;
+import org.pddls.core.diag.StageClock;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.kb.KnowledgeFormat;
 import org.pddls.reasoning.kb.KnowledgeSource;
@@ -24,9 +26,16 @@ import org.pddls.reasoning.kb.KnowledgeSource;
  * refused, an axiom of an inconsistency): the document is read again with a parser that knows positions,
  * up to the first triple wanted. The knowledge base keeps triples, not positions, since only an error needs
  * them. Turtle and N-Triples give the line and column of the triple's object; another syntax, a document
- * not read from a local file, or a triple not found gives the document alone.
+ * not read from a local file or larger than {@link #MAX_BYTES}, a triple not found, or the call's deadline
+ * passing first gives the document alone.
  */
 public final class TriplePositions {
+
+  /**
+   * The largest document read again for a position: a diagnostic about a rule in a larger one names the
+   * document only, rather than parse it twice on every call that reports it.
+   */
+  static final long MAX_BYTES = 16L << 20;
 
   private TriplePositions() {}
 
@@ -62,11 +71,14 @@ public final class TriplePositions {
   private static Found find(KnowledgeSource source, Predicate<Triple> wanted) {
     Lang lang = source.format() == KnowledgeFormat.TURTLE ? Lang.TURTLE
         : source.format() == KnowledgeFormat.N_TRIPLES ? Lang.NTRIPLES : null;
-    if (lang == null || source.file() == null) {
+    if (lang == null || source.file() == null || CallDeadline.current().expired()) {
       return null;
     }
     byte[] content;
     try {
+      if (Files.size(source.file()) > MAX_BYTES) {
+        return null;
+      }
       content = Files.readAllBytes(source.file());
     } catch (IOException | RuntimeException e) {
       return null;
@@ -77,6 +89,8 @@ public final class TriplePositions {
           .read(new ByteArrayInputStream(content), finder.getBaseURI(), null, StreamRDFLib.sinkNull(), RIOT.getContext());
     } catch (Found found) {
       return found;
+    } catch (StageClock.DeadlinePassedException e) {
+      // the call's deadline came first: the document's name is the place, the diagnostic is not lost
     } catch (RuntimeException | StackOverflowError e) {
       // the document no longer reads as it did: its name is what is known
     }
@@ -87,6 +101,7 @@ public final class TriplePositions {
   private static final class Finder extends ParserProfileStd {
     private final Predicate<Triple> wanted;
     private final byte[] content;
+    private final StageClock clock = StageClock.of("finding a diagnostic's place", SourceSpan.NONE);
 
     Finder(String base, Predicate<Triple> wanted, byte[] content) {
       super(RiotLib.factoryRDF(), QUIET, IRIxResolver.create(base).allowRelative(true).build(),
@@ -98,6 +113,7 @@ public final class TriplePositions {
     // The parsers pass the position of the last token read, the triple's object.
     @Override
     public Triple createTriple(Node s, Node p, Node o, long line, long col) {
+      clock.tick();
       Triple t = super.createTriple(s, p, o, line, col);
       if (wanted.test(t)) {
         throw new Found(content, (int) line, (int) col, o);

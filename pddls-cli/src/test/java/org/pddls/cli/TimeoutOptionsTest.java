@@ -68,8 +68,10 @@ class TimeoutOptionsTest {
     for (List<String> command : commands) {
       CliRun r = CliRun.run(command.toArray(String[]::new));
       assertEquals(2, r.exitCode(), r::toString);
-      assertTrue(r.err().contains(big + ": error: parsing " + big + " did not finish by the deadline of 0.001 s"
-          + " (raise --timeout or give a smaller input) [timeout]"), r::toString);
+      // At the file, and at the line and column the parse had got to.
+      assertTrue(java.util.regex.Pattern.compile(java.util.regex.Pattern.quote(big.toString()) + ":1:\\d+: error: "
+          + java.util.regex.Pattern.quote("parsing " + big + " did not finish by the deadline of 0.001 s"
+              + " (raise --timeout or give a smaller input) [timeout]")).matcher(r.err()).find(), r::toString);
     }
     assertTrue(Files.notExists(dir.resolve("out")), "nothing written");
   }

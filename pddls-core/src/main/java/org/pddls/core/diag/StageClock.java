@@ -71,10 +71,20 @@ public final class StageClock {
   public static final class DeadlinePassedException extends InputException {
     private static final long serialVersionUID = 1L;
 
+    private final String stage;
+    private final Duration budget;
+
     DeadlinePassedException(String stage, SourceSpan where, Duration budget) {
       super(Diagnostic.error(where, "timeout",
           stage + " did not finish by the deadline" + (budget == null ? "" : " of " + seconds(budget)),
           "raise the call's deadline (CallDeadline.within) or give a smaller input"));
+      this.stage = stage;
+      this.budget = budget;
+    }
+
+    /** The same error at {@code where}: how far the stage got, when the stage knows it (a parser's token). */
+    public DeadlinePassedException at(SourceSpan where) {
+      return new DeadlinePassedException(stage, where, budget);
     }
 
     private static String seconds(Duration d) {

@@ -65,10 +65,15 @@ class StageClockTest {
   void parsingEndsAtTheCallsDeadline() {
     String text = problem(5_000);
     StageClock.DeadlinePassedException e = assertThrows(StageClock.DeadlinePassedException.class,
-        () -> CallDeadline.within(passed(), () -> PddlParser.create().parse(text, "big.pddl", d -> {})));
-    assertEquals("parsing big.pddl did not finish by the deadline of 0.000000001 s", e.diagnostics().get(0).message());
+        () -> CallDeadline.within(passed(), () -> PddlParser.create().parse(text, "big.pddl", x -> {})));
+    Diagnostic d = e.diagnostics().get(0);
+    assertEquals("parsing big.pddl did not finish by the deadline of 0.000000001 s", d.message());
+    // Where the parse had got to: past the first 4,096 tokens, on the one line of the text.
+    assertEquals("big.pddl", d.span().file());
+    assertEquals(1, d.span().line());
+    assertTrue(d.span().column() > StageClock.INTERVAL, d::format);
     // Without a deadline the same text parses.
-    assertEquals(5_000, ((Problem) PddlParser.create().parse(text, "big.pddl", d -> {})).objects().size());
+    assertEquals(5_000, ((Problem) PddlParser.create().parse(text, "big.pddl", x -> {})).objects().size());
   }
 
   @Test

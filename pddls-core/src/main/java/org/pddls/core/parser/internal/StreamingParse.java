@@ -52,6 +52,8 @@ final class StreamingParse {
   private final ChunkParser chunks;
   /** Every token is a step: a file of any size is read only until the call's deadline. */
   private final StageClock clock;
+  /** The last token read: where a parse stopped by the deadline had got to. */
+  private Token last;
   /** Parentheses open, counted as the pre-scan ({@link TokenScan}) counts them. */
   private int depth;
 
@@ -75,7 +77,8 @@ final class StreamingParse {
     try {
       return document();
     } catch (StageClock.DeadlinePassedException e) {
-      throw e; // not the input's fault: the classic parse would only take longer
+      // Not the input's fault: the classic parse would only take longer. Placed where the parse had got to.
+      throw last == null ? e : e.at(spans.of(last));
     } catch (RuntimeException | StackOverflowError e) {
       return null; // GiveUp, or anything unexpected: the classic parse knows how to report it
     }
@@ -283,6 +286,7 @@ final class StreamingParse {
   private Token next() {
     clock.tick();
     Token t = lexer.nextToken();
+    last = t;
     if (t.getChannel() != Token.DEFAULT_CHANNEL) {
       throw GiveUp.INSTANCE;
     }

@@ -165,7 +165,10 @@ final class PlanCommand extends CliCommand {
     }
     double seconds = (System.nanoTime() - start) / 1e9;
     if (result instanceof PlanningResult.NoPlan noPlan) {
-      err().println("pddls plan: no plan: " + noPlan.explanation());
+      // The planner names the time it was given, what was left of the command's; say whose deadline it was.
+      boolean commandDeadline = noPlan.reason() == PlanningResult.NoPlanReason.TIME_LIMIT && deadline.expired();
+      err().println("pddls plan: no plan: " + noPlan.explanation()
+          + (commandDeadline ? " (the command's --timeout of " + Seconds.describe(timeout) + " has passed)" : ""));
       noPlan.unreachableGoals().forEach(g -> err().println("  unreachable goal: " + g));
       return ExitCodes.NO_PLAN;
     }

@@ -265,5 +265,6 @@ class PlanCommandTest {
         "--problem", file.toString(), "--timeout", "0.01");
     assertEquals(ExitCodes.NO_PLAN, r.exitCode(), r::toString);
     assertTrue(r.err().contains("time limit") && r.err().contains("while grounding"), r::toString);
+    assertTrue(r.err().contains("(the command's --timeout of 0.01 s has passed)"), r::toString);
   }
 }

@@ -107,7 +107,6 @@ final class PlanCommand extends CliCommand {
           "--reasoning-timeout is deprecated: --timeout is the deadline of the whole command",
           "use --timeout SECONDS (and --search-timeout SECONDS to bound the planner alone)");
     }
-    long start = System.nanoTime();
     Deadline deadline = deadline();
     Progress progress = progressOption.progress("pddls plan", quiet, err());
     PlannerOptions.Chosen choice = planner.planner(timeout, reporter);
@@ -123,11 +122,7 @@ final class PlanCommand extends CliCommand {
     String limitOption = reasoningBound ? "--reasoning-timeout" : "--timeout";
     // The resolution ends by the command's deadline (the files read so far spent some of it), or sooner
     // with the deprecated --reasoning-timeout.
-    Deadline resolutionDeadline = deadline;
-    if (reasoningBound) {
-      Deadline own = Deadline.after(reasoningTimeout);
-      resolutionDeadline = own.remaining().compareTo(deadline.remaining()) < 0 ? own : deadline;
-    }
+    Deadline resolutionDeadline = reasoningBound ? deadline.earlier(Deadline.after(reasoningTimeout)) : deadline;
     ResolutionInputs.PlainTask task = planQuery.given()
         ? planQuery.planned(inputs, read, reasoningLimit, resolutionDeadline, limitOption, reporter)
         : inputs.toPlainPddl(read, reasoningLimit, resolutionDeadline, limitOption, reporter);
@@ -151,7 +146,7 @@ final class PlanCommand extends CliCommand {
       return ExitCodes.BAD_INPUT;
     }
     chosen = choice.planner();
-    start = System.nanoTime();
+    long start = System.nanoTime();
     PlanningResult result;
     try {
       result = chosen.plan(task.domain(), task.problem());

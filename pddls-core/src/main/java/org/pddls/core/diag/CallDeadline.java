@@ -28,7 +28,7 @@ public final class CallDeadline {
   /** Runs {@code work} as a call bounded by {@code deadline} (and by the enclosing call's, if earlier). */
   public static <T> T within(Deadline deadline, Supplier<T> work) {
     Deadline outer = CURRENT.get();
-    CURRENT.set(deadline.remaining().compareTo(outer.remaining()) < 0 ? deadline : outer);
+    CURRENT.set(outer.earlier(deadline));
     try {
       return work.get();
     } finally {

@@ -57,6 +57,11 @@ public final class Deadline {
     return left <= 0 ? Duration.ZERO : Duration.ofNanos(left);
   }
 
+  /** Whichever of this deadline and {@code other} comes first; this one when they come together. */
+  public Deadline earlier(Deadline other) {
+    return other.remaining().compareTo(remaining()) < 0 ? other : this;
+  }
+
   /**
    * A stage's own timeout cut to what is left, never below one millisecond (a timeout of zero means "none"
    * to several libraries).

@@ -47,54 +47,52 @@ class RulePlacesTest {
     return found.get(0);
   }
 
+  /** The one diagnostic {@code code} of knowledge {@code text} (in rules.ttl) is at {@code rules.ttl:place}. */
+  private static void assertPlaced(Path dir, String text, String code, String place) throws Exception {
+    Path rules = Files.writeString(dir.resolve("rules.ttl"), text);
+    Diagnostic d = only(run(rules), code);
+    assertEquals(rules + ":" + place, d.span().label(), d::format);
+  }
+
   @Test
   void aSyntaxErrorInALongLiteralIsAtItsLineAndColumnInTheFile(@TempDir Path dir) throws Exception {
-    Path rules = Files.writeString(dir.resolve("rules.ttl"), PREFIXES
+    assertPlaced(dir, PREFIXES
         + "ex:p pddls:establishedWith \"\"\"SELECT ?a ?b\n"
-        + "\tWHERE { ?a <urn:ex:q> ?b ((( }\"\"\"@sparql .\n");
-    Diagnostic d = only(run(rules), "cp-sparql-syntax");
-    assertEquals(rules + ":4:" + (21 + "<urn:ex:q>".length() - "ex:q".length()), d.span().label(), d::format);
+        + "\tWHERE { ?a <urn:ex:q> ?b ((( }\"\"\"@sparql .\n",
+        "cp-sparql-syntax", "4:" + (21 + "<urn:ex:q>".length() - "ex:q".length()));
   }
 
   @Test
   void aSyntaxErrorOnTheLiteralsFirstLineCountsFromTheQuotes(@TempDir Path dir) throws Exception {
-    Path rules = Files.writeString(dir.resolve("rules.ttl"), PREFIXES
-        + "ex:p   pddls:establishedWith 'SELECT ?a ?b WHERE { ?a <urn:ex:q> ?b ((( }'@sparql .\n");
-    Diagnostic d = only(run(rules), "cp-sparql-syntax");
-    assertEquals(rules + ":3:" + (31 + "SELECT ?a ?b WHERE { ?a <urn:ex:q> ?b ".length()), d.span().label(), d::format);
+    assertPlaced(dir, PREFIXES
+        + "ex:p   pddls:establishedWith 'SELECT ?a ?b WHERE { ?a <urn:ex:q> ?b ((( }'@sparql .\n",
+        "cp-sparql-syntax", "3:" + (31 + "SELECT ?a ?b WHERE { ?a <urn:ex:q> ?b ".length()));
   }
 
   /** Past an escape the document's characters are not the query's: the error is at the literal. */
   @Test
   void pastAnEscapeTheErrorIsAtTheLiteral(@TempDir Path dir) throws Exception {
-    Path rules = Files.writeString(dir.resolve("rules.ttl"), PREFIXES
-        + "ex:p pddls:establishedWith \"SELECT ?a ?b\\nWHERE { ?a <urn:ex:q> ?b ((( }\"@sparql .\n");
-    Diagnostic d = only(run(rules), "cp-sparql-syntax");
-    assertEquals(rules + ":3:28", d.span().label(), d::format);
+    assertPlaced(dir, PREFIXES
+        + "ex:p pddls:establishedWith \"SELECT ?a ?b\\nWHERE { ?a <urn:ex:q> ?b ((( }\"@sparql .\n",
+        "cp-sparql-syntax", "3:28");
   }
 
   @Test
   void aRefusedJavaCallIsWhereTheQueryWritesIt(@TempDir Path dir) throws Exception {
-    Path rules = Files.writeString(dir.resolve("rules.ttl"), PREFIXES
+    assertPlaced(dir, PREFIXES
         + "ex:p pddls:establishedWith \"\"\"\nSELECT ?a ?b WHERE {\n  ?a <urn:ex:q> ?b\n"
-        + "  FILTER (<java:org.example.Evil>(?a)) }\"\"\"@sparql .\n");
-    Diagnostic d = only(run(rules), "cp-java-refused");
-    assertEquals(rules + ":6:11", d.span().label(), d::format);
+        + "  FILTER (<java:org.example.Evil>(?a)) }\"\"\"@sparql .\n", "cp-java-refused", "6:11");
   }
 
   @Test
   void aMissingShapeIsAtTheStatementsObject(@TempDir Path dir) throws Exception {
-    Path rules = Files.writeString(dir.resolve("rules.ttl"), PREFIXES + "\nex:p\n  pddls:establishedWith ex:NoSuchShape .\n");
-    Diagnostic d = only(run(rules), "cp-missing-shape");
-    assertEquals(rules + ":5:25", d.span().label(), d::format);
+    assertPlaced(dir, PREFIXES + "\nex:p\n  pddls:establishedWith ex:NoSuchShape .\n", "cp-missing-shape", "5:25");
   }
 
   /** A file written with lone CRs: the line is counted as the PDDLS parser counts it. */
   @Test
   void loneCarriageReturnsEndLines(@TempDir Path dir) throws Exception {
-    Path rules = Files.writeString(dir.resolve("rules.ttl"), (PREFIXES + "\nex:p\n  pddls:establishedWith ex:NoSuchShape .\n")
-        .replace('\n', '\r'));
-    Diagnostic d = only(run(rules), "cp-missing-shape");
-    assertEquals(rules + ":5:25", d.span().label(), d::format);
+    assertPlaced(dir, (PREFIXES + "\nex:p\n  pddls:establishedWith ex:NoSuchShape .\n")
+        .replace('\n', '\r'), "cp-missing-shape", "5:25");
   }
 }

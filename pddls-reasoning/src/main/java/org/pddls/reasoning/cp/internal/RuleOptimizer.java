@@ -1,6 +1,5 @@
 package org.pddls.reasoning.cp.internal;
 
-import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
 import org.apache.jena.graph.Node;
@@ -19,6 +18,7 @@ import org.apache.jena.sparql.expr.ExprVar;
 import org.apache.jena.sparql.expr.NodeValue;
 import org.apache.jena.sparql.function.FunctionEnv;
 import org.apache.jena.sparql.util.Context;
+import org.pddls.reasoning.internal.RecentValues;
 
 /**
  * ARQ's standard optimizer for rule queries, with two changes that keep every answer and cut the time of
@@ -53,32 +53,15 @@ final class RuleOptimizer implements RewriteFactory {
    * The rewriting depends on the algebra only, and the rewritten ops are immutable but for the remembered
    * values, which are safe to share (see {@link RememberingVar}).
    */
-  private static final Map<Op, Op> REWRITTEN = new LinkedHashMap<>(2 * KEPT, 0.75f, true) {
-    private static final long serialVersionUID = 1L;
-
-    @Override
-    protected boolean removeEldestEntry(Map.Entry<Op, Op> eldest) {
-      return size() > KEPT;
-    }
-  };
+  private static final RecentValues<Op, Op> REWRITTEN = new RecentValues<>(KEPT);
 
   @Override
   public Rewrite create(Context context) {
-    return op -> {
-      synchronized (REWRITTEN) {
-        Op kept = REWRITTEN.get(op);
-        if (kept != null) {
-          return kept;
-        }
-      }
+    return op -> REWRITTEN.get(op, compiled -> {
       Rewrite standard = Optimize.stdOptimizationFactory.create(context);
-      Op ordered = Transformer.transform(new JoinOrder(), op);
-      Op rewritten = Transformer.transform(new TransformCopy(), new RememberingVars(), standard.rewrite(ordered));
-      synchronized (REWRITTEN) {
-        REWRITTEN.put(op, rewritten);
-      }
-      return rewritten;
-    };
+      Op ordered = Transformer.transform(new JoinOrder(), compiled);
+      return Transformer.transform(new TransformCopy(), new RememberingVars(), standard.rewrite(ordered));
+    });
   }
 
   private static final class JoinOrder extends TransformCopy {

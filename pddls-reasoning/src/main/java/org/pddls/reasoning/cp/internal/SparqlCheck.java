@@ -1,9 +1,7 @@
 package org.pddls.reasoning.cp.internal;
 
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.apache.jena.query.Query;
@@ -32,6 +30,7 @@ import org.apache.jena.sparql.syntax.ElementService;
 import org.apache.jena.sparql.syntax.ElementVisitorBase;
 import org.apache.jena.sparql.syntax.ElementWalker;
 import org.apache.jena.update.UpdateFactory;
+import org.pddls.reasoning.internal.RecentValues;
 import org.pddls.reasoning.kb.internal.NestingDepth;
 
 /**
@@ -56,12 +55,7 @@ public final class SparqlCheck {
   // The outcomes of the last texts checked: a warm resolver evaluates the same rules on every call, and
   // parsing, compiling and walking IBM's query was a sixth of a warm resolution of the paper's pegs and
   // holes. A pure function of (text, rule name), so answers from memory are the answers.
-  private static final Map<List<String>, Outcome> RECENT = new LinkedHashMap<>(128, 0.75f, true) {
-    @Override
-    protected boolean removeEldestEntry(Map.Entry<List<String>, Outcome> eldest) {
-      return size() > REMEMBERED;
-    }
-  };
+  private static final RecentValues<List<String>, Outcome> RECENT = new RecentValues<>(REMEMBERED);
 
   private static final Pattern POSITION = Pattern.compile("\\s*at line (\\d+), column (\\d+)\\.?");
   // ARQ's own checks (an undeclared prefix) start their message with the position instead.
@@ -70,18 +64,7 @@ public final class SparqlCheck {
   private SparqlCheck() {}
 
   static Outcome check(String text, String ruleName) {
-    List<String> key = List.of(text, ruleName);
-    synchronized (RECENT) {
-      Outcome known = RECENT.get(key);
-      if (known != null) {
-        return known;
-      }
-    }
-    Outcome outcome = checkNow(text, ruleName);
-    synchronized (RECENT) {
-      RECENT.put(key, outcome);
-    }
-    return outcome;
+    return RECENT.get(List.of(text, ruleName), key -> checkNow(text, ruleName));
   }
 
   private static Outcome checkNow(String text, String ruleName) {

@@ -17,13 +17,9 @@ final class LineEndPositions {
       return new int[] {line, column};
     }
     String text = new String(content, StandardCharsets.UTF_8);
-    int offset = 0;
-    for (int l = 1; l < line; l++) {
-      int lf = text.indexOf('\n', offset);
-      if (lf < 0) {
-        return new int[] {line, column};
-      }
-      offset = lf + 1;
+    int offset = lineStart(text, line);
+    if (offset < 0) {
+      return new int[] {line, column};
     }
     offset = Math.min(text.length(), offset + Math.max(column, 1) - 1);
     int realLine = 1;
@@ -36,6 +32,19 @@ final class LineEndPositions {
       }
     }
     return new int[] {realLine, offset - lineStart + 1};
+  }
+
+  /** The offset where line {@code line} (from 1, lines ending at LF) starts in {@code text}, or -1 beyond it. */
+  static int lineStart(String text, int line) {
+    int offset = 0;
+    for (int l = 1; l < line; l++) {
+      int lf = text.indexOf('\n', offset);
+      if (lf < 0) {
+        return -1;
+      }
+      offset = lf + 1;
+    }
+    return offset;
   }
 
   private static boolean hasLoneCr(byte[] b) {

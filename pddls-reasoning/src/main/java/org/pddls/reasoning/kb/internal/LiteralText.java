@@ -43,13 +43,9 @@ final class LiteralText {
 
   /** The offset of a line and column (from 1, lines ending at LF), or -1 beyond the text. */
   private static int offsetOf(String s, int line, int column) {
-    int offset = 0;
-    for (int l = 1; l < line; l++) {
-      int lf = s.indexOf('\n', offset);
-      if (lf < 0) {
-        return -1;
-      }
-      offset = lf + 1;
+    int offset = LineEndPositions.lineStart(s, line);
+    if (offset < 0) {
+      return -1;
     }
     int end = s.indexOf('\n', offset);
     int lineEnd = end < 0 ? s.length() : end;

@@ -8,14 +8,10 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
 import org.apache.jena.graph.Graph;
-import org.apache.jena.graph.Node;
 import org.apache.jena.graph.Triple;
 import org.apache.jena.riot.Lang;
 import org.apache.jena.riot.RDFParser;
 import org.apache.jena.shared.PrefixMapping;
-import org.apache.jena.vocabulary.OWL2;
-import org.apache.jena.vocabulary.RDF;
-import org.apache.jena.vocabulary.RDFS;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.kb.KnowledgeBase;
 import org.pddls.reasoning.kb.KnowledgeSource;
@@ -71,7 +67,7 @@ final class AxiomText {
     List<Triple> own = new ArrayList<>();
     boolean added = false;
     for (Triple t : triples.find().toList()) {
-      if (t.getSubject().isBlank() || t.getObject().isBlank() || (!declaration && declares(t))) {
+      if (t.getSubject().isBlank() || t.getObject().isBlank() || (!declaration && InertFacts.declaration(t))) {
         continue;
       }
       own.add(t);
@@ -91,13 +87,6 @@ final class AxiomText {
     return all.isEmpty() ? SourceSpan.NONE : SourceSpan.at(String.join(", ", all), 0, 0);
   }
 
-  private static final Set<Node> DECLARED_AS = Set.of(OWL2.Class.asNode(), OWL2.NamedIndividual.asNode(),
-      OWL2.ObjectProperty.asNode(), OWL2.DatatypeProperty.asNode(), OWL2.AnnotationProperty.asNode(),
-      RDFS.Datatype.asNode());
-
-  private static boolean declares(Triple t) {
-    return t.getPredicate().equals(RDF.type.asNode()) && DECLARED_AS.contains(t.getObject());
-  }
 
   private static Graph triplesOf(OWLAxiom axiom) {
     OWLOntologyManager m = OfflineOwlApi.manager();

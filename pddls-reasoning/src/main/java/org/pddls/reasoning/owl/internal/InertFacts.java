@@ -167,7 +167,8 @@ public final class InertFacts {
     }
   }
 
-  private static boolean declaration(Triple t) {
+  /** Whether {@code t} declares an entity ({@code x rdf:type owl:Class} and the like). */
+  static boolean declaration(Triple t) {
     return t.getPredicate().equals(RDF.type.asNode()) && DECLARATIONS.contains(t.getObject());
   }
 

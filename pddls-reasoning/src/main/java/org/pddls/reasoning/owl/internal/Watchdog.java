@@ -160,8 +160,7 @@ final class Watchdog {
     }
     Deadline own = settings.deadline();
     Deadline call = CallDeadline.current();
-    Deadline cut = !call.isBounded() || (own.isBounded() && own.remaining().compareTo(call.remaining()) <= 0)
-        ? own : call;
+    Deadline cut = own.earlier(call);
     return cut.isBounded() ? cut.budget() : settings.timeout();
   }
 

@@ -5,9 +5,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.function.Predicate;
 import org.apache.jena.graph.Node;
 import org.apache.jena.graph.NodeFactory;
@@ -15,6 +13,7 @@ import org.apache.jena.graph.Triple;
 import org.pddls.core.model.SourceSpan;
 import org.pddls.reasoning.cp.CpVocabulary;
 import org.pddls.reasoning.cp.RuleSites;
+import org.pddls.reasoning.internal.RecentValues;
 import org.pddls.reasoning.kb.internal.TriplePositions;
 
 /**
@@ -52,13 +51,7 @@ final class DocumentRuleSites implements RuleSites {
    * rule and position asked: a warm resolver reports a rule's warning on every call, and finding its place
    * reads the document.
    */
-  private static final int REMEMBERED = 64;
-  private static final Map<List<Object>, SourceSpan> FOUND = new LinkedHashMap<>(128, 0.75f, true) {
-    @Override
-    protected boolean removeEldestEntry(Map.Entry<List<Object>, SourceSpan> eldest) {
-      return size() > REMEMBERED;
-    }
-  };
+  private static final RecentValues<List<Object>, SourceSpan> FOUND = new RecentValues<>(64);
 
   private static List<Object> key(AssertedGraph source, String predicate, Node rule, String kind) {
     Path file = source.document().file();
@@ -88,20 +81,7 @@ final class DocumentRuleSites implements RuleSites {
     if (stating.size() == 1 && stating.get(0).document() != null) {
       AssertedGraph one = stating.get(0);
       List<Object> key = key(one, predicate, rule, kind);
-      if (key == null) {
-        return locator.in(one, wanted);
-      }
-      synchronized (FOUND) {
-        SourceSpan known = FOUND.get(key);
-        if (known != null) {
-          return known;
-        }
-      }
-      SourceSpan span = locator.in(one, wanted);
-      synchronized (FOUND) {
-        FOUND.put(key, span);
-      }
-      return span;
+      return key == null ? locator.in(one, wanted) : FOUND.get(key, k -> locator.in(one, wanted));
     }
     return SourceSpan.at(String.join(", ", stating.stream().map(AssertedGraph::name).toList()), 0, 0);
   }
